@@ -1,0 +1,17 @@
+import { show } from "../params.ts";
+import type { ContourPoint } from "../sampling.ts";
+import { exactNumber } from "./format.ts";
+
+/** "x,y,t,s" and one row a point, every number exact. */
+export function toCSV(points: readonly ContourPoint[]): string {
+  if (!Array.isArray(points)) throw new TypeError(`points must be an array of { x, y, t, s }, got ${show(points)}`);
+  const rows = ["x,y,t,s"];
+  points.forEach((p, i) => {
+    const values = [p?.x, p?.y, p?.t, p?.s];
+    if (!values.every((v) => typeof v === "number" && Number.isFinite(v))) {
+      throw new TypeError(`points[${i}] must have finite numbers x, y, t and s, got ${show(p)}`);
+    }
+    rows.push(values.map((v) => exactNumber(v as number)).join(","));
+  });
+  return `${rows.join("\n")}\n`;
+}

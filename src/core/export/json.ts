@@ -1,0 +1,29 @@
+import type { Generated } from "../generate.ts";
+import { toQuery } from "../query.ts";
+
+/**
+ * The whole generated state as a JSON document: what a share URL means, spelled out. The same
+ * seed and parameters give the same text, to the byte, in every engine and release of format 1.
+ */
+export function toJSON(result: Generated): string {
+  if (result === null || typeof result !== "object" || result.contour === undefined) {
+    throw new TypeError("toJSON expects the result of generate(params, seed)");
+  }
+  const { contour } = result;
+  const segments = [];
+  for (let i = 0; i < contour.viaPointCount; i++) segments.push(contour.segmentCoefficients(i));
+  const document = {
+    format: "quintic-loops",
+    formatVersion: result.formatVersion,
+    seed: result.seed,
+    query: toQuery(result.params, result.seed),
+    params: result.params,
+    viaPoints: result.viaPoints,
+    segments,
+    period: contour.period,
+    length: contour.length,
+    bounds: contour.bounds,
+    randomPoints: result.randomPoints,
+  };
+  return `${JSON.stringify(document, null, 2)}\n`;
+}

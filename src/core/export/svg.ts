@@ -1,0 +1,81 @@
+import type { Contour } from "../contour.ts";
+import { flattenContour } from "../flatten.ts";
+import { show } from "../params.ts";
+import type { ContourPoint } from "../sampling.ts";
+import { roundedNumber } from "./format.ts";
+
+export interface SVGOptions {
+  /** Largest distance between the drawn path and the true curve, in world units. */
+  tolerance?: number;
+  showViaPoints?: boolean;
+  randomPoints?: readonly ContourPoint[];
+  stroke?: string;
+  background?: string;
+  /** Width of the picture in CSS pixels; the height follows the contour's aspect. */
+  width?: number;
+}
+
+const DECIMALS = 3;
+/** Coordinates are rounded to 0.001: at most this far from where they were. */
+const ROUNDING = 0.5e-3 * Math.SQRT2;
+const COLOR = /^(#[0-9a-fA-F]{3,8}|[a-zA-Z]{1,20}|(rgb|hsl)a?\([0-9.,%\s]{1,40}\))$/;
+
+function checkColor(name: string, value: string | undefined, fallback: string): string {
+  if (value === undefined) return fallback;
+  if (typeof value !== "string" || !COLOR.test(value)) {
+    throw new TypeError(`${name} must be a CSS colour such as "#1d4ed8" or "black", got ${show(value)}`);
+  }
+  return value;
+}
+
+/** The contour as a standalone SVG document, y pointing up as in the seed's figures. */
+export function toSVG(contour: Contour, options: SVGOptions = {}): string {
+  if (contour === null || typeof contour !== "object" || contour.segments === undefined) {
+    throw new TypeError("toSVG expects a contour from buildContour or generate");
+  }
+  const tolerance = options.tolerance ?? 0.05;
+  if (typeof tolerance !== "number" || !(tolerance > ROUNDING * 2) || !Number.isFinite(tolerance)) {
+    throw new RangeError(`tolerance must be a number of world units above ${ROUNDING * 2}, got ${show(tolerance)}`);
+  }
+  const width = options.width ?? 800;
+  if (typeof width !== "number" || !(width >= 16 && width <= 16384)) {
+    throw new RangeError(`width must be a number from 16 to 16384, got ${show(width)}`);
+  }
+  const stroke = checkColor("stroke", options.stroke, "#1d4ed8");
+  const background = checkColor("background", options.background, "white");
+  const line = flattenContour(contour, tolerance - ROUNDING);
+
+  const b = contour.bounds;
+  const size = Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-9);
+  const margin = 0.05 * size;
+  const x0 = b.minX - margin;
+  const y0 = -(b.maxY + margin); // y flipped: SVG's y points down
+  const w = b.maxX - b.minX + 2 * margin;
+  const h = b.maxY - b.minY + 2 * margin;
+  const f = (v: number) => roundedNumber(v, DECIMALS);
+  const dot = 0.006 * size;
+
+  const path: string[] = [];
+  for (let k = 0; k < line.count; k++) {
+    path.push(`${k === 0 ? "M" : "L"}${f(line.xy[2 * k])} ${f(-line.xy[2 * k + 1])}`);
+  }
+  const parts = [
+    `<?xml version="1.0" encoding="UTF-8"?>`,
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${roundedNumber((width * h) / w, 1)}" viewBox="${f(x0)} ${f(y0)} ${f(w)} ${f(h)}">`,
+    `<title>Quintic loop: ${contour.viaPointCount} via points, length ${roundedNumber(contour.length, 3)}</title>`,
+    `<rect x="${f(x0)}" y="${f(y0)}" width="${f(w)}" height="${f(h)}" fill="${background}"/>`,
+    `<path d="${path.join("")}Z" fill="none" stroke="${stroke}" stroke-width="2" vector-effect="non-scaling-stroke" stroke-linejoin="round"/>`,
+  ];
+  if (options.showViaPoints) {
+    parts.push(`<g fill="#111827">`);
+    for (const p of contour.viaPoints) parts.push(`<circle cx="${f(p.x)}" cy="${f(-p.y)}" r="${f(dot)}"/>`);
+    parts.push(`</g>`);
+  }
+  if (options.randomPoints && options.randomPoints.length > 0) {
+    parts.push(`<g fill="#dc2626">`);
+    for (const p of options.randomPoints) parts.push(`<circle cx="${f(p.x)}" cy="${f(-p.y)}" r="${f(dot)}"/>`);
+    parts.push(`</g>`);
+  }
+  parts.push(`</svg>`);
+  return `${parts.join("\n")}\n`;
+}

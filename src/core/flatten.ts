@@ -1,0 +1,75 @@
+// A polyline within a given distance of the contour, for drawing and for SVG. Each segment is
+// split until the chord error bound h²/8 · max|P''| holds on every piece, with max|P''| bounded
+// from the Taylor expansion of the cubic P'' at the piece's centre, so the bound is rigorous and
+// pieces stay long where the curve is straight.
+
+import type { Contour } from "./contour.ts";
+import { show } from "./params.ts";
+import { quintic, SEGMENT_STRIDE } from "./segments.ts";
+
+export interface Polyline {
+  /** x0, y0, x1, y1, … ; the last point repeats the first (the loop is closed). */
+  readonly xy: Float64Array;
+  /** Global time of each point, ascending from 0 to n·T. */
+  readonly t: Float64Array;
+  readonly count: number;
+}
+
+const MAX_DEPTH = 40;
+
+/** Bound on |d²/dw² of the quintic at c[o…]| over [m − r, m + r]. */
+function curvatureBound(c: Float64Array, o: number, m: number, r: number): number {
+  const c2 = c[o + 2], c3 = c[o + 3], c4 = c[o + 4], c5 = c[o + 5];
+  const d2 = 2 * c2 + m * (6 * c3 + m * (12 * c4 + m * 20 * c5));
+  const d3 = 6 * c3 + m * (24 * c4 + m * 60 * c5);
+  const d4 = 24 * c4 + m * 120 * c5;
+  const d5 = 120 * c5;
+  return Math.abs(d2) + r * (Math.abs(d3) + r * (Math.abs(d4) / 2 + r * (Math.abs(d5) / 6)));
+}
+
+/** The contour as a closed polyline no farther than `tolerance` (world units) from it. */
+export function flattenContour(contour: Contour, tolerance: number, maxPoints = 4_000_000): Polyline {
+  if (typeof tolerance !== "number" || !(tolerance > 0) || !Number.isFinite(tolerance)) {
+    throw new RangeError(`tolerance must be a positive number of world units, got ${show(tolerance)}`);
+  }
+  const { coef, count: n, stepSize: T } = contour.segments;
+  let xy = new Float64Array(1024);
+  let ts = new Float64Array(512);
+  let count = 0;
+  const push = (x: number, y: number, t: number) => {
+    if (count === ts.length) {
+      if (count >= maxPoints) {
+        throw new RangeError(`the contour needs more than ${maxPoints} points at tolerance ${tolerance}; use a larger tolerance`);
+      }
+      const bigger = new Float64Array(2 * xy.length);
+      bigger.set(xy);
+      xy = bigger;
+      const biggerT = new Float64Array(2 * ts.length);
+      biggerT.set(ts);
+      ts = biggerT;
+    }
+    xy[2 * count] = x;
+    xy[2 * count + 1] = y;
+    ts[count] = t;
+    count++;
+  };
+  const limit = 8 * tolerance;
+  for (let i = 0; i < n; i++) {
+    const o = i * SEGMENT_STRIDE;
+    const emitUpTo = (a: number, b: number, depth: number): void => {
+      const h = b - a;
+      const m = 0.5 * (a + b);
+      const bx = curvatureBound(coef, o, m, 0.5 * h);
+      const by = curvatureBound(coef, o + 6, m, 0.5 * h);
+      if (h * h * Math.sqrt(bx * bx + by * by) <= limit || depth >= MAX_DEPTH) {
+        push(quintic(coef, o, b), quintic(coef, o + 6, b), (i + b) * T);
+        return;
+      }
+      emitUpTo(a, m, depth + 1);
+      emitUpTo(m, b, depth + 1);
+    };
+    if (i === 0) push(quintic(coef, o, 0), quintic(coef, o + 6, 0), 0);
+    emitUpTo(0, 1, 0);
+  }
+  return { xy: xy.subarray(0, 2 * count), t: ts.subarray(0, count), count };
+}

@@ -1,0 +1,153 @@
+// The nine generator parameters of SPEC.md, their ranges and defaults: the one place they live.
+// The library, the URL reader, the panel and the widget all read these tables.
+
+export interface ContourParams {
+  viaPointCount: number;
+  randPointCount: number;
+  stepSize: number;
+  minX: number;
+  maxX: number;
+  minY: number;
+  maxY: number;
+  velThresh: number;
+  accThresh: number;
+}
+
+export type ParamName = keyof ContourParams;
+
+export interface ParamSpec {
+  readonly name: ParamName;
+  /** URL key and widget attribute (SPEC.md). */
+  readonly key: string;
+  /** The seed document's constant, so that its readers recognise the knob. */
+  readonly seedName: string;
+  readonly integer: boolean;
+  readonly min: number;
+  readonly max: number;
+  readonly default: number;
+  readonly description: string;
+}
+
+// Upper limits are ours (SPEC.md leaves them to the project). They keep the app interactive:
+// build cost grows with the via point count only, never with the step size, and 10^5 random
+// points still draw in one frame. T has a floor because c5 grows like 1/T^5: much below 1e-3 the
+// coefficients leave the range where double arithmetic keeps SPEC's accuracy.
+export const LIMITS = {
+  maxViaPoints: 10_000,
+  maxRandPoints: 100_000,
+  minStepSize: 0.001,
+  maxStepSize: 10_000,
+  maxCoordinate: 1_000_000,
+  maxThreshold: 100_000,
+  /** Largest |value| of a via point's position, velocity or acceleration in buildContour. */
+  maxViaMagnitude: 1e9,
+  minSeedLength: 1,
+  maxSeedLength: 64,
+} as const;
+
+const C = LIMITS.maxCoordinate;
+
+export const PARAM_SPECS: readonly ParamSpec[] = [
+  { name: "viaPointCount", key: "n", seedName: "VIA_POINT_COUNT", integer: true, min: 1, max: LIMITS.maxViaPoints, default: 5, description: "via points the contour visits" },
+  { name: "randPointCount", key: "r", seedName: "RAND_POINT_COUNT", integer: true, min: 0, max: LIMITS.maxRandPoints, default: 2, description: "random points drawn on the contour" },
+  { name: "stepSize", key: "T", seedName: "STEP_SIZE", integer: false, min: LIMITS.minStepSize, max: LIMITS.maxStepSize, default: 10, description: "time from one via point to the next" },
+  { name: "minX", key: "x0", seedName: "MIN_X_POS", integer: true, min: -C, max: C, default: 0, description: "smallest via point x" },
+  { name: "maxX", key: "x1", seedName: "MAX_X_POS", integer: true, min: -C, max: C, default: 800, description: "largest via point x" },
+  { name: "minY", key: "y0", seedName: "MIN_Y_POS", integer: true, min: -C, max: C, default: 0, description: "smallest via point y" },
+  { name: "maxY", key: "y1", seedName: "MAX_Y_POS", integer: true, min: -C, max: C, default: 600, description: "largest via point y" },
+  { name: "velThresh", key: "v", seedName: "VEL_THRESH", integer: true, min: 0, max: LIMITS.maxThreshold, default: 500, description: "via velocities drawn in [-v, v]" },
+  { name: "accThresh", key: "a", seedName: "ACC_THRESH", integer: true, min: 0, max: LIMITS.maxThreshold, default: 100, description: "via accelerations drawn in [-a, a]" },
+];
+
+export const PARAM_SPEC: Readonly<Record<ParamName, ParamSpec>> = Object.fromEntries(
+  PARAM_SPECS.map((spec) => [spec.name, spec]),
+) as Record<ParamName, ParamSpec>;
+
+export const DEFAULT_PARAMS: Readonly<ContourParams> = Object.freeze(
+  Object.fromEntries(PARAM_SPECS.map((spec) => [spec.name, spec.default])) as unknown as ContourParams,
+);
+
+/** The pairs that must be ordered, with the names a message uses for them. */
+export const ORDERED_PAIRS: readonly (readonly [ParamName, ParamName])[] = [
+  ["minX", "maxX"],
+  ["minY", "maxY"],
+];
+
+export function describeRange(spec: ParamSpec): string {
+  const kind = spec.integer ? "a whole number" : "a number";
+  return `${kind} from ${spec.min} to ${spec.max}`;
+}
+
+/** Why `value` is not allowed for `spec`, or null when it is. */
+export function paramProblem(spec: ParamSpec, value: unknown): string | null {
+  if (typeof value !== "number" || !Number.isFinite(value)) {
+    return `${spec.name} must be ${describeRange(spec)}, got ${show(value)}`;
+  }
+  if (spec.integer && !Number.isInteger(value)) {
+    return `${spec.name} must be ${describeRange(spec)}, got ${value} (not whole)`;
+  }
+  if (value < spec.min || value > spec.max) {
+    return `${spec.name} must be ${describeRange(spec)}, got ${value}`;
+  }
+  return null;
+}
+
+/** The nearest allowed value to a finite number: rounded if whole numbers are wanted, then clamped. */
+export function nearestAllowed(spec: ParamSpec, value: number): number {
+  const v = spec.integer ? Math.round(value) : value;
+  return Math.min(spec.max, Math.max(spec.min, v));
+}
+
+/**
+ * Complete and check parameters for the library: missing fields take their defaults, unknown
+ * fields are ignored, anything else wrong throws a TypeError or RangeError naming the field.
+ */
+export function resolveParams(params: Partial<ContourParams> = {}): ContourParams {
+  if (params === null || typeof params !== "object") {
+    throw new TypeError(`params must be an object of contour parameters, got ${show(params)}`);
+  }
+  const out = { ...DEFAULT_PARAMS } as ContourParams;
+  for (const spec of PARAM_SPECS) {
+    const value = (params as Record<string, unknown>)[spec.name];
+    if (value === undefined) continue;
+    const problem = paramProblem(spec, value);
+    if (problem !== null) {
+      throw typeof value === "number" ? new RangeError(problem) : new TypeError(problem);
+    }
+    out[spec.name] = value as number;
+  }
+  for (const [lo, hi] of ORDERED_PAIRS) {
+    if (out[lo] > out[hi]) {
+      throw new RangeError(`${lo} must not exceed ${hi}, got ${lo} = ${out[lo]} and ${hi} = ${out[hi]}`);
+    }
+  }
+  return out;
+}
+
+export function seedProblem(seed: unknown): string | null {
+  if (typeof seed !== "string") return `seed must be a string of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters, got ${show(seed)}`;
+  const length = [...seed].length;
+  if (length < LIMITS.minSeedLength || length > LIMITS.maxSeedLength) {
+    return `seed must be ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters long, got ${length}`;
+  }
+  return null;
+}
+
+export function checkSeed(seed: unknown): string {
+  const problem = seedProblem(seed);
+  if (problem !== null) throw typeof seed === "string" ? new RangeError(problem) : new TypeError(problem);
+  return seed as string;
+}
+
+/** A short, printable rendering of any value for an error message. */
+export function show(value: unknown): string {
+  if (typeof value === "string") {
+    const cut = value.length > 40 ? `${value.slice(0, 40)}…` : value;
+    return JSON.stringify(cut);
+  }
+  if (typeof value === "number" || typeof value === "boolean" || value === null || value === undefined) {
+    return String(value);
+  }
+  if (typeof value === "bigint") return `${value}n`;
+  return Array.isArray(value) ? "an array" : `a ${typeof value}`;
+}

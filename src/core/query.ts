@@ -1,0 +1,127 @@
+// The share URL codec of SPEC.md: the query string holds the seed always and every parameter
+// that differs from its default. Reading never throws: whatever arrives, it returns a valid
+// state and says, in words, what it corrected or ignored.
+
+import { FORMAT_VERSION } from "./generate.ts";
+import {
+  DEFAULT_PARAMS, LIMITS, ORDERED_PAIRS, PARAM_SPECS, PARAM_SPEC, describeRange, nearestAllowed,
+  resolveParams, show, type ContourParams, type ParamSpec,
+} from "./params.ts";
+
+export const SEED_KEY = "seed";
+export const FORMAT_KEY = "fv";
+const MAX_PROBLEMS = 12;
+
+export interface ParsedQuery {
+  params: ContourParams;
+  /** null when the query holds no usable seed: the caller draws a fresh one. */
+  seed: string | null;
+  formatVersion: number;
+  /** One sentence for each key corrected or ignored. */
+  problems: string[];
+}
+
+/** "seed=…&n=…": the seed first, then changed parameters in SPEC.md's order. */
+export function toQuery(params: Partial<ContourParams>, seed: string): string {
+  const p = resolveParams(params);
+  const out = new URLSearchParams();
+  out.set(SEED_KEY, seed);
+  for (const spec of PARAM_SPECS) {
+    if (p[spec.name] !== DEFAULT_PARAMS[spec.name]) out.set(spec.key, String(p[spec.name]));
+  }
+  return out.toString();
+}
+
+const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
+
+/** Parse one parameter's text, or explain why it is replaced. */
+function readNumber(spec: ParamSpec, text: string): { value: number; problem?: string } {
+  const key = spec.key;
+  const fallback = spec.default;
+  const allowed = `allowed: ${describeRange(spec)}`;
+  const trimmed = text.trim();
+  if (trimmed === "") return { value: fallback, problem: `${key} is empty; using ${fallback} (${allowed})` };
+  if (!NUMBER.test(trimmed)) return { value: fallback, problem: `${key}=${show(text)} is not a number; using ${fallback} (${allowed})` };
+  const raw = Number(trimmed);
+  const value = nearestAllowed(spec, raw);
+  if (value !== raw) {
+    const why = !Number.isFinite(raw) || raw < spec.min || raw > spec.max ? "is out of range" : "is not a whole number";
+    return { value, problem: `${key}=${show(trimmed)} ${why}; using ${value} (${allowed})` };
+  }
+  return { value };
+}
+
+function truncateSeed(seed: string): string {
+  return [...seed].slice(0, LIMITS.maxSeedLength).join("");
+}
+
+export function parseQuery(query: string | URLSearchParams): ParsedQuery {
+  const problems: string[] = [];
+  const params = { ...DEFAULT_PARAMS } as ContourParams;
+  let seed: string | null = null;
+  let search: URLSearchParams;
+  try {
+    search = typeof query === "string" ? new URLSearchParams(query.startsWith("?") ? query.slice(1) : query) : query;
+  } catch {
+    search = new URLSearchParams();
+    problems.push("the link's query could not be read; using the defaults");
+  }
+
+  const seen = new Map<string, number>();
+  for (const [key, value] of search) {
+    const times = (seen.get(key) ?? 0) + 1;
+    seen.set(key, times);
+    if (times > 1) {
+      if (times === 2) problems.push(`${show(key)} is given more than once; using the first`);
+      continue;
+    }
+    if (key === SEED_KEY) {
+      if (value === "") problems.push("seed is empty; using a new random seed");
+      else {
+        seed = truncateSeed(value);
+        if (seed !== value) problems.push(`seed is longer than ${LIMITS.maxSeedLength} characters; using its first ${LIMITS.maxSeedLength}`);
+      }
+      continue;
+    }
+    if (key === FORMAT_KEY) {
+      if (value.trim() !== String(FORMAT_VERSION)) {
+        problems.push(`format version fv=${show(value)} is not one this release knows; reading the link as version ${FORMAT_VERSION}`);
+      }
+      continue;
+    }
+    const spec = PARAM_SPECS.find((s) => s.key === key);
+    if (spec === undefined) {
+      problems.push(`unknown key ${show(key)} ignored`);
+      continue;
+    }
+    const read = readNumber(spec, value);
+    params[spec.name] = read.value;
+    if (read.problem !== undefined) problems.push(read.problem);
+  }
+
+  for (const [lo, hi] of ORDERED_PAIRS) {
+    if (params[lo] > params[hi]) {
+      problems.push(`${PARAM_SPEC[lo].key}=${params[lo]} is above ${PARAM_SPEC[hi].key}=${params[hi]}; swapped them`);
+      [params[lo], params[hi]] = [params[hi], params[lo]];
+    }
+  }
+
+  if (problems.length > MAX_PROBLEMS) {
+    const more = problems.length - (MAX_PROBLEMS - 1);
+    problems.splice(MAX_PROBLEMS - 1, problems.length, `and ${more} more problems`);
+  }
+  return { params, seed, formatVersion: FORMAT_VERSION, problems };
+}
+
+/**
+ * The nearest valid value for one parameter from anything a user typed (panel, widget
+ * attribute), with a sentence when it had to change. Shares parseQuery's rules.
+ */
+export function correctParam(name: keyof ContourParams, input: unknown): { value: number; problem?: string } {
+  const spec = PARAM_SPEC[name];
+  const text = typeof input === "number" ? String(input) : typeof input === "string" ? input : "";
+  if (typeof input !== "number" && typeof input !== "string") {
+    return { value: spec.default, problem: `${spec.key}=${show(input)} is not a number; using ${spec.default} (allowed: ${describeRange(spec)})` };
+  }
+  return readNumber(spec, text);
+}

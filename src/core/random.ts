@@ -1,0 +1,37 @@
+// The two random streams of SPEC.md, both seedrandom's default (ARC4) generator.
+
+import seedrandom from "seedrandom";
+
+export type Random = () => number;
+
+export function viaPointStream(seed: string): Random {
+  return seedrandom(seed);
+}
+
+export function randomPointStream(seed: string): Random {
+  return seedrandom(`${seed}/points`);
+}
+
+/** An integer in [lo, hi], exactly as SPEC.md draws it. */
+export function randomInteger(random: Random, lo: number, hi: number): number {
+  return lo + Math.floor(random() * (hi - lo + 1));
+}
+
+const ADJECTIVES = [
+  "amber", "brisk", "calm", "coral", "dusky", "eager", "fern", "gentle", "golden", "hazy",
+  "indigo", "jolly", "keen", "lilac", "lunar", "mellow", "misty", "noble", "ochre", "olive",
+  "pale", "quiet", "rapid", "rosy", "rustic", "sable", "silver", "sly", "solar", "swift",
+  "tawny", "tidal", "umber", "velvet", "vivid", "wild", "windy", "witty", "young", "zesty",
+];
+const NOUNS = [
+  "anchor", "badger", "bloom", "brook", "canyon", "cedar", "comet", "crane", "delta", "dune",
+  "ember", "falcon", "fjord", "glade", "harbor", "heron", "island", "lagoon", "lark", "maple",
+  "meadow", "nebula", "orbit", "otter", "pebble", "pine", "quartz", "raven", "reef", "ridge",
+  "river", "saffron", "spiral", "spruce", "thistle", "tundra", "valley", "willow", "wren", "zephyr",
+];
+
+/** A readable seed such as "misty-heron-42", from any source of uniform numbers in [0, 1). */
+export function randomSeedWord(random: Random): string {
+  const pick = (words: readonly string[]) => words[randomInteger(random, 0, words.length - 1)];
+  return `${pick(ADJECTIVES)}-${pick(NOUNS)}-${randomInteger(random, 10, 99)}`;
+}

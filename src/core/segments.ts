@@ -1,0 +1,78 @@
+// The contour's polynomials in normalised time w = u / T ∈ [0, 1], packed in typed arrays:
+// for segment i, x(w) = Σ X_k w^k with X_k = c_k T^k, and likewise y.
+
+import { unitQuintic } from "./quintic.ts";
+
+export interface ViaPoint {
+  x: number;
+  y: number;
+  vx: number;
+  vy: number;
+  ax: number;
+  ay: number;
+}
+
+/** 12 doubles a segment: X0…X5 then Y0…Y5. */
+export const SEGMENT_STRIDE = 12;
+
+export interface Segments {
+  readonly count: number;
+  readonly stepSize: number;
+  readonly coef: Float64Array;
+}
+
+export function buildSegments(via: readonly ViaPoint[], T: number): Segments {
+  const n = via.length;
+  const coef = new Float64Array(n * SEGMENT_STRIDE);
+  const T2 = T * T;
+  for (let i = 0; i < n; i++) {
+    const p = via[i];
+    const q = via[(i + 1) % n];
+    const o = i * SEGMENT_STRIDE;
+    unitQuintic(p.x, p.vx * T, p.ax * T2, q.x, q.vx * T, q.ax * T2, coef, o);
+    unitQuintic(p.y, p.vy * T, p.ay * T2, q.y, q.vy * T, q.ay * T2, coef, o + 6);
+  }
+  return { count: n, stepSize: T, coef };
+}
+
+/** Value of the quintic at c[o…o+5]. */
+export function quintic(c: Float64Array, o: number, w: number): number {
+  return c[o] + w * (c[o + 1] + w * (c[o + 2] + w * (c[o + 3] + w * (c[o + 4] + w * c[o + 5]))));
+}
+
+/** First derivative in w of the quintic at c[o…o+5]. */
+export function quinticSlope(c: Float64Array, o: number, w: number): number {
+  return c[o + 1] + w * (2 * c[o + 2] + w * (3 * c[o + 3] + w * (4 * c[o + 4] + w * 5 * c[o + 5])));
+}
+
+/** Second derivative in w of the quintic at c[o…o+5]. */
+export function quinticCurvature(c: Float64Array, o: number, w: number): number {
+  return 2 * c[o + 2] + w * (6 * c[o + 3] + w * (12 * c[o + 4] + w * 20 * c[o + 5]));
+}
+
+/** |dP/dw| of segment i: the arc length integrand. Not Math.hypot: its rounding varies by engine. */
+export function speedInW(s: Segments, i: number, w: number): number {
+  const o = i * SEGMENT_STRIDE;
+  const dx = quinticSlope(s.coef, o, w);
+  const dy = quinticSlope(s.coef, o + 6, w);
+  return Math.sqrt(dx * dx + dy * dy);
+}
+
+/** Coefficients of a coordinate's polynomial as a plain array (X_0…X_5 or Y_0…Y_5). */
+export function coordinatePolynomial(s: Segments, i: number, coordinate: 0 | 1): number[] {
+  const o = i * SEGMENT_STRIDE + coordinate * 6;
+  return Array.from(s.coef.subarray(o, o + 6));
+}
+
+/** Splits global time t into segment and w, taking t modulo the lap (negative t too). */
+export function locateTime(s: Segments, t: number, out: { segment: number; w: number }): void {
+  const T = s.stepSize;
+  const period = s.count * T;
+  let r = t - Math.floor(t / period) * period;
+  if (!(r < period)) r = 0; // t within rounding below a whole lap
+  let i = Math.floor(r / T);
+  if (i >= s.count) i = s.count - 1;
+  const w = (r - i * T) / T;
+  out.segment = i;
+  out.w = w < 0 ? 0 : w > 1 ? 1 : w;
+}

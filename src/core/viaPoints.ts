@@ -1,0 +1,20 @@
+import { resolveParams, checkSeed, type ContourParams } from "./params.ts";
+import { randomInteger, viaPointStream } from "./random.ts";
+import type { ViaPoint } from "./segments.ts";
+
+/** The via points of SPEC.md: per point x, y, vx, vy, ax, ay, in that order, from one stream. */
+export function drawViaPoints(params: Partial<ContourParams>, seed: string): ViaPoint[] {
+  const p = resolveParams(params);
+  const random = viaPointStream(checkSeed(seed));
+  const points: ViaPoint[] = [];
+  for (let i = 0; i < p.viaPointCount; i++) {
+    const x = randomInteger(random, p.minX, p.maxX);
+    const y = randomInteger(random, p.minY, p.maxY);
+    const vx = randomInteger(random, -p.velThresh, p.velThresh);
+    const vy = randomInteger(random, -p.velThresh, p.velThresh);
+    const ax = randomInteger(random, -p.accThresh, p.accThresh);
+    const ay = randomInteger(random, -p.accThresh, p.accThresh);
+    points.push({ x, y, vx, vy, ax, ay });
+  }
+  return points;
+}
