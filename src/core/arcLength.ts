@@ -26,8 +26,12 @@ const GAUSS_WEIGHTS = Float64Array.from(GAUSS_W);
 const QUADRATURE_TOLERANCE = 1e-9;
 /** Error of the inverse at a piece's midpoint, in s, relative to L (SPEC.md promises 1e-9). */
 const INVERSE_TOLERANCE = 2e-11;
-/** Speed below this fraction of the piece's mean: dw/ds is unbounded there, fall back to a line. */
-const STALL_FRACTION = 1e-3;
+/**
+ * Largest ratio of the speeds at a piece's ends (the speed is monotone on a piece, so this bounds
+ * its range). Near a stall w(s) behaves like a square root, which no polynomial follows; such
+ * pieces are halved until this holds, or until they are shorter than the tolerance.
+ */
+const SPEED_RATIO = 4;
 const MAX_DEPTH = 52;
 /** Coefficients of w(σ) a piece, σ = (s − start) / length ∈ [0, 1]. */
 const INVERSE_DEGREE = 7;
@@ -151,11 +155,11 @@ function evaluateInverse(c: Float64Array, o: number, x: number): number {
 
 /**
  * w(σ) on a piece [a, b] of length ℓ: dw/dσ = ℓ/v, d²w/dσ² = −ℓ² v'/v³,
- * d³w/dσ³ = ℓ³ (3 v'² − v v'') / v⁵, from the speed's derivatives at the ends.
+ * d³w/dσ³ = ℓ³ (3 v'² − v v'') / v⁵, from the speed's derivatives at the ends. Pieces whose
+ * speed varies too much for that (near a stall) are short enough for a straight line.
  */
 function inverseInterpolant(a: End, b: End, ell: number, out: Float64Array, o: number): void {
-  const mean = ell / (b.w - a.w);
-  if (!(ell > 0) || a.v < STALL_FRACTION * mean || b.v < STALL_FRACTION * mean) {
+  if (!(ell > 0) || !(Math.min(a.v, b.v) * SPEED_RATIO >= Math.max(a.v, b.v))) {
     const d = b.w - a.w;
     unitSeptic(a.w, d, 0, 0, b.w, d, 0, 0, out, o);
     return;
@@ -253,7 +257,8 @@ function buildPieces(segments: Segments): PieceBuffer {
     const refine = (a: End, b: End, value: number, error: number, depth: number): void => {
       const m = 0.5 * (a.w + b.w);
       const deeper = depth < MAX_DEPTH && m > a.w && m < b.w;
-      if (deeper && error > quadratureTolerance) {
+      const smooth = Math.min(a.v, b.v) * SPEED_RATIO >= Math.max(a.v, b.v);
+      if (deeper && (error > quadratureTolerance || (!smooth && value > inverseTolerance))) {
         split(a, b, m, depth);
         return;
       }
@@ -261,9 +266,21 @@ function buildPieces(segments: Segments): PieceBuffer {
       const o = k * INVERSE_STRIDE;
       inverseInterpolant(a, b, value, pieces.inverse, o);
       if (!deeper || !(value > 0)) return;
-      f.integrate(a.w, m);
-      const wAtMid = evaluateInverse(pieces.inverse, o, f.value / value);
-      const miss = Math.abs(wAtMid - m) * Math.max(f.speed(m), f.speed(Math.min(b.w, Math.max(a.w, wAtMid))));
+      // The error in s at σ = 1/4, 1/2, 3/4: one point could sit on a sign change of the error.
+      let miss = 0;
+      let wPrevious = a.w;
+      let sPrevious = 0;
+      for (let q = 1; q <= 3 && miss <= inverseTolerance; q++) {
+        const w = evaluateInverse(pieces.inverse, o, 0.25 * q);
+        if (!(w >= wPrevious && w < b.w)) {
+          miss = Infinity;
+          break;
+        }
+        f.integrate(wPrevious, w);
+        sPrevious += f.value;
+        wPrevious = w;
+        miss = Math.abs(sPrevious - 0.25 * q * value);
+      }
       if (miss > inverseTolerance) {
         pieces.count--;
         split(a, b, m, depth);
