@@ -94,8 +94,8 @@ export function paramProblem(spec: ParamSpec, value: unknown): string | null {
 
 /** The nearest allowed value to a finite number: rounded if whole numbers are wanted, then clamped. */
 export function nearestAllowed(spec: ParamSpec, value: number): number {
-  const v = spec.integer ? Math.round(value) : value;
-  return Math.min(spec.max, Math.max(spec.min, v));
+  const v = Math.min(spec.max, Math.max(spec.min, spec.integer ? Math.round(value) : value));
+  return v === 0 ? 0 : v; // no −0 from Math.round(−0.4): it would not survive a round trip
 }
 
 /**

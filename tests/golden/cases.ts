@@ -1,0 +1,30 @@
+import type { ContourParams } from "../../src/core/index.ts";
+
+/** The states whose exports are frozen for format v1: changing any output fails the suite. */
+export const GOLDEN_CASES: { seed: string; params: Partial<ContourParams> }[] = [
+  ...["alpha", "bravo", "charlie", "delta", "echo", "foxtrot", "misty-heron-42", "1"].map((seed) => ({ seed, params: {} })),
+  { seed: "one", params: { viaPointCount: 1 } },
+  { seed: "two", params: { viaPointCount: 2, randPointCount: 5 } },
+  { seed: "twelve", params: { viaPointCount: 12 } },
+  { seed: "none", params: { randPointCount: 0 } },
+  { seed: "many", params: { randPointCount: 40 } },
+  { seed: "tiny-step", params: { stepSize: 0.001 } },
+  { seed: "small-step", params: { stepSize: 0.01 } },
+  { seed: "half-step", params: { stepSize: 0.5 } },
+  { seed: "odd-step", params: { stepSize: 3.7 } },
+  { seed: "big-step", params: { stepSize: 100 } },
+  { seed: "huge-step", params: { stepSize: 1000 } },
+  { seed: "max-step", params: { stepSize: 10_000 } },
+  { seed: "negative", params: { minX: -1000, maxX: -10, minY: -500, maxY: 500 } },
+  { seed: "wide", params: { minX: -1_000_000, maxX: 1_000_000, minY: -1_000_000, maxY: 1_000_000 } },
+  { seed: "line", params: { minY: 0, maxY: 0 } },
+  { seed: "slow", params: { velThresh: 0 } },
+  { seed: "flat", params: { accThresh: 0 } },
+  { seed: "wild", params: { velThresh: 100_000, accThresh: 100_000 } },
+  { seed: "still", params: { minX: 7, maxX: 7, minY: 7, maxY: 7, velThresh: 0, accThresh: 0, randPointCount: 3 } },
+  { seed: "<script>alert(1)</script>", params: {} },
+  { seed: "Grüße, 世界 😀", params: { viaPointCount: 4 } },
+  { seed: "x".repeat(64), params: {} },
+  { seed: "seed with spaces & symbols ?=#", params: { viaPointCount: 6, stepSize: 2 } },
+  { seed: "everything", params: { viaPointCount: 9, randPointCount: 9, stepSize: 42.5, minX: -300, maxX: 300, minY: 100, maxY: 900, velThresh: 77, accThresh: 33 } },
+];
