@@ -31,33 +31,92 @@ function speedAt(c: Contour, t: number): number {
   return Math.sqrt(v.x * v.x + v.y * v.y);
 }
 
-/** ∫ |P'| over [t0, t1] by composite 10-point Gauss–Legendre on `panels` equal panels. */
-function referenceLength(c: Contour, t0: number, t1: number, panels: number): number {
+function gaussLegendre10(c: Contour, a: number, b: number): number {
+  const mid = 0.5 * (a + b);
+  const half = 0.5 * (b - a);
   let sum = 0;
-  const h = (t1 - t0) / panels;
-  for (let k = 0; k < panels; k++) {
-    const mid = t0 + (k + 0.5) * h;
-    let panel = 0;
-    for (let j = 0; j < GL.x.length; j++) panel += GL.w[j] * speedAt(c, mid + 0.5 * h * GL.x[j]);
-    sum += 0.5 * h * panel;
-  }
-  return sum;
+  for (let j = 0; j < GL.x.length; j++) sum += GL.w[j] * speedAt(c, mid + half * GL.x[j]);
+  return half * sum;
 }
 
 /**
- * The reference refined until two panel counts agree to 1e-13: near-cusps (speed dips to 1e-4
- * of its peak) need far more panels than smooth stretches, and an unconverged reference would
- * blame the core for its own error.
+ * Where |P'| may have a kink or a sharp dip: zeros of either velocity component and local
+ * minima of the speed, found on a grid that is uniform (1024 a segment) and, near each via
+ * point, geometric (T·2^-k), since a stall next to a via point can be a millionth of T wide.
+ * Bisection and ternary search then pin each down. Independent of the core's root finding.
  */
-function convergedLength(c: Contour, t0: number, t1: number, panels: number): number {
-  let coarse = referenceLength(c, t0, t1, panels);
-  for (let k = 0; k < 5; k++) {
-    panels *= 4;
-    const fine = referenceLength(c, t0, t1, panels);
-    if (Math.abs(fine - coarse) <= 1e-13 * Math.abs(fine)) return fine;
-    coarse = fine;
+function speedMinima(c: Contour, t0: number, t1: number): number[] {
+  const grid = new Set<number>();
+  const T = c.stepSize;
+  for (let k = 0; k <= 1024 * c.viaPointCount; k++) grid.add(t0 + ((t1 - t0) * k) / (1024 * c.viaPointCount));
+  for (let i = 0; i <= c.viaPointCount; i++) {
+    for (let k = 1; k <= 45; k++) for (const t of [i * T - T * 2 ** -k, i * T + T * 2 ** -k]) if (t > t0 && t < t1) grid.add(t);
   }
-  return coarse;
+  const ts = [...grid].sort((a, b) => a - b);
+  const speeds = ts.map((t) => speedAt(c, t));
+  const peak = Math.max(...speeds);
+  const found: number[] = [];
+  const bisect = (lo: number, hi: number, f: (t: number) => number) => {
+    const sign = Math.sign(f(lo));
+    for (let it = 0; it < 200 && hi - lo > 1e-16 * Math.max(1, Math.abs(hi)); it++) {
+      const m = 0.5 * (lo + hi);
+      if (Math.sign(f(m)) === sign) lo = m;
+      else hi = m;
+    }
+    return 0.5 * (lo + hi);
+  };
+  for (let k = 0; k + 1 < ts.length; k++) {
+    for (const axis of ["x", "y"] as const) {
+      const f = (t: number) => c.velocityAt(t)[axis];
+      const a = f(ts[k]);
+      const b = f(ts[k + 1]);
+      if (a !== 0 && b !== 0 && Math.sign(a) !== Math.sign(b)) found.push(bisect(ts[k], ts[k + 1], f));
+    }
+  }
+  for (let k = 1; k + 1 < ts.length; k++) {
+    // a real dip, not rounding noise on a flat stretch
+    const floor = speeds[k] + 1e-9 * peak;
+    if (!(floor < speeds[k - 1] && floor < speeds[k + 1])) continue;
+    let lo = ts[k - 1];
+    let hi = ts[k + 1];
+    for (let it = 0; it < 200 && hi - lo > 1e-15 * Math.max(1, Math.abs(hi)); it++) {
+      const m1 = lo + (hi - lo) / 3;
+      const m2 = hi - (hi - lo) / 3;
+      if (speedAt(c, m1) <= speedAt(c, m2)) hi = m2;
+      else lo = m1;
+    }
+    found.push(0.5 * (lo + hi));
+  }
+  return found;
+}
+
+/**
+ * ∫ |P'| over [t0, t1]: split at the speed's minima and the via points, then 10-point Gauss–Legendre on panels
+ * halved until each agrees with its halves to 1e-14 of the whole.
+ */
+function convergedLength(c: Contour, t0: number, t1: number): number {
+  const whole = Math.max(Number.MIN_VALUE, Math.abs(gaussLegendre10(c, t0, t1)));
+  const refine = (a: number, b: number, value: number, depth: number): number => {
+    const m = 0.5 * (a + b);
+    const left = gaussLegendre10(c, a, m);
+    const right = gaussLegendre10(c, m, b);
+    if (Math.abs(left + right - value) <= 1e-14 * whole || depth > 40) return left + right;
+    return refine(a, m, left, depth + 1) + refine(m, b, right, depth + 1);
+  };
+  // and at the via points, where the third derivative jumps
+  const joints = Array.from({ length: c.viaPointCount + 1 }, (_, i) => i * c.stepSize).filter((t) => t > t0 && t < t1);
+  const stops = [t0, ...speedMinima(c, t0, t1), ...joints, t1].sort((a, b) => a - b);
+  let sum = 0;
+  for (let k = 0; k + 1 < stops.length; k++) {
+    const panels = 8;
+    const h = (stops[k + 1] - stops[k]) / panels;
+    for (let j = 0; j < panels; j++) {
+      const a = stops[k] + j * h;
+      const b = j === panels - 1 ? stops[k + 1] : a + h;
+      sum += refine(a, b, gaussLegendre10(c, a, b), 0);
+    }
+  }
+  return sum;
 }
 
 /**
@@ -121,13 +180,13 @@ describe("arc length", () => {
 
   it("matches an independent fine quadrature to 1e-10, for the whole lap and for lengthAt", () => {
     fc.assert(
-      // t from 1e-9 of a lap up: below, t's own rounding (subnormal at 1e-308) dominates
-      fc.property(params(4), seed, fc.double({ min: 1e-9, max: 1, noNaN: true }), (p, s, f) => {
+      // t from 1e-9 of a lap up (below, subnormal t rounds coarsely) to just short of a lap (t = nT wraps to 0)
+      fc.property(params(4), seed, fc.double({ min: 1e-9, max: 1, maxExcluded: true, noNaN: true }), (p, s, f) => {
         const c = generate(p, s).contour;
-        const reference = convergedLength(c, 0, c.period, 500 * c.viaPointCount);
+        const reference = convergedLength(c, 0, c.period);
         expect(relative(c.length, reference)).toBeLessThanOrEqual(1e-10);
         const t = f * c.period;
-        const partial = convergedLength(c, 0, t, Math.max(1, Math.ceil(500 * c.viaPointCount * f)));
+        const partial = convergedLength(c, 0, t);
         if (partial > 0) expect(relative(c.lengthAt(t), partial)).toBeLessThanOrEqual(1e-10);
       }),
       { numRuns: 40 },
@@ -158,6 +217,10 @@ describe("arc length", () => {
         const c = generate(p, s).contour;
         const L = c.length;
         const target = f * L;
+        if (L === 0) {
+          expect(c.tAtLength(target)).toBe(0);
+          return;
+        }
         const t = c.tAtLength(target);
         expect(t).toBeGreaterThanOrEqual(0);
         expect(t).toBeLessThan(c.period);

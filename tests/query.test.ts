@@ -1,7 +1,7 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { DEFAULT_PARAMS, PARAM_SPECS, correctParam, generate, parseQuery, resolveParams, toQuery } from "../src/core/index.ts";
-import { params, seed } from "./support/arbitraries.ts";
+import { params } from "./support/arbitraries.ts";
 
 describe("toQuery / parseQuery", () => {
   it("round-trips every valid state with no problems", () => {

@@ -15,17 +15,20 @@
 
 import { add, derivative, multiply, rootsInInterval } from "./polynomial.ts";
 import { GAUSS_WEIGHTS as GAUSS_W, KRONROD_NODES as KRONROD_X, KRONROD_WEIGHTS as KRONROD_W } from "./quadrature.ts";
-import { coordinatePolynomial, SEGMENT_STRIDE, type Segments } from "./segments.ts";
+import { coordinatePolynomial, quintic, SEGMENT_STRIDE, type Segments } from "./segments.ts";
 
 // Local copies: a module namespace read in the innermost loop costs more than the arithmetic.
 const KRONROD_NODES = Float64Array.from(KRONROD_X);
 const KRONROD_WEIGHTS = Float64Array.from(KRONROD_W);
 const GAUSS_WEIGHTS = Float64Array.from(GAUSS_W);
 
-/** Kronrod–Gauss disagreement allowed on a piece, relative to its segment's length. */
-const QUADRATURE_TOLERANCE = 1e-9;
+/**
+ * Kronrod–Gauss disagreement allowed on a piece, relative to the piece's own length: then every
+ * partial sum, and so lengthAt, is accurate relative to its value, however short (SPEC: 1e-10).
+ */
+const QUADRATURE_TOLERANCE = 1e-10;
 /** Error of the inverse at a piece's midpoint, in s, relative to L (SPEC.md promises 1e-9). */
-const INVERSE_TOLERANCE = 2e-11;
+const INVERSE_TOLERANCE = 1e-10;
 /**
  * Largest ratio of the speeds at a piece's ends (the speed is monotone on a piece, so this bounds
  * its range). Near a stall w(s) behaves like a square root, which no polynomial follows; such
@@ -51,6 +54,8 @@ export interface ArcLengthMap {
   lengthAt(segment: number, w: number): number;
   /** Writes the (segment, w) at arc length s, for s in [0, L). */
   locate(s: number, out: SegmentTime): void;
+  /** (x, y) pairs into out at s = u·L for each u in fractions (u ∈ [0, 1)). */
+  pointsAtFractions(fractions: Float64Array, out: Float64Array): void;
 }
 
 /**
@@ -182,6 +187,14 @@ function speedCriticalPoints(segments: Segments, i: number): number[] {
   return rootsInInterval(add(multiply(dx, derivative(dx)), multiply(dy, derivative(dy))), 0, 1);
 }
 
+/** Σ k (|X_k| + |Y_k|): the size of the terms that make up the speed of segment i. */
+function termMagnitude(segments: Segments, i: number): number {
+  const o = i * SEGMENT_STRIDE;
+  let m = 0;
+  for (let k = 1; k < 6; k++) m += k * (Math.abs(segments.coef[o + k]) + Math.abs(segments.coef[o + 6 + k]));
+  return m;
+}
+
 function isStill(segments: Segments, i: number): boolean {
   const o = i * SEGMENT_STRIDE;
   for (let k = 1; k < 6; k++) if (segments.coef[o + k] !== 0 || segments.coef[o + 6 + k] !== 0) return false;
@@ -249,16 +262,16 @@ function buildPieces(segments: Segments): PieceBuffer {
       continue;
     }
     f.load(segments.coef, i);
-    // Relative to the segment, not to L, so that lengthAt stays accurate relative to its value.
-    let segmentLength = 0;
-    for (const p of parts) segmentLength += p.value;
-    const quadratureTolerance = QUADRATURE_TOLERANCE * segmentLength;
+    // Below this per unit of w the Kronrod–Gauss difference is rounding noise in the speed
+    // itself (its terms cancel where it is small), which no halving removes.
+    const noise = 256 * Number.EPSILON * termMagnitude(segments, i);
 
     const refine = (a: End, b: End, value: number, error: number, depth: number): void => {
       const m = 0.5 * (a.w + b.w);
       const deeper = depth < MAX_DEPTH && m > a.w && m < b.w;
       const smooth = Math.min(a.v, b.v) * SPEED_RATIO >= Math.max(a.v, b.v);
-      if (deeper && (error > quadratureTolerance || (!smooth && value > inverseTolerance))) {
+      const unresolved = error > QUADRATURE_TOLERANCE * value && error > noise * (b.w - a.w);
+      if (deeper && (unresolved || (!smooth && value > inverseTolerance))) {
         split(a, b, m, depth);
         return;
       }
@@ -306,12 +319,19 @@ function buildPieces(segments: Segments): PieceBuffer {
   return pieces;
 }
 
+/**
+ * The look-up table, one record a piece, packed so that a look-up touches one or two cache
+ * lines: [start s, 1 / length, offset of the segment's coefficients, w(σ) coefficients q0…q7].
+ * A sentinel record with start = ∞ ends every scan without a bounds test.
+ */
+const RECORD = 3 + INVERSE_STRIDE;
+
 export function buildArcLengthMap(segments: Segments): ArcLengthMap {
   const pieces = buildPieces(segments);
   const count = pieces.count;
   const { w0, segment: pieceSegment, inverse, length: pieceLength } = pieces;
   const start = new Float64Array(count + 1);
-  const inverseLength = new Float64Array(count);
+  const records = new Float64Array((count + 1) * RECORD);
   const firstOfSegment = new Int32Array(segments.count + 1);
 
   // Neumaier's compensated sum keeps L accurate over 10^5 pieces.
@@ -323,24 +343,40 @@ export function buildArcLengthMap(segments: Segments): ArcLengthMap {
     const t = sum + x;
     carry += Math.abs(sum) >= Math.abs(x) ? (sum - t) + x : (x - t) + sum;
     sum = t;
-    inverseLength[k] = x > 0 ? 1 / x : 0;
+    const o = k * RECORD;
+    records[o] = start[k];
+    records[o + 1] = x > 0 ? 1 / x : 0;
+    records[o + 2] = pieceSegment[k] * SEGMENT_STRIDE;
+    records.set(inverse.subarray(k * INVERSE_STRIDE, (k + 1) * INVERSE_STRIDE), o + 3);
   }
   const length = sum + carry;
   start[count] = length;
+  records[count * RECORD] = Infinity;
   for (let k = count - 1; k >= 0; k--) firstOfSegment[pieceSegment[k]] = k;
   firstOfSegment[segments.count] = count;
 
-  // grid[c] is the piece holding s = c·L/cells, so a look-up scans about one piece.
+  // grid[c] is the record offset of the piece holding s = c·L/cells: a look-up scans about one.
   const cells = Math.max(1, count);
   const grid = new Int32Array(cells);
   const scale = length > 0 ? cells / length : 0;
   for (let c = 0, k = 0; c < cells; c++) {
     const s = c / scale;
     while (k < count - 1 && start[k + 1] <= s) k++;
-    grid[c] = k;
+    grid[c] = k * RECORD;
   }
 
+  /** Record offset of the piece holding s ∈ [0, L). */
+  const find = (s: number): number => {
+    let c = Math.floor(s * scale);
+    if (c >= cells) c = cells - 1;
+    else if (c < 0) c = 0;
+    let o = grid[c];
+    while (records[o + RECORD] <= s) o += RECORD;
+    return o;
+  };
+
   const f = new SpeedIntegrand();
+  const coef = segments.coef;
 
   return {
     length,
@@ -355,19 +391,32 @@ export function buildArcLengthMap(segments: Segments): ArcLengthMap {
       }
       const a = w0[lo];
       if (!(w > a) || pieceLength[lo] === 0) return start[lo];
-      f.load(segments.coef, segment);
+      f.load(coef, segment);
       f.integrate(a, w);
       return start[lo] + f.value;
     },
     locate(s: number, out: SegmentTime): void {
-      let c = Math.floor(s * scale);
-      if (c >= cells) c = cells - 1;
-      else if (c < 0) c = 0;
-      let k = grid[c];
-      while (k < count - 1 && start[k + 1] <= s) k++;
-      const w = evaluateInverse(inverse, k * INVERSE_STRIDE, (s - start[k]) * inverseLength[k]);
-      out.segment = pieceSegment[k];
+      const o = find(s);
+      const w = evaluateInverse(records, o + 3, (s - records[o]) * records[o + 1]);
+      out.segment = records[o + 2] / SEGMENT_STRIDE;
       out.w = w < 0 ? 0 : w > 1 ? 1 : w;
+    },
+    pointsAtFractions(fractions: Float64Array, out: Float64Array): void {
+      // The sampler's hot loop, with find() and both quintics written out.
+      for (let j = 0; j < fractions.length; j++) {
+        const s = fractions[j] * length;
+        let c = Math.floor(s * scale);
+        if (c >= cells) c = cells - 1;
+        let o = grid[c];
+        while (records[o + RECORD] <= s) o += RECORD;
+        const x = (s - records[o]) * records[o + 1];
+        let w = records[o + 10];
+        for (let k = o + 9; k >= o + 3; k--) w = w * x + records[k];
+        w = w < 0 ? 0 : w > 1 ? 1 : w;
+        const so = records[o + 2];
+        out[2 * j] = quintic(coef, so, w);
+        out[2 * j + 1] = quintic(coef, so + 6, w);
+      }
     },
   };
 }

@@ -6,7 +6,7 @@ import { LIMITS, show } from "./params.ts";
 import { rootsInInterval, derivative } from "./polynomial.ts";
 import { quinticCoefficients, type Sextuple } from "./quintic.ts";
 import {
-  buildSegments, coordinatePolynomial, locateTime, quintic, quinticCurvature, quinticSlope,
+  buildSegments, coordinatePolynomial, locateTime, pointsAtTimeFractions, quintic, quinticCurvature, quinticSlope,
   SEGMENT_STRIDE, type Segments, type ViaPoint,
 } from "./segments.ts";
 
@@ -51,6 +51,10 @@ export interface Contour {
   writePointAt(t: number, out: Float64Array | number[], offset: number): void;
   /** pointAtLength without allocation; returns the t of the point. */
   writePointAtLength(s: number, out: Float64Array | number[], offset: number): number;
+  /** @internal Batch form of pointAtLength for samplers: s = u·L for each u in [0, 1). */
+  fillPointsAtLengthFractions(fractions: Float64Array, out: Float64Array): void;
+  /** @internal Batch form of pointAt: t = u·n·T for each u in [0, 1). */
+  fillPointsAtTimeFractions(fractions: Float64Array, out: Float64Array): void;
   /** @internal The normalised polynomials, for the core's own flattener. */
   readonly segments: Segments;
   /** @internal Size of the arc-length table. */
@@ -127,6 +131,16 @@ class QuinticContour implements Contour {
     this.map = buildArcLengthMap(this.segments);
     this.length = this.map.length;
     this.bounds = curveBounds(this.segments);
+  }
+
+  fillPointsAtLengthFractions(fractions: Float64Array, out: Float64Array): void {
+    if (this.length === 0) {
+      for (let j = 0; j < fractions.length; j++) this.writePointAt(0, out, 2 * j);
+    } else this.map.pointsAtFractions(fractions, out);
+  }
+
+  fillPointsAtTimeFractions(fractions: Float64Array, out: Float64Array): void {
+    pointsAtTimeFractions(this.segments, fractions, out);
   }
 
   get arcLengthPieces(): number {

@@ -11,7 +11,8 @@ export { drawViaPoints } from "./viaPoints.ts";
 export { buildContour, type Contour, type ViaPoint, type Vec2, type Box, type SegmentCoefficients } from "./contour.ts";
 export { generate, FORMAT_VERSION, type Generated } from "./generate.ts";
 export {
-  randomPoints, naiveRandomPoints, evenlySpacedPoints, samplePointsAtFractions, type ContourPoint,
+  randomPoints, naiveRandomPoints, evenlySpacedPoints, samplePointsAtFractions, samplePointsAtTimeFractions,
+  type ContourPoint,
 } from "./sampling.ts";
 export { flattenContour, type Polyline } from "./flatten.ts";
 export { toQuery, parseQuery, correctParam, SEED_KEY, FORMAT_KEY, type ParsedQuery } from "./query.ts";

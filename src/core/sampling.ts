@@ -22,13 +22,31 @@ function checkCount(name: string, count: unknown, max: number): number {
   return count;
 }
 
+function checkBatch(fractions: unknown, out: unknown): asserts fractions is Float64Array {
+  if (!(fractions instanceof Float64Array) || !(out instanceof Float64Array)) {
+    throw new TypeError("fractions and out must be Float64Arrays");
+  }
+  if (out.length < 2 * fractions.length) {
+    throw new RangeError(`out must hold 2 numbers a point: ${2 * fractions.length} or more, got ${out.length}`);
+  }
+  for (let k = 0; k < fractions.length; k++) {
+    if (!(fractions[k] >= 0 && fractions[k] < 1)) throw new RangeError(`fractions[${k}] must be in [0, 1), got ${fractions[k]}`);
+  }
+}
+
 /**
- * Fills out with (x, y) pairs at arc lengths u_k·L, one per uniform number u_k in [0, 1).
- * The hot loop of every sampler here: no allocation, one table look-up and three quintics each.
+ * Fills out with (x, y) pairs at arc lengths u_k·L, one per uniform number u_k in [0, 1): the
+ * hot loop of uniform sampling, one table look-up and three polynomials a point, no allocation.
  */
 export function samplePointsAtFractions(contour: Contour, fractions: Float64Array, out: Float64Array): void {
-  const L = contour.length;
-  for (let k = 0; k < fractions.length; k++) contour.writePointAtLength(fractions[k] * L, out, 2 * k);
+  checkBatch(fractions, out);
+  contour.fillPointsAtLengthFractions(fractions, out);
+}
+
+/** The same at times u_k·n·T: the naive sample, and the floor that any sampler pays. */
+export function samplePointsAtTimeFractions(contour: Contour, fractions: Float64Array, out: Float64Array): void {
+  checkBatch(fractions, out);
+  contour.fillPointsAtTimeFractions(fractions, out);
 }
 
 function pointsAtLengths(contour: Contour, lengths: Float64Array): ContourPoint[] {

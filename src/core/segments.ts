@@ -76,3 +76,18 @@ export function locateTime(s: Segments, t: number, out: { segment: number; w: nu
   out.segment = i;
   out.w = w < 0 ? 0 : w > 1 ? 1 : w;
 }
+
+/** (x, y) pairs into out at t = u·n·T for each u in fractions (u ∈ [0, 1)): the naive sample. */
+export function pointsAtTimeFractions(s: Segments, fractions: Float64Array, out: Float64Array): void {
+  const n = s.count;
+  const coef = s.coef;
+  for (let j = 0; j < fractions.length; j++) {
+    const x = fractions[j] * n;
+    let i = Math.floor(x);
+    if (i >= n) i = n - 1;
+    const w = x - i;
+    const o = i * SEGMENT_STRIDE;
+    out[2 * j] = quintic(coef, o, w);
+    out[2 * j + 1] = quintic(coef, o + 6, w);
+  }
+}
