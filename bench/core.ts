@@ -84,7 +84,7 @@ const results = {
   machine: { node: process.version, platform: process.platform, arch: process.arch },
   sampling: [5, 100, 10_000].map((n) => ({ viaPointCount: n, ...samplingFigures(generate({ viaPointCount: n }, "sampling").contour) })),
   versusSeed: [versusSeed(10, 1000), versusSeed(1000, 1000)],
-  buildByStepSize: [0.5, 10, 1000].map((T) => buildFigures(5, T, 200)),
+  buildByStepSize: [0.5, 10, 1000, 10_000].map((T) => buildFigures(5, T, 200)),
   buildByViaPoints: [5, 100, 10_000].map((n) => buildFigures(n, 10, n === 10_000 ? 1 : n === 100 ? 10 : 200)),
   accuracy: [0.5, 10, 1000].map((T) => ({ stepSize: T, worstRelativeError: worstInverseError(generate({ stepSize: T }, "accuracy").contour) })),
 };

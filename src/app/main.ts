@@ -1,4 +1,47 @@
-import { DEFAULT_PARAMS, generate } from "../core/index.ts";
+// Entry point: find the page's elements, read the URL, start the app.
 
-const app = document.getElementById("app");
-if (app) app.textContent = `Quintic Loops: length ${generate(DEFAULT_PARAMS, "placeholder").contour.length.toFixed(1)}`;
+import "./styles.css";
+import { App, type AppElements } from "./app.ts";
+import { readUrl } from "./url.ts";
+
+function element<T extends HTMLElement>(id: string): T {
+  const found = document.getElementById(id);
+  if (!found) throw new Error(`index.html lacks #${id}`);
+  return found as T;
+}
+
+const elements: AppElements = {
+  stage: element("stage"),
+  marks: element("stage-marks"),
+  moving: element("stage-moving"),
+  readout: element("readout"),
+  notice: element("notice"),
+  toast: element("toast"),
+  help: element("help"),
+  helpButton: element("help-button"),
+  plots: element("plots"),
+  plotCanvas: element("plot-canvas"),
+  unshifted: element("unshifted"),
+  coefficients: element("coefficients-body"),
+  guiHost: element("gui-host"),
+};
+
+const dark = window.matchMedia("(prefers-color-scheme: dark)");
+const reducedMotion = window.matchMedia("(prefers-reduced-motion: reduce)").matches;
+const applyScheme = () => {
+  document.documentElement.dataset.theme = dark.matches ? "dark" : "light";
+};
+applyScheme();
+
+const app = new App(elements, readUrl(location.search), reducedMotion, dark.matches);
+dark.addEventListener("change", () => {
+  applyScheme();
+  app.setTheme(dark.matches);
+});
+
+// Read-only hooks for the browser tests and the render benchmark.
+(window as unknown as { quinticLoops: unknown }).quinticLoops = {
+  snapshot: () => app.snapshot(),
+  benchmark: (count: number, cold: boolean) => app.benchmark(count, cold),
+  configure: (patch: Parameters<App["configure"]>[0]) => app.configure(patch),
+};

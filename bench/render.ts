@@ -1,0 +1,123 @@
+// Render benchmark: frame time of a full redraw (contour, trail, arrows, plots) of the
+// production build in headless Chromium at 1920×1080, devicePixelRatio 2, and the time from
+// navigation to the first drawn frame. Prints a table and writes bench/results/render.json.
+//
+//   npm run bench:render
+
+import { mkdir, writeFile } from "node:fs/promises";
+import { join } from "node:path";
+import { launchChromium } from "../tests/browser/support/browser.ts";
+import { ROOT, buildApp, serve } from "../tests/browser/support/server.ts";
+
+const VIEWPORT = { width: 1920, height: 1080 };
+const DPR = 2;
+const SEED = "bench-loop-42";
+const CASES = [
+  { n: 5, target: 4 },
+  { n: 100, target: 4 },
+  { n: 10_000, target: 16 },
+];
+const WARM_FRAMES = 60;
+const COLD_FRAMES = 3;
+const FIRST_FRAME_RUNS = 5;
+const FIRST_FRAME_TARGET = 300;
+
+interface Hooks {
+  snapshot(): { frames: number };
+  benchmark(count: number, cold: boolean): number[];
+  configure(patch: Record<string, unknown>): void;
+}
+
+function stats(times: number[]): { median: number; p95: number; max: number } {
+  const sorted = [...times].sort((a, b) => a - b);
+  const at = (q: number) => sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))];
+  return { median: at(0.5), p95: at(0.95), max: sorted[sorted.length - 1] };
+}
+
+const round = (v: number) => Math.round(v * 100) / 100;
+
+const started = performance.now();
+const progress = (what: string) => console.error(`[${((performance.now() - started) / 1000).toFixed(1)} s] ${what}`);
+
+async function main(): Promise<void> {
+  await buildApp();
+  progress("built");
+  const served = await serve();
+  const browser = await launchChromium();
+  try {
+    const rows = [];
+    for (const { n, target } of CASES) {
+      const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: DPR });
+      const page = await context.newPage();
+      progress(`n = ${n}: loading`);
+      await page.goto(`${served.url}?seed=${SEED}&n=${n}`);
+      await page.waitForFunction(() => {
+        const hooks = (window as unknown as { quinticLoops?: Hooks }).quinticLoops;
+        return hooks !== undefined && hooks.snapshot().frames > 0;
+      }, undefined, { timeout: 120_000 });
+      progress(`n = ${n}: first frame drawn`);
+      const result = await page.evaluate(({ warm, cold }) => {
+        const hooks = (window as unknown as { quinticLoops: Hooks }).quinticLoops;
+        hooks.configure({ playing: false, mode: "trail", velocity: true, acceleration: true });
+        hooks.benchmark(10, false); // warm-up: JIT, layers, polyline cache
+        return { warm: hooks.benchmark(warm, false), cold: hooks.benchmark(cold, true) };
+      }, { warm: WARM_FRAMES, cold: COLD_FRAMES });
+      const penResult = await page.evaluate(({ warm }) => {
+        const hooks = (window as unknown as { quinticLoops: Hooks }).quinticLoops;
+        hooks.configure({ mode: "pen" });
+        hooks.benchmark(10, false);
+        return hooks.benchmark(warm, false);
+      }, { warm: WARM_FRAMES });
+      const warm = stats(result.warm), cold = stats(result.cold), pen = stats(penResult);
+      rows.push({
+        viaPoints: n, targetMs: target,
+        frameMs: { median: round(warm.median), p95: round(warm.p95), max: round(warm.max) },
+        penFrameMs: { median: round(pen.median), p95: round(pen.p95) },
+        uncachedFrameMs: { median: round(cold.median), max: round(cold.max) },
+        meetsTarget: warm.p95 <= target,
+      });
+      console.log(`n = ${n}: ${JSON.stringify(rows[rows.length - 1])}`);
+      await context.close();
+    }
+
+    const firstFrames: number[] = [];
+    for (let k = 0; k < FIRST_FRAME_RUNS; k++) {
+      const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: DPR });
+      const page = await context.newPage();
+      await page.goto(`${served.url}?seed=${SEED}`);
+      await page.waitForFunction(() => performance.getEntriesByName("quintic:first-frame").length > 0);
+      const ms = await page.evaluate(() => performance.getEntriesByName("quintic:first-frame")[0].startTime);
+      firstFrames.push(ms);
+      await context.close();
+    }
+    const first = stats(firstFrames);
+
+    const report = {
+      date: new Date().toISOString(),
+      browser: `Chromium ${browser.version()} (headless, --disable-gpu)`,
+      viewport: { ...VIEWPORT, devicePixelRatio: DPR },
+      frame: "full redraw: canvas (contour, fading trail, via points, random points, tracing point, velocity and acceleration arrows) and plots, flushed to pixels",
+      rows,
+      firstFrameMs: { median: round(first.median), max: round(first.max), targetMs: FIRST_FRAME_TARGET, meetsTarget: first.median <= FIRST_FRAME_TARGET },
+    };
+
+    console.log(`\nRender benchmark, ${report.browser}, ${VIEWPORT.width}×${VIEWPORT.height} @ dpr ${DPR}\n`);
+    console.log("via points | frame median | frame p95 | pen p95 | uncached median | target | ok");
+    console.log("-----------|--------------|-----------|---------|-----------------|--------|---");
+    for (const r of rows) {
+      console.log(
+        `${String(r.viaPoints).padStart(10)} | ${r.frameMs.median.toFixed(2).padStart(9)} ms | ${r.frameMs.p95.toFixed(2).padStart(6)} ms | ${r.penFrameMs.p95.toFixed(2).padStart(4)} ms | ${r.uncachedFrameMs.median.toFixed(2).padStart(12)} ms | ${String(r.targetMs).padStart(3)} ms | ${r.meetsTarget ? "yes" : "NO"}`,
+      );
+    }
+    console.log(`\nfirst frame after navigation: median ${report.firstFrameMs.median} ms, max ${report.firstFrameMs.max} ms (target ${FIRST_FRAME_TARGET} ms) ${report.firstFrameMs.meetsTarget ? "ok" : "NOT MET"}\n`);
+
+    const dir = join(ROOT, "bench", "results");
+    await mkdir(dir, { recursive: true });
+    await writeFile(join(dir, "render.json"), `${JSON.stringify(report, null, 2)}\n`);
+  } finally {
+    await browser.close();
+    await served.close();
+  }
+}
+
+await main();

@@ -1,0 +1,39 @@
+// The four exports. Each reads the current Generated result; none changes state.
+
+import { evenlySpacedPoints, toCSV, toJSON, toSVG, type Generated } from "../core/index.ts";
+import type { ContourPainter } from "../render/index.ts";
+import { fileBase, saveBlob, saveText } from "./download.ts";
+import type { AppState } from "./state.ts";
+
+/** SPEC-sized files for huge loops: the path stays within this of the curve, in world units. */
+export function svgTolerance(generated: Generated): number {
+  const b = generated.contour.bounds;
+  return Math.max(0.05, 1e-6 * Math.max(b.maxX - b.minX, b.maxY - b.minY));
+}
+
+export const SVG_HINT = "SVG path within max(0.05, 10⁻⁶ × the loop's size) world units of the curve";
+
+/** The stacked canvases as one PNG at device resolution. */
+export async function exportPNG(painter: ContourPainter, generated: Generated): Promise<void> {
+  saveBlob(`${fileBase(generated.seed)}.png`, await painter.toPNG());
+}
+
+export function exportSVG(generated: Generated, state: AppState): void {
+  const svg = toSVG(generated.contour, {
+    tolerance: svgTolerance(generated),
+    showViaPoints: state.display.viaPoints,
+    randomPoints: state.display.randomPoints ? generated.randomPoints : undefined,
+  });
+  saveText(`${fileBase(generated.seed)}.svg`, svg, "image/svg+xml");
+}
+
+export function exportJSON(generated: Generated): void {
+  saveText(`${fileBase(generated.seed)}.json`, toJSON(generated), "application/json");
+}
+
+export function exportCSV(generated: Generated, state: AppState): void {
+  const even = state.csvKind === "even";
+  const points = even ? evenlySpacedPoints(generated.contour, state.csvCount) : generated.randomPoints;
+  const suffix = even ? `even-${state.csvCount}` : "random";
+  saveText(`${fileBase(generated.seed)}-${suffix}.csv`, toCSV(points), "text/csv");
+}

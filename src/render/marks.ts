@@ -1,0 +1,122 @@
+// The still parts of the picture: the via-point box, the whole curve, via points with their
+// numbers, and the random points. Each kind of mark is one path, filled or stroked once.
+
+import type { Ctx2D } from "./layer.ts";
+import { MAX_NUMBERED_VIA_POINTS, type DisplayOptions } from "./options.ts";
+import type { Scene, ScenePolyline } from "./scene.ts";
+import type { Theme } from "./theme.ts";
+import { traceDots, tracePolyline, type DeviceTransform } from "./trace.ts";
+
+export interface Surface {
+  readonly ctx: Ctx2D;
+  /** Device pixels. */
+  readonly width: number;
+  readonly height: number;
+  readonly dpr: number;
+  readonly tf: DeviceTransform;
+}
+
+/**
+ * Polylines beyond this many points are a dense scribble at any zoom that shows them whole:
+ * they are drawn as one-device-pixel hairlines, which a software rasterizer fills many times
+ * faster than wide strokes.
+ */
+const DENSE_POINTS = 150_000;
+/** Points per stroke() call: rasterizing one huge self-crossing path costs far more than its pieces. */
+const CHUNK = 4096;
+
+function strokeChunks(s: Surface, xy: Float64Array, from: number, to: number): void {
+  const { ctx } = s;
+  for (let a = from; a < to; a += CHUNK) {
+    ctx.beginPath();
+    tracePolyline(ctx, xy, a, Math.min(to, a + CHUNK), s.tf, s.width, s.height);
+    ctx.stroke();
+  }
+}
+
+/** Strokes polyline points from..to, one colour after the other. */
+export function strokeRange(
+  s: Surface, scene: Scene, line: ScenePolyline, from: number, to: number,
+  options: DisplayOptions, theme: Theme, colour: string,
+): void {
+  const { ctx } = s;
+  ctx.lineWidth = line.count > DENSE_POINTS ? 1 : options.lineWidth * s.dpr;
+  ctx.lineJoin = "round";
+  ctx.lineCap = "round";
+  if (!options.colourSegments) {
+    ctx.strokeStyle = colour;
+    strokeChunks(s, line.xy, from, to);
+    return;
+  }
+  const n = scene.contour.viaPointCount;
+  const T = scene.contour.stepSize;
+  const first = Math.min(n - 1, Math.floor(line.t[from] / T));
+  const last = Math.min(n - 1, Math.floor(line.t[Math.max(from, to - 1)] / T));
+  const colours = theme.segmentColours;
+  for (let c = 0; c < colours.length; c++) {
+    ctx.strokeStyle = colours[c];
+    ctx.beginPath();
+    for (let i = first + ((c - (first % colours.length)) + colours.length) % colours.length; i <= last; i += colours.length) {
+      tracePolyline(ctx, line.xy, Math.max(from, line.segmentStart[i]), Math.min(to, line.segmentStart[i + 1]), s.tf, s.width, s.height);
+    }
+    ctx.stroke();
+  }
+}
+
+export function drawViaBox(s: Surface, scene: Scene, theme: Theme): void {
+  const p = scene.generated.params;
+  const [a, d, e, f] = s.tf;
+  const { ctx } = s;
+  ctx.save();
+  ctx.strokeStyle = theme.viaBox;
+  ctx.lineWidth = s.dpr;
+  ctx.setLineDash([4 * s.dpr, 4 * s.dpr]);
+  const x0 = a * p.minX + e, x1 = a * p.maxX + e;
+  const y0 = d * p.maxY + f, y1 = d * p.minY + f;
+  ctx.strokeRect(x0, y0, Math.max(x1 - x0, 1), Math.max(y1 - y0, 1));
+  ctx.restore();
+}
+
+export function drawViaPoints(s: Surface, scene: Scene, options: DisplayOptions, theme: Theme): void {
+  const { ctx, dpr } = s;
+  const n = scene.contour.viaPointCount;
+  const many = n > 2000;
+  ctx.beginPath();
+  traceDots(ctx, scene.via, s.tf, s.width, s.height, (many ? 1.5 : 4) * dpr, !many);
+  if (many) {
+    ctx.fillStyle = theme.viaPoint;
+    ctx.fill();
+  } else {
+    ctx.fillStyle = theme.background;
+    ctx.fill();
+    ctx.strokeStyle = theme.viaPoint;
+    ctx.lineWidth = 1.5 * dpr;
+    ctx.stroke();
+  }
+  if (!options.viaNumbers || n > MAX_NUMBERED_VIA_POINTS) return;
+  const [a, d, e, f] = s.tf;
+  ctx.fillStyle = theme.viaLabel;
+  ctx.font = `${11 * dpr}px system-ui, sans-serif`;
+  ctx.textBaseline = "bottom";
+  for (let i = 0; i < n; i++) {
+    const x = a * scene.via[2 * i] + e;
+    const y = d * scene.via[2 * i + 1] + f;
+    if (x < -20 || y < -20 || x > s.width + 20 || y > s.height + 20) continue;
+    ctx.fillText(String(i), x + 5 * dpr, y - 4 * dpr);
+  }
+}
+
+/** Random points as the seed's figure draws them (red dots); the naive sample beside them. */
+export function drawSamples(s: Surface, scene: Scene, options: DisplayOptions, theme: Theme): void {
+  const { ctx, dpr } = s;
+  const dots = (xy: Float64Array, colour: string, scale: number) => {
+    const count = xy.length / 2;
+    const round = count <= 5000;
+    ctx.beginPath();
+    traceDots(ctx, xy, s.tf, s.width, s.height, (round ? 3.5 * scale : 1.25) * dpr, round);
+    ctx.fillStyle = colour;
+    ctx.fill();
+  };
+  if (options.naivePoints) dots(scene.naive(), theme.naivePoint, 0.8);
+  if (options.randomPoints) dots(scene.random, theme.randomPoint, 1);
+}

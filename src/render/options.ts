@@ -1,0 +1,38 @@
+// What to show. Plain data, so the app can keep it in lil-gui and the widget in attributes.
+
+export type DrawMode = "pen" | "trail";
+
+export interface DisplayOptions {
+  /** pen: the curve appears behind the tracing point; trail: whole curve plus a fading trail. */
+  mode: DrawMode;
+  viaPoints: boolean;
+  viaNumbers: boolean;
+  /** The box the via points are drawn from (MIN/MAX_X/Y_POS). */
+  viaBox: boolean;
+  colourSegments: boolean;
+  randomPoints: boolean;
+  /** The naive uniform-in-t sample, beside the uniform-in-length one. */
+  naivePoints: boolean;
+  tracer: boolean;
+  velocity: boolean;
+  acceleration: boolean;
+  /** Curve width in CSS pixels. */
+  lineWidth: number;
+}
+
+export const DEFAULT_DISPLAY: Readonly<DisplayOptions> = Object.freeze({
+  mode: "trail",
+  viaPoints: true,
+  viaNumbers: true,
+  viaBox: true,
+  colourSegments: false,
+  randomPoints: true,
+  naivePoints: false,
+  tracer: true,
+  velocity: false,
+  acceleration: false,
+  lineWidth: 1.5,
+});
+
+/** Via point numbers are drawn up to this many via points; beyond, they are a grey smear. */
+export const MAX_NUMBERED_VIA_POINTS = 300;

@@ -1,0 +1,126 @@
+// A Generated result prepared for drawing: typed arrays of the marks, typical speed and
+// acceleration for arrow scaling, and the flattened polyline cached per zoom level (the
+// flattening is the one expensive step, and a frame must never redo it).
+
+import {
+  flattenContour, naiveRandomPoints, type Contour, type ContourPoint, type Generated, type Polyline,
+} from "../core/index.ts";
+
+export interface ScenePolyline extends Polyline {
+  /** The tolerance (world units) it was flattened to. */
+  readonly tolerance: number;
+  /** segmentStart[i]: index of the first polyline point of segment i; segmentStart[n] = count - 1. */
+  readonly segmentStart: Int32Array;
+}
+
+export interface Scene {
+  readonly generated: Generated;
+  readonly contour: Contour;
+  /** x, y pairs. */
+  readonly via: Float64Array;
+  readonly random: Float64Array;
+  /** The same uniform numbers spent uniformly in t (computed on first use). */
+  naive(): Float64Array;
+  /** Mean speed over a lap (L / period) and mean |acceleration|: arrow lengths are relative to them. */
+  readonly meanSpeed: number;
+  readonly meanAcceleration: number;
+  /** The polyline within about `tolerance` of the curve (never coarser than twice that). */
+  polyline(tolerance: number): ScenePolyline;
+}
+
+// A polyline much above this many points is not worth it: screens show no more detail.
+const MAX_POLYLINE_POINTS = 3_000_000;
+const CACHE_SIZE = 3;
+
+function pairs(points: readonly ContourPoint[] | readonly { x: number; y: number }[]): Float64Array {
+  const out = new Float64Array(points.length * 2);
+  points.forEach((p, i) => {
+    out[2 * i] = p.x;
+    out[2 * i + 1] = p.y;
+  });
+  return out;
+}
+
+function segmentStarts(line: Polyline, n: number, T: number): Int32Array {
+  const starts = new Int32Array(n + 1);
+  let k = 0;
+  for (let i = 0; i < n; i++) {
+    const t0 = i * T;
+    while (k < line.count - 1 && line.t[k] < t0) k++;
+    starts[i] = k;
+  }
+  starts[n] = line.count - 1;
+  return starts;
+}
+
+function meanAcceleration(contour: Contour): number {
+  const samples = 256;
+  let sum = 0;
+  for (let k = 0; k < samples; k++) {
+    const a = contour.accelerationAt(((k + 0.5) / samples) * contour.period);
+    sum += Math.hypot(a.x, a.y);
+  }
+  return sum / samples;
+}
+
+export function prepareScene(generated: Generated): Scene {
+  const { contour } = generated;
+  const cache = new Map<number, ScenePolyline>();
+  let naive: Float64Array | null = null;
+  const b = contour.bounds;
+  const size = Math.max(b.maxX - b.minX, b.maxY - b.minY);
+  // Coarsest useful tolerance: below it the loop is a blob anyway; it also bounds the fallback.
+  const coarsest = Math.max(size, 1e-9);
+
+  const polyline = (tolerance: number): ScenePolyline => {
+    // Powers of two: zooming by less than 2x reuses the polyline.
+    let exponent = Math.floor(Math.log2(Math.max(tolerance, 1e-12)));
+    for (;;) {
+      const hit = cache.get(exponent);
+      if (hit) {
+        cache.delete(exponent);
+        cache.set(exponent, hit); // most recently used last
+        return hit;
+      }
+      const tol = 2 ** exponent;
+      try {
+        const line = flattenContour(contour, tol, MAX_POLYLINE_POINTS);
+        const entry: ScenePolyline = { ...line, tolerance: tol, segmentStart: segmentStarts(line, contour.viaPointCount, contour.stepSize) };
+        cache.set(exponent, entry);
+        if (cache.size > CACHE_SIZE) cache.delete(cache.keys().next().value as number);
+        return entry;
+      } catch (error) {
+        // Too many points at this zoom: accept a coarser line rather than no line.
+        if (!(error instanceof RangeError) || tol > coarsest) throw error;
+        exponent += 2;
+      }
+    }
+  };
+
+  return {
+    generated,
+    contour,
+    via: pairs(contour.viaPoints),
+    random: pairs(generated.randomPoints),
+    naive() {
+      naive ??= pairs(naiveRandomPoints(contour, generated.params.randPointCount, generated.seed));
+      return naive;
+    },
+    meanSpeed: contour.period > 0 ? contour.length / contour.period : 0,
+    meanAcceleration: meanAcceleration(contour),
+    polyline,
+  };
+}
+
+/** Index of the last polyline point with t ≤ time (binary search). */
+export function indexAtTime(line: Polyline, time: number): number {
+  let lo = 0;
+  let hi = line.count - 1;
+  if (time >= line.t[hi]) return hi;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (line.t[mid] <= time) lo = mid;
+    else hi = mid;
+  }
+  return lo;
+}
