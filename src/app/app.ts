@@ -2,7 +2,7 @@
 // panel, keyboard, pointer, URL and exports to it. Drawing is src/render's job.
 
 import {
-  ORDERED_PAIRS, PARAM_SPEC, generate, randomSeedWord, type Generated, type ParamName,
+  ORDERED_PAIRS, PARAM_SPEC, embedSnippets, generate, randomSeedWord, toQuery, type Generated, type ParamName,
 } from "../core/index.ts";
 import {
   ContourPainter, advanceTime, fitView, prepareScene, themeFor, wrapTime, type Insets, type Scene,
@@ -195,6 +195,15 @@ export class App implements PanelHost {
     const fallback = () => this.message(`Copy this link: ${link}`);
     if (!navigator.clipboard) return fallback();
     navigator.clipboard.writeText(link).then(() => this.message("Link copied"), fallback);
+  }
+
+  /** Copies both ways to embed the current loop: the widget's script tag and an iframe. */
+  embed(): void {
+    const { script, iframe } = embedSnippets(toQuery(this.state.params, this.state.seed), location.href);
+    const text = `${script}\n\n${iframe}\n`;
+    const fallback = () => this.message(`Copy these snippets: ${text}`);
+    if (!navigator.clipboard) return fallback();
+    navigator.clipboard.writeText(text).then(() => this.message("Embed snippets copied: a script tag and an iframe"), fallback);
   }
 
   message(text: string): void {

@@ -22,6 +22,7 @@ export interface PanelHost {
   exportJSON(): void;
   exportCSV(): void;
   copyLink(): void;
+  embed(): void;
   message(text: string): void;
 }
 
@@ -57,6 +58,7 @@ export class Panel {
       json: () => host.exportJSON(),
       csv: () => host.exportCSV(),
       link: () => host.copyLink(),
+      embed: () => host.embed(),
     };
 
     const contour = this.gui.addFolder("Contour (seed document's constants)");
@@ -95,6 +97,7 @@ export class Panel {
     this.seedController.domElement.title = `any text of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters`;
     seed.add(this.buttons, "newSeed").name("New seed (N)");
     seed.add(this.buttons, "link").name("Copy link");
+    seed.add(this.buttons, "embed").name("Embed");
 
     const anim = this.gui.addFolder("Animation");
     this.playController = anim.add(this.buttons, "play").name(state.playing ? "Pause (space)" : "Play (space)");

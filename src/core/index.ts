@@ -20,3 +20,4 @@ export { randomSeedWord, type Random } from "./random.ts";
 export { toJSON } from "./export/json.ts";
 export { toSVG, type SVGOptions } from "./export/svg.ts";
 export { toCSV } from "./export/csv.ts";
+export { embedSnippets, escapeAttribute, type EmbedSnippets } from "./embed.ts";

@@ -73,4 +73,27 @@ describe("share URLs", () => {
       await opened.close();
     }
   });
+
+  it("the Embed button copies a script-tag and an iframe snippet that show the same loop", async () => {
+    const query = "seed=embed-me&n=7&T=4";
+    const opened = await openApp(browser, `${base}?${query}`, { permissions: ["clipboard-read", "clipboard-write"] });
+    try {
+      await opened.page.getByRole("button", { name: "Embed", exact: true }).click();
+      await opened.page.waitForFunction(async () => (await navigator.clipboard.readText()).includes("<iframe"));
+      const text = await opened.page.evaluate(() => navigator.clipboard.readText());
+      expect(text).toContain('<script type="module" src="');
+      expect(text).toContain('widget/quintic-loop.js"></script>');
+      expect(text).toContain('<quintic-loop seed="embed-me" n="7" T="4"></quintic-loop>');
+      const frame = text.match(/<iframe src="([^"]+)"/)![1].replaceAll("&amp;", "&");
+      expect(new URL(frame).pathname.endsWith("/embed.html")).toBe(true);
+      expect(new URL(frame).search).toBe(`?${query}`);
+      // the snippet works when pasted into a page of the same site
+      const page = await opened.page.context().newPage();
+      await page.goto(frame);
+      await page.waitForFunction(() => document.querySelector("quintic-loop") !== null);
+      expect(opened.errors).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
 });

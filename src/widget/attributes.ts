@@ -1,0 +1,152 @@
+// From the element's attributes to a valid configuration, never an exception. The contour's
+// attributes are SPEC.md's URL keys and follow the share link's rules (core's correctParam), so
+// `<quintic-loop n="7">` and `?n=7` mean the same loop; the display attributes are the widget's
+// own. Every value that had to change yields one sentence naming the attribute and the value used.
+
+import {
+  LIMITS, ORDERED_PAIRS, PARAM_SPEC, PARAM_SPECS, correctParam, type ContourParams, type ParamSpec,
+} from "../core/index.ts";
+import type { DrawMode, Pacing } from "../render/index.ts";
+
+export type ThemeChoice = "auto" | "light" | "dark";
+
+export interface WidgetDisplay {
+  autoplay: boolean;
+  /** Laps per 12 s, as the app's speed. */
+  speed: number;
+  pacing: Pacing;
+  /** The small play / new seed / speed panel. */
+  controls: boolean;
+  theme: ThemeChoice;
+  mode: DrawMode;
+  /** The "Open in app" link. */
+  appLink: boolean;
+  /** Where the app lives, when the embedder says so (else next to the module). */
+  appUrl: string | null;
+}
+
+export interface WidgetConfig {
+  params: ContourParams;
+  seed: string;
+  display: WidgetDisplay;
+}
+
+export interface AttributeReading {
+  config: WidgetConfig;
+  /** One sentence per attribute value that was replaced or needs saying. */
+  problems: string[];
+}
+
+/** HTML folds attribute names to lower case: `T` arrives as `t`. */
+export function attributeName(spec: ParamSpec): string {
+  return spec.key.toLowerCase();
+}
+
+export const SPEED_RANGE = { min: 0.05, max: 8, default: 1 } as const;
+
+const CHOICES = {
+  pacing: ["time", "length"],
+  theme: ["auto", "light", "dark"],
+  mode: ["trail", "pen"],
+} as const;
+
+export const DISPLAY_ATTRIBUTES = ["autoplay", "speed", "pacing", "controls", "theme", "mode", "app-link", "no-app-link", "app-url"] as const;
+
+export const OBSERVED_ATTRIBUTES: readonly string[] = ["seed", ...PARAM_SPECS.map(attributeName), ...DISPLAY_ATTRIBUTES];
+
+const TRUE = new Set(["", "true", "on", "yes", "1"]);
+const FALSE = new Set(["false", "off", "no", "0"]);
+
+/** Printable, bounded, and never markup-looking once in a console line. */
+function quote(value: string): string {
+  return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
+}
+
+type Get = (name: string) => string | null;
+
+function readSwitch(get: Get, name: string, fallback: boolean, problems: string[]): boolean {
+  const raw = get(name);
+  if (raw === null) return fallback;
+  const text = raw.trim().toLowerCase();
+  // A bare boolean attribute may also repeat its own name (controls="controls").
+  if (TRUE.has(text) || text === name) return true;
+  if (FALSE.has(text)) return false;
+  problems.push(`${name}=${quote(raw)} is not on or off; using ${fallback ? "on" : "off"}`);
+  return fallback;
+}
+
+function readChoice<T extends string>(get: Get, name: string, choices: readonly T[], problems: string[]): T {
+  const raw = get(name);
+  if (raw === null) return choices[0];
+  const text = raw.trim().toLowerCase() as T;
+  if (choices.includes(text)) return text;
+  problems.push(`${name}=${quote(raw)} is not one of ${choices.join(", ")}; using ${choices[0]}`);
+  return choices[0];
+}
+
+function readSpeed(get: Get, problems: string[]): number {
+  const raw = get("speed");
+  if (raw === null) return SPEED_RANGE.default;
+  const value = raw.trim() === "" ? NaN : Number(raw);
+  const allowed = `allowed: a number from ${SPEED_RANGE.min} to ${SPEED_RANGE.max}`;
+  if (!Number.isFinite(value)) {
+    problems.push(`speed=${quote(raw)} is not a number; using ${SPEED_RANGE.default} (${allowed})`);
+    return SPEED_RANGE.default;
+  }
+  const used = Math.min(SPEED_RANGE.max, Math.max(SPEED_RANGE.min, value));
+  if (used !== value) problems.push(`speed=${quote(raw)} is out of range; using ${used} (${allowed})`);
+  return used;
+}
+
+function readSeed(get: Get, freshSeed: () => string, problems: string[]): string {
+  const raw = get("seed");
+  if (raw === null) return freshSeed();
+  if (raw === "") {
+    const seed = freshSeed();
+    problems.push(`seed is empty; using the random seed ${quote(seed)}`);
+    return seed;
+  }
+  // Same rule as a share link: the first 64 characters (code points, not UTF-16 units).
+  const chars = [...raw];
+  const seed = chars.length > LIMITS.maxSeedLength ? chars.slice(0, LIMITS.maxSeedLength).join("") : raw;
+  if (seed !== raw) problems.push(`seed is longer than ${LIMITS.maxSeedLength} characters; using its first ${LIMITS.maxSeedLength}: ${quote(seed)}`);
+  // Markup in a seed is still a valid seed (SPEC.md: any string), and the app draws the same loop
+  // for it; what matters is that it is only ever text. Say so, since it usually means a mistake.
+  if (/[<>]/.test(seed)) problems.push(`seed=${quote(seed)} contains markup; using it as plain text ${quote(seed)}, never as HTML`);
+  return seed;
+}
+
+/** The configuration the attributes describe; `freshSeed` supplies a seed when none is given. */
+export function readAttributes(get: Get, freshSeed: () => string): AttributeReading {
+  const problems: string[] = [];
+  const params = {} as ContourParams;
+  for (const spec of PARAM_SPECS) {
+    const raw = get(attributeName(spec));
+    if (raw === null) {
+      params[spec.name] = spec.default;
+      continue;
+    }
+    const read = correctParam(spec.name, raw);
+    params[spec.name] = read.value;
+    if (read.problem !== undefined) problems.push(read.problem);
+  }
+  for (const [lo, hi] of ORDERED_PAIRS) {
+    if (params[lo] > params[hi]) {
+      problems.push(`${PARAM_SPEC[lo].key}=${params[lo]} is above ${PARAM_SPEC[hi].key}=${params[hi]}; using them swapped`);
+      [params[lo], params[hi]] = [params[hi], params[lo]];
+    }
+  }
+  const seed = readSeed(get, freshSeed, problems);
+  const appUrl = get("app-url");
+  const display: WidgetDisplay = {
+    autoplay: readSwitch(get, "autoplay", true, problems),
+    speed: readSpeed(get, problems),
+    pacing: readChoice(get, "pacing", CHOICES.pacing, problems),
+    controls: readSwitch(get, "controls", false, problems),
+    theme: readChoice(get, "theme", CHOICES.theme, problems),
+    mode: readChoice(get, "mode", CHOICES.mode, problems),
+    appLink: readSwitch(get, "app-link", true, problems) && !readSwitch(get, "no-app-link", false, problems),
+    appUrl: appUrl === null || appUrl.trim() === "" ? null : appUrl.trim(),
+  };
+  return { config: { params, seed, display }, problems };
+}

@@ -1,0 +1,185 @@
+// <quintic-loop> in a real browser, loaded from the built dist/widget/quintic-loop.js: it draws
+// per seed, re-renders on attribute changes (batched, not for no-op changes), stops when removed
+// or off-screen, warns once about bad attributes and still renders, and respects reduced motion.
+
+import type { Browser } from "playwright-core";
+import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
+import { generate, parseQuery, toJSON } from "../../src/core/index.ts";
+import { launchChromium } from "./support/browser.ts";
+import { counters, frameCount, openWidgetPage, widgetImage, type WidgetPage } from "./support/widget.ts";
+
+const base = inject("baseURL");
+let browser: Browser;
+let three: WidgetPage;
+
+interface Loop {
+  frameCount: number;
+  playing: boolean;
+  query: string;
+  n: number;
+  T: number;
+  play(): void;
+}
+
+beforeAll(async () => {
+  browser = await launchChromium();
+  three = await openWidgetPage(browser, base, `
+    <quintic-loop id="a" seed="misty-heron-42" autoplay="off"></quintic-loop>
+    <quintic-loop id="b" seed="amber-delta-17" autoplay="off"></quintic-loop>
+    <quintic-loop id="c" seed="quiet-orbit-73" autoplay="off" controls></quintic-loop>
+    <div style="height: 3000px"></div>
+    <quintic-loop id="far" seed="lunar-fjord-58"></quintic-loop>`);
+});
+afterAll(async () => {
+  await three?.close();
+  await browser?.close();
+});
+
+const sleep = (ms: number) => new Promise((done) => setTimeout(done, ms));
+
+describe("<quintic-loop>", () => {
+  it("three widgets with different seeds draw three different pictures, each with the core's contour", async () => {
+    const { page } = three;
+    await page.waitForFunction(() => ["a", "b", "c"].every((id) => (document.getElementById(id) as unknown as { frameCount: number }).frameCount > 0));
+    const images = await Promise.all(["#a", "#b", "#c"].map((s) => widgetImage(page, s)));
+    for (const image of images) expect(image.colours).toBeGreaterThan(3);
+    expect(new Set(images.map((i) => i.url)).size).toBe(3);
+    // Sized by its box: 300 × 200 CSS pixels at device pixel ratio 1.
+    expect(images[0]).toMatchObject({ width: 300, height: 200 });
+
+    const { changes } = await counters(page);
+    const a = changes.find((c) => c.id === "a")!;
+    expect(a.query).toBe("seed=misty-heron-42");
+    expect(a.json).toBe(toJSON(generate({}, "misty-heron-42")));
+    expect(changes.map((c) => c.id).sort()).toEqual(["a", "b", "c", "far"]);
+    expect(three.errors).toEqual([]);
+    expect(three.warnings).toEqual([]);
+  });
+
+  it("re-renders on an attribute change, batches changes, and ignores changes that keep the state", async () => {
+    const { page } = three;
+    const before = await widgetImage(page, "#a");
+    const framesBefore = await frameCount(page, "#a");
+    const changesBefore = (await counters(page)).changes.length;
+    await page.$eval("#a", (el) => {
+      el.setAttribute("n", "7");
+      el.setAttribute("r", "5");
+      (el as unknown as { T: number }).T = 12.5; // a property reflects to the attribute
+    });
+    await page.waitForFunction((count) => (window as unknown as { __changes: unknown[] }).__changes.length > count, changesBefore);
+    await expect.poll(() => frameCount(page, "#a")).toBeGreaterThan(framesBefore);
+    const { changes } = await counters(page);
+    expect(changes.slice(changesBefore).map((c) => c.query)).toEqual(["seed=misty-heron-42&n=7&r=5&T=12.5"]);
+    expect(changes.at(-1)!.json).toBe(toJSON(generate({ viaPointCount: 7, randPointCount: 5, stepSize: 12.5 }, "misty-heron-42")));
+    expect((await widgetImage(page, "#a")).url).not.toBe(before.url);
+    expect(await page.$eval("#a", (el) => [el.getAttribute("t"), (el as unknown as { n: number }).n])).toEqual(["12.5", 7]);
+
+    // Same state spelt differently: no regeneration, no event.
+    await page.$eval("#a", (el) => el.setAttribute("n", "7.0"));
+    await sleep(100);
+    expect((await counters(page)).changes.length).toBe(changesBefore + 1);
+  });
+
+  it("draws nothing off-screen and starts when scrolled into view", async () => {
+    const { page } = three;
+    await sleep(300);
+    expect(await frameCount(page, "#far")).toBe(0);
+    await page.$eval("#far", (el) => el.scrollIntoView());
+    await expect.poll(() => frameCount(page, "#far")).toBeGreaterThan(3);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await sleep(150);
+    const parked = await frameCount(page, "#far");
+    await sleep(300);
+    expect(await frameCount(page, "#far")).toBe(parked);
+  });
+
+  it("a removed widget stops drawing and releases its observers; a hidden tab pauses drawing", async () => {
+    const { page } = three;
+    await page.$eval("#a", (el) => (el as unknown as Loop).play());
+    await expect.poll(() => frameCount(page, "#a")).toBeGreaterThan(3);
+    const observersBefore = (await counters(page)).observers;
+    await page.$eval("#a", (el) => {
+      (window as unknown as { removed: Element }).removed = el;
+      el.remove();
+    });
+    await sleep(50);
+    const stopped = await counters(page);
+    const removedFrames = () => page.evaluate(() => (window as unknown as { removed: { frameCount: number } }).removed.frameCount);
+    const framesStopped = await removedFrames();
+    expect(stopped.observers).toBe(observersBefore - 2); // its IntersectionObserver and ResizeObserver
+    await sleep(300);
+    expect(await removedFrames()).toBe(framesStopped);
+    expect((await counters(page)).raf).toBe(stopped.raf); // nobody else is playing on screen
+
+    // The tab going hidden stops a playing, visible widget too.
+    await page.$eval("#b", (el) => (el as unknown as Loop).play());
+    await expect.poll(() => frameCount(page, "#b")).toBeGreaterThan(3);
+    await page.evaluate(() => {
+      Object.defineProperty(document, "visibilityState", { configurable: true, get: () => "hidden" });
+      document.dispatchEvent(new Event("visibilitychange"));
+    });
+    await sleep(50);
+    const hidden = await frameCount(page, "#b");
+    await sleep(300);
+    expect(await frameCount(page, "#b")).toBe(hidden);
+    await page.evaluate(() => {
+      Object.defineProperty(document, "visibilityState", { configurable: true, get: () => "visible" });
+      document.dispatchEvent(new Event("visibilitychange"));
+    });
+    await expect.poll(() => frameCount(page, "#b")).toBeGreaterThan(hidden + 3);
+    expect(three.errors).toEqual([]);
+  });
+
+  it("bad attributes give one warning each, naming the value used, and still render a valid contour", async () => {
+    const page = await openWidgetPage(browser, base,
+      `<quintic-loop id="bad" n="lots" T="-3" seed="&lt;b&gt;hi&lt;/b&gt;&lt;img src=x onerror=alert(1)&gt;" speed="fast" theme="neon"></quintic-loop>`);
+    try {
+      await page.page.waitForFunction(() => (document.getElementById("bad") as unknown as { frameCount: number }).frameCount > 0);
+      const warnings = () => page.warnings.filter((w) => w.startsWith("<quintic-loop>"));
+      await expect.poll(() => warnings().length).toBe(5);
+      const all = warnings().join("\n");
+      expect(all).toContain('n="lots" is not a number; using 5');
+      expect(all).toContain('T="-3" is out of range; using 0.001');
+      expect(all).toContain("contains markup; using it as plain text");
+      expect(all).toContain('speed="fast" is not a number; using 1');
+      expect(all).toContain('theme="neon" is not one of auto, light, dark; using auto');
+
+      // Another change re-reads the attributes: the same bad values do not warn again.
+      await page.page.$eval("#bad", (el) => el.setAttribute("r", "4"));
+      await page.page.waitForFunction(() => (window as unknown as { __changes: unknown[] }).__changes.length === 2);
+      expect(warnings()).toHaveLength(5);
+
+      const state = await page.page.$eval("#bad", (el) => ({
+        query: (el as unknown as { query: string }).query,
+        markup: el.shadowRoot!.querySelectorAll("b, img, script").length,
+        n: (el as unknown as { n: number }).n,
+      }));
+      expect(state.markup).toBe(0);
+      expect(state.n).toBe(5);
+      const parsed = parseQuery(state.query);
+      expect(parsed.seed).toBe("<b>hi</b><img src=x onerror=alert(1)>");
+      expect(parsed.params.stepSize).toBe(0.001);
+      expect((await widgetImage(page.page, "#bad")).colours).toBeGreaterThan(3);
+      expect(page.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it("starts paused under prefers-reduced-motion, and is sharp on HiDPI screens", async () => {
+    const page = await openWidgetPage(browser, base, `<quintic-loop id="calm" seed="calm-brook-11"></quintic-loop>`, { reducedMotion: "reduce", deviceScaleFactor: 2 });
+    try {
+      await page.page.waitForFunction(() => (document.getElementById("calm") as unknown as { frameCount: number }).frameCount > 0);
+      await sleep(300);
+      const still = await page.page.$eval("#calm", (el) => ({ playing: (el as unknown as Loop).playing, frames: (el as unknown as Loop).frameCount }));
+      expect(still.playing).toBe(false);
+      expect(still.frames).toBeLessThanOrEqual(2);
+      expect(await widgetImage(page.page, "#calm")).toMatchObject({ width: 600, height: 400 });
+      await page.page.$eval("#calm", (el) => (el as unknown as Loop).play());
+      await expect.poll(() => frameCount(page.page, "#calm")).toBeGreaterThan(still.frames + 3);
+      expect(page.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
