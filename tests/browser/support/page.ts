@@ -1,15 +1,10 @@
 // Page helpers shared by the browser tests.
 
 import type { Browser, BrowserContextOptions, Page } from "playwright-core";
+import type { AppSnapshot } from "../../../src/app/app.ts";
 
-export interface Snapshot {
-  t: number;
-  playing: boolean;
-  frames: number;
-  seed: string;
-  period: number;
-  canvas: { width: number; height: number; cssWidth: number; cssHeight: number; dpr: number };
-}
+/** What the app's test hook reports (window.quinticLoops.snapshot()). */
+export type Snapshot = AppSnapshot;
 
 export interface OpenedPage {
   page: Page;

@@ -3,7 +3,7 @@
 
 import { createReadStream } from "node:fs";
 import { stat } from "node:fs/promises";
-import { createServer, type Server } from "node:http";
+import { createServer, type OutgoingHttpHeaders, type Server } from "node:http";
 import { extname, join, normalize, resolve, sep } from "node:path";
 import { build } from "vite";
 
@@ -35,22 +35,42 @@ export interface Served {
   close(): Promise<void>;
 }
 
-export function serve(dir = DIST): Promise<Served> {
+export interface LoggedServer extends Served {
+  /** Every request so far: path and status. */
+  readonly log: { path: string; status: number }[];
+}
+
+export interface ServeOptions {
+  /** Where dist/ appears, with leading and trailing slashes: "/" or e.g. "/some/sub/path/". */
+  prefix?: string;
+  dir?: string;
+  /** Extra headers for a file (path relative to dist/, e.g. "embed.html"). */
+  headers?: (file: string) => OutgoingHttpHeaders;
+}
+
+/** dist/ (or `dir`) served under `prefix`; anything outside it is a 404, logged like the rest. */
+export function serveUnder({ prefix = "/", dir = DIST, headers = () => ({}) }: ServeOptions = {}): Promise<LoggedServer> {
+  const log: { path: string; status: number }[] = [];
   const server: Server = createServer(async (request, response) => {
     const path = decodeURIComponent(new URL(request.url ?? "/", "http://localhost").pathname);
-    let file = normalize(join(dir, path));
-    if (file !== dir && !file.startsWith(dir + sep)) {
-      response.writeHead(403).end();
-      return;
-    }
+    const reply = (status: number, head: OutgoingHttpHeaders = {}) => {
+      log.push({ path, status });
+      response.writeHead(status, head);
+    };
+    if (!path.startsWith(prefix)) return reply(404), response.end("outside the site");
+    let relative = path.slice(prefix.length);
+    let file = normalize(join(dir, relative));
+    if (file !== dir && !file.startsWith(dir + sep)) return reply(403), response.end();
     try {
-      if ((await stat(file)).isDirectory()) file = join(file, "index.html");
+      if ((await stat(file)).isDirectory()) {
+        file = join(file, "index.html");
+        relative = join(relative, "index.html");
+      }
       await stat(file);
     } catch {
-      response.writeHead(404, { "content-type": "text/plain" }).end("not found");
-      return;
+      return reply(404, { "content-type": "text/plain" }), response.end("not found");
     }
-    response.writeHead(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream", "cache-control": "no-cache" });
+    reply(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream", "cache-control": "no-cache", ...headers(relative) });
     createReadStream(file).pipe(response);
   });
   return new Promise((done, fail) => {
@@ -59,7 +79,8 @@ export function serve(dir = DIST): Promise<Served> {
       const address = server.address();
       const port = typeof address === "object" && address ? address.port : 0;
       done({
-        url: `http://127.0.0.1:${port}/`,
+        url: `http://127.0.0.1:${port}${prefix}`,
+        log,
         close: () => new Promise((closed) => {
           server.closeAllConnections();
           server.close(() => closed());
@@ -67,4 +88,9 @@ export function serve(dir = DIST): Promise<Served> {
       });
     });
   });
+}
+
+/** dist/ at the root of a local site. */
+export function serve(dir = DIST): Promise<Served> {
+  return serveUnder({ dir });
 }
