@@ -92,13 +92,25 @@ describe("buildContour", () => {
     expect(c.pointAt(-1e-300)).toEqual(c.pointAt(0));
   });
 
-  it("gives the same bits for the same seed and parameters", () => {
+  it("stays finite and on the curve for huge and negative t", () => {
     fc.assert(
-      fc.property(params(6), seed, (p, s) => {
-        expect(toJSON(generate(p, s))).toBe(toJSON(generate({ ...p }, `${s}`)));
+      fc.property(params(7), seed, fc.double({ min: -1e17, max: 1e17, noNaN: true }), (p, s, t) => {
+        const c = generate(p, s).contour;
+        const at = c.pointAt(t);
+        const size = Math.max(c.bounds.maxX - c.bounds.minX, c.bounds.maxY - c.bounds.minY);
+        expect(at.x).toBeGreaterThanOrEqual(c.bounds.minX - 1e-9 * size);
+        expect(at.x).toBeLessThanOrEqual(c.bounds.maxX + 1e-9 * size);
+        expect(at.y).toBeGreaterThanOrEqual(c.bounds.minY - 1e-9 * size);
+        expect(at.y).toBeLessThanOrEqual(c.bounds.maxY + 1e-9 * size);
+        expect(Number.isFinite(c.velocityAt(t).x + c.accelerationAt(t).y + c.lengthAt(t))).toBe(true);
+        const back = c.tAtLength(t);
+        expect(back >= 0 && back < c.period).toBe(true);
       }),
-      { numRuns: 40 },
+      { numRuns: 300 },
     );
+    // the case that once fell through: t/P rounds so that t − floor(t/P)·P < 0
+    const c = generate({ viaPointCount: 7, stepSize: 0.3 }, "huge-t").contour;
+    expect(Number.isFinite(c.pointAt(932636452869888.9).x)).toBe(true);
   });
 
   it("keeps the first via points when the count grows (SPEC.md draw order)", () => {

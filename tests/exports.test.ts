@@ -44,6 +44,9 @@ describe("flattenContour", () => {
     const c = generate({}, "x").contour;
     expect(() => flattenContour(c, 0)).toThrow(/tolerance must be a positive number of world units, got 0/);
     expect(() => flattenContour(c, NaN)).toThrow(RangeError);
+    expect(() => flattenContour(c, "1" as never)).toThrow(TypeError);
+    expect(() => flattenContour(null as never, 1)).toThrow(/contour must be a contour from buildContour or generate, got null/);
+    expect(() => flattenContour(c, 1, NaN)).toThrow(/maxPoints/);
   });
 });
 
@@ -67,7 +70,19 @@ describe("toSVG", () => {
     expect(worstDeviation(g.contour, xy, line.t, line.count)).toBeLessThanOrEqual(0.05);
   });
 
+  it("draws a contour of length zero as its point in a one-unit picture", () => {
+    const still = generate({ minX: 5, maxX: 5, minY: 7, maxY: 7, velThresh: 0, accThresh: 0 }, "still");
+    const doc = toSVG(still.contour, { showViaPoints: true, randomPoints: still.randomPoints });
+    const viewBox = doc.match(/viewBox="([^"]+)"/)![1].split(" ").map(Number);
+    expect(viewBox[2]).toBeGreaterThan(0);
+    expect(viewBox[3]).toBeGreaterThan(0);
+    expect(doc).not.toMatch(/NaN|r="0"/);
+  });
+
   it("checks its options", () => {
+    expect(() => toSVG(g.contour, null as never)).toThrow(/options must be an object/);
+    expect(() => toSVG(g.contour, { width: "100" as never })).toThrow(TypeError);
+    expect(() => toSVG(g.contour, { randomPoints: [{ x: NaN, y: 0, t: 0, s: 0 }] })).toThrow(/randomPoints\[0\] must have finite numbers/);
     expect(() => toSVG(g.contour, { tolerance: -1 })).toThrow(/tolerance must be a number of world units above/);
     expect(() => toSVG(g.contour, { stroke: '"><script>' })).toThrow(/stroke must be a CSS colour/);
     expect(() => toSVG({} as never)).toThrow(TypeError);

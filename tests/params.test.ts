@@ -1,5 +1,6 @@
+import seedrandom from "seedrandom";
 import { describe, expect, it } from "vitest";
-import { DEFAULT_PARAMS, LIMITS, PARAM_SPECS, drawViaPoints, generate, resolveParams } from "../src/core/index.ts";
+import { DEFAULT_PARAMS, LIMITS, PARAM_SPECS, drawViaPoints, generate, randomSeedWord, resolveParams } from "../src/core/index.ts";
 
 describe("parameters", () => {
   it("default to the seed document's constants", () => {
@@ -39,5 +40,27 @@ describe("parameters", () => {
     expect(new Set(via.map((p) => p.y))).toEqual(new Set([3]));
     expect(new Set(via.map((p) => p.vx))).toEqual(new Set([-1, 0, 1]));
     expect(via.every((p) => Object.is(p.ax, 0))).toBe(true);
+  });
+
+  it("follow SPEC.md's streams exactly, checked against seedrandom itself", () => {
+    const p = { viaPointCount: 4, randPointCount: 6, minX: -50, maxX: 70, minY: 10, maxY: 20, velThresh: 9, accThresh: 3 };
+    const rng = seedrandom("spec-order");
+    const int = (lo: number, hi: number) => lo + Math.floor(rng() * (hi - lo + 1));
+    const expected = Array.from({ length: 4 }, () => {
+      const x = int(-50, 70), y = int(10, 20), vx = int(-9, 9), vy = int(-9, 9), ax = int(-3, 3), ay = int(-3, 3);
+      return { x, y, vx, vy, ax, ay };
+    });
+    const g = generate(p, "spec-order");
+    expect(g.viaPoints).toEqual(expected);
+    const points = seedrandom("spec-order/points");
+    g.randomPoints.forEach((q) => expect(q.s).toBe(points() * g.contour.length));
+  });
+
+  it("reject seeds that no link can carry, and bad random sources", () => {
+    expect(() => generate({}, "a\ud800b")).toThrow(/well-formed/);
+    expect(() => generate({}, "😀")).not.toThrow();
+    expect(() => randomSeedWord(() => 1)).toThrow(/random\(\) must return a number in \[0, 1\), got 1/);
+    expect(() => randomSeedWord(null as never)).toThrow(TypeError);
+    expect(randomSeedWord(() => 0.5)).toMatch(/^[a-z]+-[a-z]+-\d\d$/);
   });
 });

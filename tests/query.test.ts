@@ -87,6 +87,12 @@ describe("toQuery / parseQuery", () => {
     expect(Number.isFinite(g.contour.length)).toBe(true);
   });
 
+  it("never throws, whatever it is given, and refuses to write a link without a seed", () => {
+    for (const junk of [undefined, null, 5, {}, []]) expect(parseQuery(junk as never).params).toEqual(DEFAULT_PARAMS);
+    expect(() => toQuery({}, "")).toThrow(/seed must be 1 to 64 characters long, got 0/);
+    expect(() => toQuery({}, undefined as never)).toThrow(TypeError);
+  });
+
   it("caps the list of problems", () => {
     const q = parseQuery(Array.from({ length: 200 }, (_, k) => `junk${k}=1`).join("&"));
     expect(q.problems.length).toBeLessThanOrEqual(12);
@@ -102,5 +108,6 @@ describe("correctParam", () => {
     expect(correctParam("stepSize", NaN)).toMatchObject({ value: 10 });
     expect(correctParam("accThresh", "lots")).toMatchObject({ value: 100, problem: expect.stringMatching(/not a number/) });
     expect(correctParam("minX", {})).toMatchObject({ value: 0 });
+    expect(() => correctParam("zz" as never, 1)).toThrow(/name must be one of viaPointCount/);
   });
 });

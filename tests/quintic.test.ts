@@ -61,5 +61,6 @@ describe("quinticCoefficients", () => {
     expect(() => quinticCoefficients(0, 0, 0, 0, 0, 0, 0)).toThrow(/T must be a number from 0.001 to 10000, got 0/);
     expect(() => quinticCoefficients(0, 0, 0, 0, 0, 0, -1)).toThrow(RangeError);
     expect(() => quinticCoefficients(0, "1" as unknown as number, 0, 0, 0, 0, 1)).toThrow(TypeError);
+    expect(() => quinticCoefficients(1e308, 0, 0, -1e308, 0, 0, 1)).toThrow(/p0 must be a number from -1000000000 to 1000000000, got 1e\+308/);
   });
 });

@@ -50,6 +50,8 @@ describe("random points", () => {
     expect(() => randomPoints(c, 2.5, "s")).toThrow(RangeError);
     expect(() => randomPoints(c, 2, "")).toThrow(/seed must be 1 to 64 characters long, got 0/);
     expect(() => evenlySpacedPoints(c, NaN)).toThrow(/m must be a whole number/);
+    expect(() => randomPoints(null as never, 1, "s")).toThrow(/contour must be a contour from buildContour or generate/);
+    expect(() => samplePointsAtFractions(c, new Float64Array([1]), new Float64Array(2))).toThrow(/fractions\[0\] must be in \[0, 1\), got 1/);
   });
 });
 

@@ -49,6 +49,11 @@ describe("readAttributes", () => {
 });
 
 describe("embedSnippets", () => {
+  it("names a bad base address instead of failing inside URL", () => {
+    expect(() => embedSnippets("seed=x", "not a url")).toThrow(/baseUrl must be an absolute address such as location.href, got "not a url"/);
+    expect(() => embedSnippets(5 as never, "https://example.org/")).toThrow(TypeError);
+  });
+
   it("writes the module tag with non-default attributes and the iframe of embed.html", () => {
     const { script, iframe } = embedSnippets("?seed=misty-heron-42&n=7&T=2.5", "https://example.org/loops/index.html?seed=old");
     expect(script).toBe(

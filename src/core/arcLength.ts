@@ -13,7 +13,7 @@
 // Inverting s is then a table look-up (a uniform grid over [0, L) points at the first piece of
 // each cell) and one polynomial in s: no iteration, no allocation.
 
-import { add, derivative, multiply, rootsInInterval } from "./polynomial.ts";
+import { add, derivative, horner, multiply, rootsInInterval } from "./polynomial.ts";
 import { GAUSS_WEIGHTS as GAUSS_W, KRONROD_NODES as KRONROD_X, KRONROD_WEIGHTS as KRONROD_W } from "./quadrature.ts";
 import { coordinatePolynomial, quintic, SEGMENT_STRIDE, type Segments } from "./segments.ts";
 
@@ -187,12 +187,32 @@ function speedCriticalPoints(segments: Segments, i: number): number[] {
   return rootsInInterval(add(multiply(dx, derivative(dx)), multiply(dy, derivative(dy))), 0, 1);
 }
 
-/** Σ k (|X_k| + |Y_k|): the size of the terms that make up the speed of segment i. */
-function termMagnitude(segments: Segments, i: number): number {
+/**
+ * Σ k (|X_k| + |Y_k|) w^(k−1) for segment i, as coefficients: the size of the terms that make up
+ * the speed at w, and so (times a few ε) the rounding noise in evaluating it.
+ */
+function termMagnitudes(segments: Segments, i: number): Float64Array {
   const o = i * SEGMENT_STRIDE;
-  let m = 0;
-  for (let k = 1; k < 6; k++) m += k * (Math.abs(segments.coef[o + k]) + Math.abs(segments.coef[o + 6 + k]));
+  const m = new Float64Array(5);
+  for (let k = 1; k < 6; k++) m[k - 1] = k * (Math.abs(segments.coef[o + k]) + Math.abs(segments.coef[o + 6 + k]));
   return m;
+}
+
+/** Rounding noise in ∫_a^b |P'| for segment i: below it, halving a piece gains nothing. */
+function noiseBound(segments: Segments, i: number): (a: number, b: number) => number {
+  const magnitudes = termMagnitudes(segments, i);
+  return (a, b) => 256 * Number.EPSILON * (b - a) * horner(magnitudes, 0, 4, b);
+}
+
+/**
+ * ∫_a^b |P'| to QUADRATURE_TOLERANCE of its own value. A piece is resolved relative to its
+ * whole length; a short stretch at its start, where the speed may turn at a finer scale, is not.
+ */
+function integrateAdaptively(f: SpeedIntegrand, a: number, b: number, noise: (a: number, b: number) => number, depth: number): number {
+  f.integrate(a, b);
+  const m = 0.5 * (a + b);
+  if (f.error <= 0.1 * QUADRATURE_TOLERANCE * f.value || f.error <= noise(a, b) || depth >= MAX_DEPTH || !(m > a && m < b)) return f.value;
+  return integrateAdaptively(f, a, m, noise, depth + 1) + integrateAdaptively(f, m, b, noise, depth + 1);
 }
 
 function isStill(segments: Segments, i: number): boolean {
@@ -262,15 +282,16 @@ function buildPieces(segments: Segments): PieceBuffer {
       continue;
     }
     f.load(segments.coef, i);
-    // Below this per unit of w the Kronrod–Gauss difference is rounding noise in the speed
-    // itself (its terms cancel where it is small), which no halving removes.
-    const noise = 256 * Number.EPSILON * termMagnitude(segments, i);
+    // Below this the Kronrod–Gauss difference is rounding noise in the speed itself (its terms
+    // cancel where it is small), which no halving removes. The terms grow with w, so their size
+    // at the piece's right end bounds them on the piece.
+    const noise = noiseBound(segments, i);
 
     const refine = (a: End, b: End, value: number, error: number, depth: number): void => {
       const m = 0.5 * (a.w + b.w);
       const deeper = depth < MAX_DEPTH && m > a.w && m < b.w;
       const smooth = Math.min(a.v, b.v) * SPEED_RATIO >= Math.max(a.v, b.v);
-      const unresolved = error > QUADRATURE_TOLERANCE * value && error > noise * (b.w - a.w);
+      const unresolved = error > QUADRATURE_TOLERANCE * value && error > noise(a.w, b.w);
       if (deeper && (unresolved || (!smooth && value > inverseTolerance))) {
         split(a, b, m, depth);
         return;
@@ -392,8 +413,7 @@ export function buildArcLengthMap(segments: Segments): ArcLengthMap {
       const a = w0[lo];
       if (!(w > a) || pieceLength[lo] === 0) return start[lo];
       f.load(coef, segment);
-      f.integrate(a, w);
-      return start[lo] + f.value;
+      return start[lo] + integrateAdaptively(f, a, w, noiseBound(segments, segment), 0);
     },
     locate(s: number, out: SegmentTime): void {
       const o = find(s);

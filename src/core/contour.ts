@@ -3,6 +3,7 @@
 
 import { buildArcLengthMap, type ArcLengthMap, type SegmentTime } from "./arcLength.ts";
 import { LIMITS, show } from "./params.ts";
+import { wrapModulo } from "./wrap.ts";
 import { rootsInInterval, derivative } from "./polynomial.ts";
 import { quinticCoefficients, type Sextuple } from "./quintic.ts";
 import {
@@ -75,6 +76,13 @@ function checkViaPoints(viaPoints: unknown): asserts viaPoints is readonly ViaPo
       if (!(Math.abs(v) <= limit)) throw new RangeError(`viaPoints[${i}].${key} must be a number from ${-limit} to ${limit}, got ${v}`);
     }
   });
+}
+
+/** For functions that take a contour: it must come from buildContour or generate. */
+export function checkContour(contour: unknown): asserts contour is Contour {
+  if (!(contour instanceof QuinticContour)) {
+    throw new TypeError(`contour must be a contour from buildContour or generate, got ${show(contour)}`);
+  }
 }
 
 export function checkStepSize(stepSize: unknown): number {
@@ -207,9 +215,7 @@ class QuinticContour implements Contour {
       this.at.w = 0;
       return;
     }
-    let r = s - Math.floor(s / L) * L;
-    if (!(r < L)) r = 0;
-    this.map.locate(r, this.at);
+    this.map.locate(wrapModulo(s, L), this.at);
   }
 
   private timeOfLocated(): number {

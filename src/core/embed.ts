@@ -2,7 +2,7 @@
 // module with attributes, and an iframe of embed.html. Pure (no DOM), so the app's Embed button and the
 // tests share it. Everything inserted into markup is escaped: a seed may hold any characters.
 
-import { PARAM_SPECS } from "./params.ts";
+import { PARAM_SPECS, show } from "./params.ts";
 import { parseQuery, toQuery } from "./query.ts";
 
 export interface EmbedSnippets {
@@ -22,6 +22,10 @@ export function escapeAttribute(value: string): string {
  * snippets describe the loop the app shows, with only non-default attributes.
  */
 export function embedSnippets(query: string, baseUrl: string): EmbedSnippets {
+  if (typeof query !== "string") throw new TypeError(`query must be a share query string, got ${show(query)}`);
+  if (typeof baseUrl !== "string" || !URL.canParse(baseUrl)) {
+    throw new TypeError(`baseUrl must be an absolute address such as location.href, got ${show(baseUrl)}`);
+  }
   const parsed = parseQuery(query);
   const attributes: string[] = [];
   if (parsed.seed !== null) attributes.push(`seed="${escapeAttribute(parsed.seed)}"`);

@@ -3,7 +3,7 @@
 // from the Taylor expansion of the cubic P'' at the piece's centre, so the bound is rigorous and
 // pieces stay long where the curve is straight.
 
-import type { Contour } from "./contour.ts";
+import { checkContour, type Contour } from "./contour.ts";
 import { show } from "./params.ts";
 import { quintic, SEGMENT_STRIDE } from "./segments.ts";
 
@@ -29,18 +29,23 @@ function curvatureBound(c: Float64Array, o: number, m: number, r: number): numbe
 
 /** The contour as a closed polyline no farther than `tolerance` (world units) from it. */
 export function flattenContour(contour: Contour, tolerance: number, maxPoints = 4_000_000): Polyline {
-  if (typeof tolerance !== "number" || !(tolerance > 0) || !Number.isFinite(tolerance)) {
+  checkContour(contour);
+  if (typeof tolerance !== "number") throw new TypeError(`tolerance must be a positive number of world units, got ${show(tolerance)}`);
+  if (!(tolerance > 0) || !Number.isFinite(tolerance)) {
     throw new RangeError(`tolerance must be a positive number of world units, got ${show(tolerance)}`);
+  }
+  if (typeof maxPoints !== "number" || !Number.isInteger(maxPoints) || maxPoints < 2) {
+    throw new RangeError(`maxPoints must be a whole number of at least 2, got ${show(maxPoints)}`);
   }
   const { coef, count: n, stepSize: T } = contour.segments;
   let xy = new Float64Array(1024);
   let ts = new Float64Array(512);
   let count = 0;
   const push = (x: number, y: number, t: number) => {
+    if (count >= maxPoints) {
+      throw new RangeError(`the contour needs more than ${maxPoints} points at tolerance ${tolerance}; use a larger tolerance`);
+    }
     if (count === ts.length) {
-      if (count >= maxPoints) {
-        throw new RangeError(`the contour needs more than ${maxPoints} points at tolerance ${tolerance}; use a larger tolerance`);
-      }
       const bigger = new Float64Array(2 * xy.length);
       bigger.set(xy);
       xy = bigger;

@@ -21,3 +21,5 @@ export { toJSON } from "./export/json.ts";
 export { toSVG, type SVGOptions } from "./export/svg.ts";
 export { toCSV } from "./export/csv.ts";
 export { embedSnippets, escapeAttribute, type EmbedSnippets } from "./embed.ts";
+export { wrapModulo } from "./wrap.ts";
+export { isDecimalNumber } from "./query.ts";

@@ -124,8 +124,12 @@ export function resolveParams(params: Partial<ContourParams> = {}): ContourParam
   return out;
 }
 
+/** A UTF-16 surrogate without its partner: no URL can carry it, so no share link could. */
+const LONE_SURROGATE = /[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?<![\uD800-\uDBFF])[\uDC00-\uDFFF]/;
+
 export function seedProblem(seed: unknown): string | null {
   if (typeof seed !== "string") return `seed must be a string of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters, got ${show(seed)}`;
+  if (LONE_SURROGATE.test(seed)) return "seed must be well-formed text (it holds half of a surrogate pair, which a link cannot carry)";
   const length = [...seed].length;
   if (length < LIMITS.minSeedLength || length > LIMITS.maxSeedLength) {
     return `seed must be ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters long, got ${length}`;

@@ -34,7 +34,8 @@ function degreeOf(c: ArrayLike<number>): number {
 
 /** The root of p (degree deg, slope dp) in [lo, hi], where p is monotone and changes sign. */
 function bracketedRoot(p: Float64Array, dp: Float64Array, deg: number, lo: number, hi: number, flo: number): number {
-  const tolerance = 4 * Number.EPSILON * Math.max(1, Math.abs(lo), Math.abs(hi));
+  // relative, not absolute: a cusp at w = 1e-9 must be found to its own last digits
+  const tolerance = 4 * Number.EPSILON * Math.max(Math.abs(lo), Math.abs(hi));
   let x = 0.5 * (lo + hi);
   for (let i = 0; i < 200; i++) {
     const fx = horner(p, 0, deg, x);

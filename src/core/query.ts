@@ -5,7 +5,7 @@
 import { FORMAT_VERSION } from "./generate.ts";
 import {
   DEFAULT_PARAMS, LIMITS, ORDERED_PAIRS, PARAM_SPECS, PARAM_SPEC, describeRange, nearestAllowed,
-  resolveParams, show, type ContourParams, type ParamSpec,
+  checkSeed, resolveParams, show, type ContourParams, type ParamSpec,
 } from "./params.ts";
 
 export const SEED_KEY = "seed";
@@ -24,6 +24,7 @@ export interface ParsedQuery {
 /** "seed=…&n=…": the seed first, then changed parameters in SPEC.md's order. */
 export function toQuery(params: Partial<ContourParams>, seed: string): string {
   const p = resolveParams(params);
+  checkSeed(seed);
   const out = new URLSearchParams();
   out.set(SEED_KEY, seed);
   for (const spec of PARAM_SPECS) {
@@ -33,6 +34,11 @@ export function toQuery(params: Partial<ContourParams>, seed: string): string {
 }
 
 const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
+
+/** Plain decimal notation, as the URL reader accepts it (no hex, no "Infinity", no blanks). */
+export function isDecimalNumber(text: string): boolean {
+  return NUMBER.test(text.trim());
+}
 
 /** Parse one parameter's text, or explain why it is replaced. */
 function readNumber(spec: ParamSpec, text: string): { value: number; problem?: string } {
@@ -61,7 +67,9 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
   let seed: string | null = null;
   let search: URLSearchParams;
   try {
-    search = typeof query === "string" ? new URLSearchParams(query.startsWith("?") ? query.slice(1) : query) : query;
+    if (typeof query === "string") search = new URLSearchParams(query.startsWith("?") ? query.slice(1) : query);
+    else if (query instanceof URLSearchParams) search = query;
+    else throw new TypeError("not a query");
   } catch {
     search = new URLSearchParams();
     problems.push("the link's query could not be read; using the defaults");
@@ -119,6 +127,9 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
  */
 export function correctParam(name: keyof ContourParams, input: unknown): { value: number; problem?: string } {
   const spec = PARAM_SPEC[name];
+  if (spec === undefined) {
+    throw new TypeError(`name must be one of ${PARAM_SPECS.map((s) => s.name).join(", ")}, got ${show(name)}`);
+  }
   const text = typeof input === "number" ? String(input) : typeof input === "string" ? input : "";
   if (typeof input !== "number" && typeof input !== "string") {
     return { value: spec.default, problem: `${spec.key}=${show(input)} is not a number; using ${spec.default} (allowed: ${describeRange(spec)})` };

@@ -66,7 +66,12 @@ export function quinticCoefficients(
   p0: number, v0: number, a0: number, p1: number, v1: number, a1: number, T: number,
 ): Sextuple {
   const args = { p0, v0, a0, p1, v1, a1 };
-  for (const [name, value] of Object.entries(args)) checkFinite(name, value);
+  for (const [name, value] of Object.entries(args)) {
+    checkFinite(name, value);
+    if (Math.abs(value) > LIMITS.maxViaMagnitude) {
+      throw new RangeError(`${name} must be a number from ${-LIMITS.maxViaMagnitude} to ${LIMITS.maxViaMagnitude}, got ${value}`);
+    }
+  }
   checkFinite("T", T);
   if (T < LIMITS.minStepSize || T > LIMITS.maxStepSize) {
     throw new RangeError(`T must be a number from ${LIMITS.minStepSize} to ${LIMITS.maxStepSize}, got ${T}`);

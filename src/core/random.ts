@@ -32,6 +32,12 @@ const NOUNS = [
 
 /** A readable seed such as "misty-heron-42", from any source of uniform numbers in [0, 1). */
 export function randomSeedWord(random: Random): string {
-  const pick = (words: readonly string[]) => words[randomInteger(random, 0, words.length - 1)];
-  return `${pick(ADJECTIVES)}-${pick(NOUNS)}-${randomInteger(random, 10, 99)}`;
+  if (typeof random !== "function") throw new TypeError(`random must be a function returning numbers in [0, 1), such as Math.random, got ${typeof random}`);
+  const draw: Random = () => {
+    const u = random();
+    if (!(u >= 0 && u < 1)) throw new RangeError(`random() must return a number in [0, 1), got ${u}`);
+    return u;
+  };
+  const pick = (words: readonly string[]) => words[randomInteger(draw, 0, words.length - 1)];
+  return `${pick(ADJECTIVES)}-${pick(NOUNS)}-${randomInteger(draw, 10, 99)}`;
 }

@@ -1,7 +1,7 @@
 // Points on a contour: uniform in arc length (the seed document's goal), evenly spaced, and the
 // naive uniform-in-t sample that shows why the seed normalises by length.
 
-import type { Contour } from "./contour.ts";
+import { checkContour, type Contour } from "./contour.ts";
 import { LIMITS, checkSeed, show } from "./params.ts";
 import { randomPointStream } from "./random.ts";
 
@@ -22,7 +22,8 @@ function checkCount(name: string, count: unknown, max: number): number {
   return count;
 }
 
-function checkBatch(fractions: unknown, out: unknown): asserts fractions is Float64Array {
+function checkBatch(contour: unknown, fractions: unknown, out: unknown): asserts fractions is Float64Array {
+  checkContour(contour);
   if (!(fractions instanceof Float64Array) || !(out instanceof Float64Array)) {
     throw new TypeError("fractions and out must be Float64Arrays");
   }
@@ -39,13 +40,13 @@ function checkBatch(fractions: unknown, out: unknown): asserts fractions is Floa
  * hot loop of uniform sampling, one table look-up and three polynomials a point, no allocation.
  */
 export function samplePointsAtFractions(contour: Contour, fractions: Float64Array, out: Float64Array): void {
-  checkBatch(fractions, out);
+  checkBatch(contour, fractions, out);
   contour.fillPointsAtLengthFractions(fractions, out);
 }
 
 /** The same at times u_k·n·T: the naive sample, and the floor that any sampler pays. */
 export function samplePointsAtTimeFractions(contour: Contour, fractions: Float64Array, out: Float64Array): void {
-  checkBatch(fractions, out);
+  checkBatch(contour, fractions, out);
   contour.fillPointsAtTimeFractions(fractions, out);
 }
 
@@ -61,6 +62,7 @@ function pointsAtLengths(contour: Contour, lengths: Float64Array): ContourPoint[
 
 /** SPEC.md's random points: u_k from the "/points" stream, at arc length s_k = u_k·L. */
 export function randomPoints(contour: Contour, count: number, seed: string): ContourPoint[] {
+  checkContour(contour);
   checkCount("count", count, LIMITS.maxRandPoints);
   const random = randomPointStream(checkSeed(seed));
   const lengths = new Float64Array(count);
@@ -73,6 +75,7 @@ export function randomPoints(contour: Contour, count: number, seed: string): Con
  * Not SPEC.md's random points; the app draws it beside them for comparison.
  */
 export function naiveRandomPoints(contour: Contour, count: number, seed: string): ContourPoint[] {
+  checkContour(contour);
   checkCount("count", count, LIMITS.maxRandPoints);
   const random = randomPointStream(checkSeed(seed));
   const xy = new Float64Array(2);
@@ -87,6 +90,7 @@ export function naiveRandomPoints(contour: Contour, count: number, seed: string)
 
 /** m points at s_k = k·L/m, k = 0 … m−1. */
 export function evenlySpacedPoints(contour: Contour, m: number): ContourPoint[] {
+  checkContour(contour);
   checkCount("m", m, 10 * LIMITS.maxRandPoints);
   const lengths = new Float64Array(m);
   for (let k = 0; k < m; k++) lengths[k] = (k * contour.length) / m;

@@ -2,6 +2,7 @@
 // for segment i, x(w) = Σ X_k w^k with X_k = c_k T^k, and likewise y.
 
 import { unitQuintic } from "./quintic.ts";
+import { wrapModulo } from "./wrap.ts";
 
 export interface ViaPoint {
   x: number;
@@ -50,14 +51,6 @@ export function quinticCurvature(c: Float64Array, o: number, w: number): number 
   return 2 * c[o + 2] + w * (6 * c[o + 3] + w * (12 * c[o + 4] + w * 20 * c[o + 5]));
 }
 
-/** |dP/dw| of segment i: the arc length integrand. Not Math.hypot: its rounding varies by engine. */
-export function speedInW(s: Segments, i: number, w: number): number {
-  const o = i * SEGMENT_STRIDE;
-  const dx = quinticSlope(s.coef, o, w);
-  const dy = quinticSlope(s.coef, o + 6, w);
-  return Math.sqrt(dx * dx + dy * dy);
-}
-
 /** Coefficients of a coordinate's polynomial as a plain array (X_0…X_5 or Y_0…Y_5). */
 export function coordinatePolynomial(s: Segments, i: number, coordinate: 0 | 1): number[] {
   const o = i * SEGMENT_STRIDE + coordinate * 6;
@@ -67,9 +60,7 @@ export function coordinatePolynomial(s: Segments, i: number, coordinate: 0 | 1):
 /** Splits global time t into segment and w, taking t modulo the lap (negative t too). */
 export function locateTime(s: Segments, t: number, out: { segment: number; w: number }): void {
   const T = s.stepSize;
-  const period = s.count * T;
-  let r = t - Math.floor(t / period) * period;
-  if (!(r < period)) r = 0; // t within rounding below a whole lap
+  const r = wrapModulo(t, s.count * T);
   let i = Math.floor(r / T);
   if (i >= s.count) i = s.count - 1;
   const w = (r - i * T) / T;

@@ -1,3 +1,4 @@
+import { checkContour } from "../contour.ts";
 import type { Generated } from "../generate.ts";
 import { toQuery } from "../query.ts";
 
@@ -6,7 +7,12 @@ import { toQuery } from "../query.ts";
  * seed and parameters give the same text, to the byte, in every engine and release of format 1.
  */
 export function toJSON(result: Generated): string {
-  if (result === null || typeof result !== "object" || result.contour === undefined) {
+  if (result === null || typeof result !== "object" || !Array.isArray(result.randomPoints) || typeof result.seed !== "string") {
+    throw new TypeError("toJSON expects the result of generate(params, seed)");
+  }
+  try {
+    checkContour(result.contour);
+  } catch {
     throw new TypeError("toJSON expects the result of generate(params, seed)");
   }
   const { contour } = result;

@@ -1,5 +1,6 @@
 import type { Contour } from "../contour.ts";
 import { flattenContour } from "../flatten.ts";
+import { checkContour } from "../contour.ts";
 import { show } from "../params.ts";
 import type { ContourPoint } from "../sampling.ts";
 import { roundedNumber } from "./format.ts";
@@ -30,15 +31,16 @@ function checkColor(name: string, value: string | undefined, fallback: string): 
 
 /** The contour as a standalone SVG document, y pointing up as in the seed's figures. */
 export function toSVG(contour: Contour, options: SVGOptions = {}): string {
-  if (contour === null || typeof contour !== "object" || contour.segments === undefined) {
-    throw new TypeError("toSVG expects a contour from buildContour or generate");
-  }
+  checkContour(contour);
+  if (options === null || typeof options !== "object") throw new TypeError(`options must be an object, got ${show(options)}`);
   const tolerance = options.tolerance ?? 0.05;
-  if (typeof tolerance !== "number" || !(tolerance > ROUNDING * 2) || !Number.isFinite(tolerance)) {
+  if (typeof tolerance !== "number") throw new TypeError(`tolerance must be a number of world units, got ${show(tolerance)}`);
+  if (!(tolerance > ROUNDING * 2) || !Number.isFinite(tolerance)) {
     throw new RangeError(`tolerance must be a number of world units above ${ROUNDING * 2}, got ${show(tolerance)}`);
   }
   const width = options.width ?? 800;
-  if (typeof width !== "number" || !(width >= 16 && width <= 16384)) {
+  if (typeof width !== "number") throw new TypeError(`width must be a number from 16 to 16384, got ${show(width)}`);
+  if (!(width >= 16 && width <= 16384)) {
     throw new RangeError(`width must be a number from 16 to 16384, got ${show(width)}`);
   }
   const stroke = checkColor("stroke", options.stroke, "#1d4ed8");
@@ -46,7 +48,8 @@ export function toSVG(contour: Contour, options: SVGOptions = {}): string {
   const line = flattenContour(contour, tolerance - ROUNDING);
 
   const b = contour.bounds;
-  const size = Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-9);
+  // A contour of length 0 (SPEC: valid) still gets a picture one world unit wide around its point.
+  const size = Math.max(b.maxX - b.minX, b.maxY - b.minY) || 1;
   const margin = 0.05 * size;
   const x0 = b.minX - margin;
   const y0 = -(b.maxY + margin); // y flipped: SVG's y points down
@@ -71,9 +74,14 @@ export function toSVG(contour: Contour, options: SVGOptions = {}): string {
     for (const p of contour.viaPoints) parts.push(`<circle cx="${f(p.x)}" cy="${f(-p.y)}" r="${f(dot)}"/>`);
     parts.push(`</g>`);
   }
-  if (options.randomPoints && options.randomPoints.length > 0) {
+  const randomPoints = options.randomPoints ?? [];
+  if (!Array.isArray(randomPoints)) throw new TypeError(`randomPoints must be an array of { x, y }, got ${show(randomPoints)}`);
+  randomPoints.forEach((p, i) => {
+    if (!(Number.isFinite(p?.x) && Number.isFinite(p?.y))) throw new TypeError(`randomPoints[${i}] must have finite numbers x and y, got ${show(p)}`);
+  });
+  if (randomPoints.length > 0) {
     parts.push(`<g fill="#dc2626">`);
-    for (const p of options.randomPoints) parts.push(`<circle cx="${f(p.x)}" cy="${f(-p.y)}" r="${f(dot)}"/>`);
+    for (const p of randomPoints) parts.push(`<circle cx="${f(p.x)}" cy="${f(-p.y)}" r="${f(dot)}"/>`);
     parts.push(`</g>`);
   }
   parts.push(`</svg>`);
