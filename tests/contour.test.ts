@@ -1,6 +1,6 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { buildContour, drawViaPoints, generate, toJSON, type Contour } from "../src/core/index.ts";
+import { buildContour, drawViaPoints, generate, type Contour } from "../src/core/index.ts";
 import { quintic, quinticCurvature, quinticSlope, SEGMENT_STRIDE } from "../src/core/segments.ts";
 import { params, seed } from "./support/arbitraries.ts";
 

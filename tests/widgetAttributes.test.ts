@@ -9,6 +9,12 @@ import { embedSnippets, escapeAttribute } from "../src/core/index.ts";
 const read = (attributes: Record<string, string>) => readAttributes((name) => attributes[name] ?? null, () => "fresh-seed-10");
 
 describe("readAttributes", () => {
+  it("replaces a seed that no link can carry (half a surrogate pair) with a fresh one, saying why", () => {
+    const { config, problems } = read({ seed: "a\ud800" });
+    expect(config.seed).toBe("fresh-seed-10");
+    expect(problems).toEqual([expect.stringMatching(/well-formed text.*using the random seed "fresh-seed-10"/)]);
+  });
+
   it("gives the defaults, a fresh seed and no problems for a bare element", () => {
     const { config, problems } = read({});
     expect(config.params).toEqual(DEFAULT_PARAMS);

@@ -117,13 +117,16 @@ export class App implements PanelHost {
 
   // ---- PanelHost ----
 
-  setParam(name: ParamName, value: number): string | null {
+  setParam(name: ParamName, value: number, finished: boolean): string | null {
     const params = this.state.params;
     if (params[name] === value) return null;
+    const crossed = ORDERED_PAIRS.filter(([lo, hi]) => (lo === name ? value : params[lo]) > (hi === name ? value : params[hi]));
+    // Typing "1200" passes through "1": moving the partner bound then would lose its value for
+    // good. Keep the previous contour until the typing ends and the order can be enforced.
+    if (!finished && crossed.length > 0) return null;
     params[name] = value;
     let moved: string | null = null;
-    for (const [lo, hi] of ORDERED_PAIRS) {
-      if (params[lo] <= params[hi]) continue;
+    for (const [lo, hi] of crossed) {
       // Keep the pair ordered by moving the partner, never the value just typed.
       const other = name === lo ? hi : lo;
       params[other] = value;

@@ -3,14 +3,20 @@
 // correctParam corrects with a sentence the user sees.
 
 import GUI, { type Controller, type NumberController } from "lil-gui";
-import { LIMITS, PARAM_SPECS, correctParam, describeRange, type ContourParams, type ParamName } from "../core/index.ts";
+import {
+  LIMITS, PARAM_SPECS, correctParam, describeRange, isDecimalNumber, type ContourParams, type ParamName,
+} from "../core/index.ts";
+import { SPEED_RANGE } from "../render/index.ts";
 import { SVG_HINT } from "./exports.ts";
 import type { AppState } from "./state.ts";
 
 export interface PanelHost {
   readonly state: AppState;
-  /** Applies a corrected value; returns a sentence when another parameter had to move. */
-  setParam(name: ParamName, value: number): string | null;
+  /**
+   * Applies a corrected value; returns a sentence when another parameter had to move. Not
+   * `finished` (mid-typing): a value out of order with its partner bound is not applied at all.
+   */
+  setParam(name: ParamName, value: number, finished: boolean): string | null;
   setSeed(seed: string): void;
   newSeed(): void;
   togglePlay(): void;
@@ -25,8 +31,6 @@ export interface PanelHost {
   embed(): void;
   message(text: string): void;
 }
-
-const NUMBER = /^\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*$/;
 
 function hint(folder: GUI, text: string): void {
   const p = document.createElement("p");
@@ -73,7 +77,7 @@ export class Panel {
       c.onFinishChange((value: number) => this.applyParam(spec.name, value, true));
       const input = (c as unknown as { $input?: HTMLInputElement }).$input;
       input?.addEventListener("change", () => {
-        if (!NUMBER.test(input.value)) {
+        if (!isDecimalNumber(input.value)) {
           host.message(`${spec.seedName}: ${JSON.stringify(input.value.slice(0, 20))} is not a number; keeping ${state.params[spec.name]}`);
           c.updateDisplay();
         }
@@ -84,7 +88,8 @@ export class Panel {
     const seed = this.gui.addFolder("Seed");
     this.seedField = { seed: state.seed };
     this.seedController = seed.add(this.seedField, "seed").name("seed").onFinishChange((value: string) => {
-      const chars = [...value.trim()];
+      // Untrimmed, as a share link and the widget take it: " x" is the loop of ?seed=%20x.
+      const chars = [...value];
       if (chars.length < LIMITS.minSeedLength) {
         host.message(`The seed cannot be empty; keeping ${JSON.stringify(state.seed)}`);
         this.seedField.seed = state.seed;
@@ -101,7 +106,7 @@ export class Panel {
 
     const anim = this.gui.addFolder("Animation");
     this.playController = anim.add(this.buttons, "play").name(state.playing ? "Pause (space)" : "Play (space)");
-    anim.add(state, "speed", 0.05, 8, 0.05).name("speed (laps / 12 s)");
+    anim.add(state, "speed", SPEED_RANGE.min, SPEED_RANGE.max, 0.05).name("speed (laps / 12 s)");
     this.tController = anim.add(state, "t", 0, 1, 0.001).name("t").decimals(2).onChange((v: number) => host.scrub(v));
     anim.add(state, "pacing", { "by t (real, uneven speed)": "time", "by arc length (constant speed)": "length" }).name("pacing");
 
@@ -139,7 +144,7 @@ export class Panel {
   private applyParam(name: ParamName, value: unknown, finished: boolean): void {
     const spec = PARAM_SPECS.find((s) => s.name === name)!;
     const corrected = correctParam(name, value);
-    const moved = this.host.setParam(name, corrected.value);
+    const moved = this.host.setParam(name, corrected.value, finished);
     if (finished || moved) {
       // The field shows the value in use, and the user learns why it differs.
       this.refreshParams();

@@ -2,7 +2,7 @@
 // the rest is view and playback preference, not shared.
 
 import { DEFAULT_PARAMS, type ContourParams } from "../core/index.ts";
-import { DEFAULT_DISPLAY, type DisplayOptions, type Pacing } from "../render/index.ts";
+import { DEFAULT_DISPLAY, SPEED_RANGE, type DisplayOptions, type Pacing } from "../render/index.ts";
 
 export type Framing = "contour" | "viaBox";
 export type CsvKind = "random" | "even";
@@ -28,7 +28,7 @@ export function initialState(params: ContourParams, seed: string, reducedMotion:
     params: { ...DEFAULT_PARAMS, ...params },
     seed,
     playing: !reducedMotion,
-    speed: 1,
+    speed: SPEED_RANGE.default,
     pacing: "time",
     t: 0,
     display: { ...DEFAULT_DISPLAY },

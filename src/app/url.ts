@@ -41,5 +41,9 @@ export class UrlWriter {
 }
 
 export function shareUrl(params: ContourParams, seed: string): string {
-  return `${location.origin}${location.pathname}?${toQuery(params, seed)}`;
+  // Not location.origin: it is "null" for a file: page, whose link must still open.
+  const url = new URL(location.href);
+  url.search = toQuery(params, seed);
+  url.hash = "";
+  return url.href;
 }

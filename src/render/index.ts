@@ -7,5 +7,5 @@ export { ContourPainter, TOLERANCE_PX, type Frame, type PainterLayers } from "./
 export { PlotPainter, type PlotOptions } from "./plots.ts";
 export { DEFAULT_DISPLAY, MAX_NUMBERED_VIA_POINTS, type DisplayOptions, type DrawMode } from "./options.ts";
 export { LIGHT, DARK, themeFor, type Theme } from "./theme.ts";
-export { advanceTime, wrapTime, LAP_SECONDS, type Pacing } from "./pacing.ts";
+export { advanceTime, wrapTime, LAP_SECONDS, SPEED_RANGE, type Pacing } from "./pacing.ts";
 export type { Ctx2D } from "./layer.ts";

@@ -1,11 +1,14 @@
 // How the tracing point moves: one lap takes `lapSeconds / speed` seconds either way. Paced by t
 // it shows the curve's real, uneven speed; paced by arc length it glides at constant speed.
 
-import type { Contour } from "../core/index.ts";
+import { wrapModulo, type Contour } from "../core/index.ts";
 
 export type Pacing = "time" | "length";
 
 export const LAP_SECONDS = 12;
+
+/** Laps per LAP_SECONDS: the one range the app's slider and the widget's attribute share. */
+export const SPEED_RANGE = { min: 0.05, max: 8, default: 1 } as const;
 
 /** The t reached `dt` seconds after t. */
 export function advanceTime(contour: Contour, t: number, dt: number, speed: number, pacing: Pacing): number {
@@ -19,7 +22,5 @@ export function advanceTime(contour: Contour, t: number, dt: number, speed: numb
 
 /** t modulo one lap, into [0, period). */
 export function wrapTime(t: number, period: number): number {
-  if (!(period > 0) || !Number.isFinite(t)) return 0;
-  const r = t - Math.floor(t / period) * period;
-  return r < period ? r : 0;
+  return wrapModulo(t, period);
 }

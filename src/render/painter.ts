@@ -210,8 +210,15 @@ export class ContourPainter {
       let a = t - (span * (j + 1)) / TRAIL_CHUNKS;
       const b = t - (span * j) / TRAIL_CHUNKS;
       if (a < 0) {
-        // The trail wraps past t = 0: its older part is at the end of the lap.
-        tracePolyline(ctx, line.xy, indexAtTime(line, a + period), line.count - 1, tf, s.width, s.height, box);
+        // Just after t = 0 the older chunks lie at the end of the lap: a chunk wholly there
+        // stops at its own end (else it overdraws newer ones and adds a piece at t = 0).
+        const whole = j > 0 && b <= 0;
+        const to = whole ? Math.min(line.count - 1, indexAtTime(line, b + period) + 1) : line.count - 1;
+        tracePolyline(ctx, line.xy, indexAtTime(line, a + period), to, tf, s.width, s.height, box);
+        if (whole) {
+          ctx.stroke();
+          continue;
+        }
         a = 0;
       }
       const from = indexAtTime(line, a);

@@ -4,9 +4,11 @@
 // own. Every value that had to change yields one sentence naming the attribute and the value used.
 
 import {
-  LIMITS, ORDERED_PAIRS, PARAM_SPEC, PARAM_SPECS, correctParam, type ContourParams, type ParamSpec,
+  LIMITS, ORDERED_PAIRS, PARAM_SPEC, PARAM_SPECS, correctParam, type ContourParams, type ParamSpec, seedProblem,
 } from "../core/index.ts";
 import type { DrawMode, Pacing } from "../render/index.ts";
+// pacing.ts, not the index: reading attributes needs one constant, not the painters.
+import { SPEED_RANGE } from "../render/pacing.ts";
 
 export type ThemeChoice = "auto" | "light" | "dark";
 
@@ -42,8 +44,6 @@ export function attributeName(spec: ParamSpec): string {
   return spec.key.toLowerCase();
 }
 
-export const SPEED_RANGE = { min: 0.05, max: 8, default: 1 } as const;
-
 const CHOICES = {
   pacing: ["time", "length"],
   theme: ["auto", "light", "dark"],
@@ -64,13 +64,20 @@ function quote(value: string): string {
 
 type Get = (name: string) => string | null;
 
-function readSwitch(get: Get, name: string, fallback: boolean, problems: string[]): boolean {
-  const raw = get(name);
-  if (raw === null) return fallback;
+/** An on/off attribute's text as a boolean; null when it is neither. */
+export function parseSwitch(raw: string, name: string): boolean | null {
   const text = raw.trim().toLowerCase();
   // A bare boolean attribute may also repeat its own name (controls="controls").
   if (TRUE.has(text) || text === name) return true;
   if (FALSE.has(text)) return false;
+  return null;
+}
+
+function readSwitch(get: Get, name: string, fallback: boolean, problems: string[]): boolean {
+  const raw = get(name);
+  if (raw === null) return fallback;
+  const value = parseSwitch(raw, name);
+  if (value !== null) return value;
   problems.push(`${name}=${quote(raw)} is not on or off; using ${fallback ? "on" : "off"}`);
   return fallback;
 }
@@ -110,6 +117,12 @@ function readSeed(get: Get, freshSeed: () => string, problems: string[]): string
   const chars = [...raw];
   const seed = chars.length > LIMITS.maxSeedLength ? chars.slice(0, LIMITS.maxSeedLength).join("") : raw;
   if (seed !== raw) problems.push(`seed is longer than ${LIMITS.maxSeedLength} characters; using its first ${LIMITS.maxSeedLength}: ${quote(seed)}`);
+  const unusable = seedProblem(seed);
+  if (unusable !== null) {
+    const fresh = freshSeed();
+    problems.push(`${unusable}; using the random seed ${quote(fresh)}`);
+    return fresh;
+  }
   // Markup in a seed is still a valid seed (SPEC.md: any string), and the app draws the same loop
   // for it; what matters is that it is only ever text. Say so, since it usually means a mistake.
   if (/[<>]/.test(seed)) problems.push(`seed=${quote(seed)} contains markup; using it as plain text ${quote(seed)}, never as HTML`);

@@ -1,7 +1,7 @@
 // The optional small panel (play/pause, new seed, speed) and the "Open in app" link: plain DOM
 // in the shadow root, so the widget needs no GUI library. Text only ever goes in as textContent.
 
-import { SPEED_RANGE } from "./attributes.ts";
+import { SPEED_RANGE } from "../render/index.ts";
 
 export interface ControlsHost {
   togglePlay(): void;

@@ -8,7 +8,7 @@ import {
   ContourPainter, DEFAULT_DISPLAY, advanceTime, fitView, prepareScene, themeFor, wrapTime,
   type DisplayOptions, type DrawMode, type Pacing, type Scene, type View, type Viewport,
 } from "../render/index.ts";
-import { OBSERVED_ATTRIBUTES, attributeName, readAttributes, type ThemeChoice, type WidgetConfig } from "./attributes.ts";
+import { OBSERVED_ATTRIBUTES, attributeName, parseSwitch, readAttributes, type ThemeChoice, type WidgetConfig } from "./attributes.ts";
 import { Controls, type ControlsHost } from "./controls.ts";
 import { applyStyles } from "./styles.ts";
 import { Visibility } from "./visibility.ts";
@@ -20,6 +20,19 @@ const WARN = `<${TAG}>:`;
 // embed.html bundles it), so the app is "../index.html" from import.meta.url on any host and
 // sub-path. Kept in a variable: Vite would try to bundle a literal `new URL("…", import.meta.url)`.
 const APP_FROM_MODULE = "../index.html";
+
+// A host that keeps setting new bad values must not grow the set of warnings said forever.
+const MAX_WARNED = 100;
+
+/** `ref` resolved against `base` when that gives an http(s) or file address, else null. */
+function webAddress(ref: string, base: string): URL | null {
+  try {
+    const url = new URL(ref, base);
+    return url.protocol === "http:" || url.protocol === "https:" || url.protocol === "file:" ? url : null;
+  } catch {
+    return null;
+  }
+}
 
 export interface ContourChangeDetail {
   /** The share query of the contour now shown (seed first, then non-default keys). */
@@ -221,7 +234,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
 
   /** Properties set before the element was defined shadow the accessors: move them to attributes. */
   private upgradeProperties(): void {
-    for (const name of QuinticLoopElement.propertyNames) {
+    for (const name of [...QuinticLoopElement.propertyNames, "playing", "appUrl"]) {
       if (Object.prototype.hasOwnProperty.call(this, name)) {
         const value = (this as unknown as Record<string, unknown>)[name];
         delete (this as unknown as Record<string, unknown>)[name];
@@ -283,17 +296,16 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   private appHref(config: WidgetConfig, key: string): string | null {
     if (!config.display.appLink) return null;
     const given = config.display.appUrl;
-    try {
-      const url = given === null ? new URL(APP_FROM_MODULE, import.meta.url) : new URL(given, document.baseURI);
-      if (url.protocol !== "http:" && url.protocol !== "https:" && url.protocol !== "file:") throw new Error("not a web address");
-      url.search = key;
-      return url.href;
-    } catch {
-      this.warnOnce(`attribute app-url=${JSON.stringify(given)} is not a web address; using the app next to the widget`);
-      const url = new URL(APP_FROM_MODULE, import.meta.url);
-      url.search = key;
-      return url.href;
+    const chosen = given === null ? null : webAddress(given, document.baseURI);
+    // A module loaded from blob:, data: or a re-bundle has no app next to it: then no link.
+    const url = chosen ?? webAddress(APP_FROM_MODULE, import.meta.url);
+    if (given !== null && chosen === null) {
+      const instead = url === null ? "hiding the Open in app link" : "using the app next to the widget";
+      this.warnOnce(`attribute app-url=${JSON.stringify(given)} is not a web address; ${instead}`);
     }
+    if (url === null) return null;
+    url.search = key;
+    return url.href;
   }
 
   private resize(): void {
@@ -316,9 +328,10 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   }
 
   private setPlaying(playing: boolean): void {
+    // Even when nothing changes now: pause() before the first update means "do not autoplay".
+    this.playDecided = true;
     if (playing === this.isPlaying) return;
     this.isPlaying = playing;
-    this.playDecided = true;
     this.lastTime = null;
     const d = this.config?.display;
     if (d) this.panel.show(d.controls, playing, d.speed);
@@ -369,10 +382,16 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     });
   };
 
+  /** True the first time `text` is seen (within the last MAX_WARNED distinct ones). */
+  private firstTime(text: string): boolean {
+    if (this.warned.has(text)) return false;
+    if (this.warned.size >= MAX_WARNED) this.warned.clear();
+    this.warned.add(text);
+    return true;
+  }
+
   private warnOnce(message: string): void {
-    if (this.warned.has(message)) return;
-    this.warned.add(message);
-    console.warn(`${WARN} ${message}`);
+    if (this.firstTime(message)) console.warn(`${WARN} ${message}`);
   }
 
   private guard(run: () => void): void {
@@ -381,10 +400,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     } catch (error) {
       this.stopFrames();
       const text = `${WARN} ${error instanceof Error ? error.message : String(error)}`;
-      if (!this.warned.has(text)) {
-        this.warned.add(text);
-        console.error(text);
-      }
+      if (this.firstTime(text)) console.error(text);
     }
   }
 
@@ -394,7 +410,12 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
 
   static {
     const asText = (value: unknown) => String(value);
-    const onOff = (value: unknown) => (value ? "on" : "off");
+    // Not truthiness: el.autoplay = "off" must mean off. Text goes by the attribute's own rules;
+    // text that is neither stays as given, so the attribute reader warns about it.
+    const toSwitch = (name: string, on: string, off: string | null) => (value: unknown) => {
+      const parsed = typeof value === "boolean" ? value : parseSwitch(String(value), name);
+      return parsed === null ? String(value) : parsed ? on : off;
+    };
     const reflect = (property: string, attribute: string, get: (c: WidgetConfig) => unknown, toAttribute: (value: unknown) => string | null) => {
       QuinticLoopElement.propertyNames.push(property);
       Object.defineProperty(QuinticLoopElement.prototype, property, {
@@ -412,10 +433,10 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     };
     reflect("seed", "seed", (c) => c.seed, asText);
     for (const spec of PARAM_SPECS) reflect(spec.key, attributeName(spec), (c) => c.params[spec.name], asText);
-    reflect("autoplay", "autoplay", (c) => c.display.autoplay, onOff);
+    reflect("autoplay", "autoplay", (c) => c.display.autoplay, toSwitch("autoplay", "on", "off"));
     reflect("speed", "speed", (c) => c.display.speed, asText);
     reflect("pacing", "pacing", (c) => c.display.pacing, asText);
-    reflect("controls", "controls", (c) => c.display.controls, (value) => (value ? "" : null));
+    reflect("controls", "controls", (c) => c.display.controls, toSwitch("controls", "", null));
     reflect("theme", "theme", (c) => c.display.theme, asText);
     reflect("mode", "mode", (c) => c.display.mode, asText);
   }

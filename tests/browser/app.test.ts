@@ -81,6 +81,44 @@ describe("the app page", () => {
     expect(app.errors).toEqual([]);
   });
 
+  it("typing a bound digit by digit keeps the other bound; the order is enforced when typing ends", async () => {
+    const opened = await openApp(browser, `${base}?seed=bound-test-1&x0=500`);
+    try {
+      const field = (name: string) => opened.page.locator(".lil-gui .lil-controller", { hasText: name }).first().locator("input");
+      const query = () => opened.page.evaluate(() => location.search);
+      const typeInto = async (name: string, text: string) => {
+        await field(name).fill("");
+        await field(name).pressSequentially(text); // "1", "12", "120": below MIN_X_POS on the way
+        await field(name).press("Enter");
+      };
+      await typeInto("MAX_X_POS", "1200");
+      await expect.poll(query).toBe("?seed=bound-test-1&x0=500&x1=1200");
+      expect(await field("MIN_X_POS").inputValue()).toBe("500");
+
+      await typeInto("MAX_X_POS", "7");
+      await expect.poll(query).toBe("?seed=bound-test-1&x0=7&x1=7");
+      expect(await opened.page.locator("#toast").textContent()).toContain("MIN_X_POS moved to 7");
+      expect(await field("MIN_X_POS").inputValue()).toBe("7");
+      expect(opened.errors).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
+  it("keeps a seed's blanks, as a share link does", async () => {
+    const opened = await openApp(browser, `${base}?seed=plain`);
+    try {
+      const field = opened.page.locator(".lil-gui .lil-controller", { hasText: "seed" }).first().locator("input");
+      await field.fill(" x");
+      await field.press("Enter");
+      await expect.poll(async () => (await snapshot(opened.page)).seed).toBe(" x");
+      await expect.poll(() => opened.page.evaluate(() => new URLSearchParams(location.search).get("seed"))).toBe(" x");
+      expect(opened.errors).toEqual([]);
+    } finally {
+      await opened.close();
+    }
+  });
+
   it("shows the keyboard help and makes a new seed with N", async () => {
     const seed = (await snapshot(app.page)).seed;
     await app.page.locator("#stage-moving").click({ position: { x: 500, y: 300 } });

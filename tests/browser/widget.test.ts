@@ -166,6 +166,85 @@ describe("<quintic-loop>", () => {
     }
   });
 
+  it("autoplay and controls properties read text as the attributes do, not by truthiness", async () => {
+    const page = await openWidgetPage(browser, base, `<quintic-loop id="p" seed="pale-comet-29"></quintic-loop>`);
+    try {
+      const set = (patch: { autoplay?: unknown; controls?: unknown }) => page.page.$eval("#p", (el, patch) => {
+        const loop = Object.assign(el, patch) as Element & { autoplay: boolean; controls: boolean };
+        return { autoplay: loop.autoplay, controls: loop.controls, a: el.getAttribute("autoplay"), c: el.getAttribute("controls") };
+      }, patch);
+      expect(await set({ autoplay: "off", controls: "false" })).toEqual({ autoplay: false, controls: false, a: "off", c: null });
+      expect(await set({ autoplay: "Yes", controls: "on" })).toEqual({ autoplay: true, controls: true, a: "on", c: "" });
+      expect(await set({ autoplay: false, controls: true })).toEqual({ autoplay: false, controls: true, a: "off", c: "" });
+      expect(await set({ autoplay: 0, controls: "0" })).toEqual({ autoplay: false, controls: false, a: "off", c: null });
+      expect(await set({ controls: "controls" })).toMatchObject({ controls: true, c: "" });
+      // Neither on nor off: kept as given, so the attribute reader warns and uses the default.
+      expect(await set({ autoplay: "sometimes" })).toMatchObject({ autoplay: true, a: "sometimes" });
+      await expect.poll(() => page.warnings.filter((w) => w.includes('autoplay="sometimes" is not on or off')).length).toBe(1);
+      await page.page.waitForFunction(() => document.getElementById("p")!.shadowRoot!.querySelector<HTMLElement>(".bar")!.hidden === false);
+      expect(page.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it("playing and appUrl set before the element is defined still reach the element", async () => {
+    // A classic script runs before the deferred module script that defines the element.
+    const page = await openWidgetPage(browser, base, `<quintic-loop id="early" seed="early-bird-5"></quintic-loop>
+      <script>const e = document.getElementById("early"); e.playing = false; e.appUrl = "https://example.com/loops/";</script>`);
+    try {
+      await page.page.waitForFunction(() => (document.getElementById("early") as unknown as { frameCount: number }).frameCount > 0);
+      await sleep(200);
+      const state = await page.page.$eval("#early", (el) => ({
+        own: Object.prototype.hasOwnProperty.call(el, "playing") || Object.prototype.hasOwnProperty.call(el, "appUrl"),
+        playing: (el as unknown as Loop).playing,
+        frames: (el as unknown as Loop).frameCount,
+        attribute: el.getAttribute("app-url"),
+        link: el.shadowRoot!.querySelector("a")!.href,
+      }));
+      expect(state).toMatchObject({ own: false, playing: false, attribute: "https://example.com/loops/", link: "https://example.com/loops/?seed=early-bird-5" });
+      expect(state.frames).toBeLessThanOrEqual(2);
+      expect(page.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it("loaded from a blob: URL it still draws; the Open in app link is hidden, not broken", async () => {
+    const page = await openWidgetPage(browser, base, "");
+    try {
+      // A second copy of the module, from a non-hierarchical URL, under another tag.
+      await page.page.evaluate(async () => {
+        const source = await (await fetch("./widget/quintic-loop.js")).text();
+        const { define, get } = customElements;
+        customElements.define = (name, constructor, options) => define.call(customElements, `${name}-blob`, constructor, options);
+        customElements.get = (name) => get.call(customElements, `${name}-blob`);
+        try {
+          const script = Object.assign(document.createElement("script"), { type: "module", src: URL.createObjectURL(new Blob([source], { type: "text/javascript" })) });
+          await new Promise((done, fail) => {
+            script.onload = done;
+            script.onerror = fail;
+            document.head.append(script);
+          });
+        } finally {
+          Reflect.deleteProperty(customElements, "define");
+          Reflect.deleteProperty(customElements, "get");
+        }
+        document.body.innerHTML = `<quintic-loop-blob id="blob" seed="blob-fish-3" style="display:block;width:300px;height:200px"></quintic-loop-blob>
+          <quintic-loop-blob id="bad" seed="blob-fish-3" app-url="javascript:alert(1)" style="display:block;width:300px;height:200px"></quintic-loop-blob>`;
+      });
+      for (const id of ["blob", "bad"]) {
+        await page.page.waitForFunction((id) => (document.getElementById(id) as unknown as { frameCount: number }).frameCount > 0, id);
+        expect(await page.page.$eval(`#${id}`, (el) => [(el as unknown as { appLink: string | null }).appLink, el.shadowRoot!.querySelector("a")!.hidden])).toEqual([null, true]);
+      }
+      expect((await widgetImage(page.page, "#blob")).colours).toBeGreaterThan(3);
+      expect(page.warnings.filter((w) => w.includes("app-url"))).toEqual(['<quintic-loop>: attribute app-url="javascript:alert(1)" is not a web address; hiding the Open in app link']);
+      expect(page.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
   it("starts paused under prefers-reduced-motion, and is sharp on HiDPI screens", async () => {
     const page = await openWidgetPage(browser, base, `<quintic-loop id="calm" seed="calm-brook-11"></quintic-loop>`, { reducedMotion: "reduce", deviceScaleFactor: 2 });
     try {
