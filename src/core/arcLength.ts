@@ -152,11 +152,6 @@ function unitSeptic(
   out[o + 7] = -20 * r0 + 10 * r1 - 2 * r2 + r3 / 6;
 }
 
-function evaluateInverse(c: Float64Array, o: number, x: number): number {
-  let v = c[o + 7];
-  for (let k = 6; k >= 0; k--) v = v * x + c[o + k];
-  return v;
-}
 
 /**
  * w(σ) on a piece [a, b] of length ℓ: dw/dσ = ℓ/v, d²w/dσ² = −ℓ² v'/v³,
@@ -305,7 +300,7 @@ function buildPieces(segments: Segments): PieceBuffer {
       let wPrevious = a.w;
       let sPrevious = 0;
       for (let q = 1; q <= 3 && miss <= inverseTolerance; q++) {
-        const w = evaluateInverse(pieces.inverse, o, 0.25 * q);
+        const w = horner(pieces.inverse, o, INVERSE_DEGREE, 0.25 * q);
         if (!(w >= wPrevious && w < b.w)) {
           miss = Infinity;
           break;
@@ -417,7 +412,7 @@ export function buildArcLengthMap(segments: Segments): ArcLengthMap {
     },
     locate(s: number, out: SegmentTime): void {
       const o = find(s);
-      const w = evaluateInverse(records, o + 3, (s - records[o]) * records[o + 1]);
+      const w = horner(records, o + 3, INVERSE_DEGREE, (s - records[o]) * records[o + 1]);
       out.segment = records[o + 2] / SEGMENT_STRIDE;
       out.w = w < 0 ? 0 : w > 1 ? 1 : w;
     },

@@ -83,14 +83,6 @@ export function deviceTransform(view: View, viewport: Viewport): [number, number
   return [k, -k, viewport.width * viewport.dpr / 2 - view.cx * k, viewport.height * viewport.dpr / 2 + view.cy * k];
 }
 
-export function worldToScreen(view: View, viewport: Viewport, x: number, y: number): { x: number; y: number } {
-  return { x: viewport.width / 2 + (x - view.cx) * view.scale, y: viewport.height / 2 - (y - view.cy) * view.scale };
-}
-
-export function screenToWorld(view: View, viewport: Viewport, sx: number, sy: number): { x: number; y: number } {
-  return { x: view.cx + (sx - viewport.width / 2) / view.scale, y: view.cy - (sy - viewport.height / 2) / view.scale };
-}
-
 export function sameView(a: View, b: View): boolean {
   return a.cx === b.cx && a.cy === b.cy && a.scale === b.scale;
 }
