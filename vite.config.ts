@@ -4,6 +4,11 @@ import { defineConfig } from "vite";
 // Relative base: the same dist/ works from a domain root or any sub-path.
 export default defineConfig({
   base: "./",
+  resolve: {
+    // lil-gui's package exports its module only; its stylesheet is bundled rather than injected
+    // so that the app runs under a strict Content-Security-Policy.
+    alias: { "lil-gui/style.css": resolve(import.meta.dirname, "node_modules/lil-gui/dist/lil-gui.css") },
+  },
   build: {
     target: "es2022",
     rollupOptions: {

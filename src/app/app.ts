@@ -13,7 +13,7 @@ import { buildHelp } from "./help.ts";
 import { bindPointer } from "./interaction.ts";
 import { bindKeys } from "./keyboard.ts";
 import { Toast, hideNotice, showNotice } from "./notice.ts";
-import { Panel, type PanelHost } from "./panel.ts";
+import { PANEL_WIDTH, Panel, type PanelHost } from "./panel.ts";
 import { PlotsPanel } from "./plotsPanel.ts";
 import { initialState, type AppState } from "./state.ts";
 import { UrlWriter, shareUrl, type UrlState } from "./url.ts";
@@ -53,7 +53,8 @@ export class App implements PanelHost {
   private theme: Theme;
   private readonly painter: ContourPainter;
   private readonly plots: PlotsPanel;
-  private readonly panel: Panel;
+  /** Built just after the first frame is on screen: its layout would delay that frame. */
+  private panel: Panel | null = null;
   private readonly url = new UrlWriter();
   private readonly toast: Toast;
   private raf = 0;
@@ -72,7 +73,6 @@ export class App implements PanelHost {
     };
     this.painter = new ContourPainter({ curve: context(el.stage, false), marks: context(el.marks, true), moving: context(el.moving, true) });
     this.toast = new Toast(el.toast);
-    this.panel = new Panel(el.guiHost, this);
     this.plots = new PlotsPanel(el.plots, el.plotCanvas, el.coefficients, () => this.requestDraw());
     el.unshifted.addEventListener("change", () => {
       this.state.unshifted = el.unshifted.checked;
@@ -108,6 +108,22 @@ export class App implements PanelHost {
     });
     window.addEventListener("resize", () => this.resize());
     this.resize();
+    // The first frame now rather than at the next animation frame. The plots wait for that
+    // animation frame (it runs before the first paint, so they appear together); its redraw of
+    // the canvas is cheap (cached layers) and it starts the loop.
+    this.drawNow(false);
+    this.requestDraw();
+    this.updateReadout();
+    // The panel once that frame is painted (the animation frame, then a task after its paint).
+    requestAnimationFrame(() => setTimeout(() => this.buildPanel(), 0));
+  }
+
+  private buildPanel(): void {
+    this.panel = new Panel(this.el.guiHost, this);
+    this.panel.setPeriod(this.scene.contour.period);
+    // Fitted to where the panel was expected; refit to where it is (the same view, normally).
+    if (this.viewAuto) this.fitNow();
+    this.requestDraw();
   }
 
   setTheme(dark: boolean): void {
@@ -141,7 +157,7 @@ export class App implements PanelHost {
     if (seed === this.state.seed) return;
     this.state.seed = seed;
     this.viewAuto = true;
-    this.panel.refreshParams();
+    this.panel?.refreshParams();
     this.scheduleRegenerate();
   }
 
@@ -151,7 +167,7 @@ export class App implements PanelHost {
 
   togglePlay(): void {
     this.state.playing = !this.state.playing;
-    this.panel.syncPlaying();
+    this.panel?.syncPlaying();
     this.requestDraw();
   }
 
@@ -227,7 +243,7 @@ export class App implements PanelHost {
     if (this.state.playing) this.togglePlay();
     const T = this.scene.contour.stepSize;
     this.state.t = wrapTime(this.state.t + direction * (big ? T : T / 20), this.scene.contour.period);
-    this.panel.updateTime();
+    this.panel?.updateTime();
     this.requestDraw();
   }
 
@@ -248,7 +264,7 @@ export class App implements PanelHost {
     const { period } = this.scene.contour;
     // Same phase of the lap: the point keeps its place when the loop changes under it.
     this.state.t = wrapTime(phase * period, period);
-    this.panel.setPeriod(period);
+    this.panel?.setPeriod(period);
     this.plots.setScene(this.scene);
     if (this.viewAuto) this.fitNow();
     this.url.schedule(this.state.params, this.state.seed);
@@ -266,7 +282,8 @@ export class App implements PanelHost {
   /** Room the panels take at the canvas edges, when the screen is wide enough to spare it. */
   private insets(viewport: Viewport): Insets {
     const insets = { top: 48, right: 0, bottom: 0, left: 0 };
-    const gui = this.panel.gui.domElement.getBoundingClientRect();
+    // Before the panel exists: where it is going to be (fixed at the top right, PANEL_WIDTH wide).
+    const gui = this.panel?.gui.domElement.getBoundingClientRect() ?? { width: PANEL_WIDTH, left: viewport.width - PANEL_WIDTH };
     if (gui.width > 0 && gui.left > viewport.width / 2) insets.right = viewport.width - gui.left + 8;
     if (this.state.showPlots && !this.el.plots.hidden) {
       const plots = this.el.plots.getBoundingClientRect();
@@ -308,14 +325,14 @@ export class App implements PanelHost {
     if (now - this.lastReadout > 100) {
       this.lastReadout = now;
       this.updateReadout();
-      this.panel.updateTime();
+      this.panel?.updateTime();
     }
     if (this.state.playing) this.requestDraw();
   };
 
-  private drawNow(): void {
+  private drawNow(plots = true): void {
     this.painter.draw({ scene: this.scene, view: this.view, t: this.state.t, options: this.state.display, theme: this.theme });
-    this.plots.draw(this.scene, this.state.t, this.state.unshifted, this.theme);
+    if (plots) this.plots.draw(this.scene, this.state.t, this.state.unshifted, this.theme);
     if (this.frames++ === 0) performance.mark("quintic:first-frame");
   }
 

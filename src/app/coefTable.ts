@@ -49,7 +49,14 @@ export class CoefficientTable {
     this.summary.textContent =
       `${contour.viaPointCount} segments, T = ${contour.stepSize}, lap n·T = ${contour.period}, length L = ${contour.length.toFixed(3)}`;
     this.spacer.style.height = `${2 * contour.viaPointCount * ROW_HEIGHT}px`;
-    this.render();
+    // Closed (as on load): the rows wait for the box to open (its toggle renders them), so a
+    // new loop costs no rows nobody sees and no layout read.
+    if (this.isOpen()) this.render();
+  }
+
+  private isOpen(): boolean {
+    const details = this.scroller.closest("details");
+    return details === null || details.open;
   }
 
   /** Render the rows in view; call after the box becomes visible too. */

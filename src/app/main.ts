@@ -1,5 +1,6 @@
 // Entry point: find the page's elements, read the URL, start the app.
 
+import "lil-gui/style.css";
 import "./styles.css";
 import { App, type AppElements } from "./app.ts";
 import { readUrl } from "./url.ts";

@@ -10,6 +10,9 @@ import { SPEED_RANGE } from "../render/index.ts";
 import { SVG_HINT } from "./exports.ts";
 import type { AppState } from "./state.ts";
 
+/** The panel's width in CSS pixels. */
+export const PANEL_WIDTH = 300;
+
 export interface PanelHost {
   readonly state: AppState;
   /**
@@ -52,7 +55,8 @@ export class Panel {
   constructor(container: HTMLElement, private readonly host: PanelHost) {
     const state = host.state;
     this.fields = { ...state.params };
-    this.gui = new GUI({ container, title: "Quintic Loops", width: 300 });
+    // lil-gui's stylesheet comes bundled (main.ts), not injected: the app then runs under a strict CSP.
+    this.gui = new GUI({ container, title: "Quintic Loops", width: PANEL_WIDTH, injectStyles: false });
     this.buttons = {
       newSeed: () => host.newSeed(),
       play: () => host.togglePlay(),

@@ -14,6 +14,8 @@ import { counters, instrument, watchConsole } from "./support/widget.ts";
 const PREFIX = "/some/sub/path/";
 const QUERY = "seed=tidal-comet-31&n=7&r=9&T=12.5&x0=-100";
 const EMBEDDING = new Set(["embed.html", "embed-demo.html"]);
+// The app too: lil-gui's stylesheet is bundled, not injected; it carries its icon font inline.
+const APP_CSP = `${STRICT_CSP}; font-src 'self' data:`;
 
 let browser: Browser;
 let site: SubpathServer;
@@ -23,7 +25,7 @@ const failed: string[] = [];
 
 beforeAll(async () => {
   browser = await launchChromium();
-  site = await serveUnder({ prefix: PREFIX, headers: (file) => (EMBEDDING.has(file) ? { "content-security-policy": STRICT_CSP } : {}) });
+  site = await serveUnder({ prefix: PREFIX, headers: (file) => (EMBEDDING.has(file) ? { "content-security-policy": STRICT_CSP } : file === "index.html" ? { "content-security-policy": APP_CSP } : {}) });
   context = await browser.newContext({ viewport: { width: 1200, height: 1000 } });
   await context.addInitScript(instrument);
   context.on("request", (request) => {
