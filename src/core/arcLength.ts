@@ -7,7 +7,8 @@
 // converge on badly, but on either side of it the integrand is smooth. Then by bisection, until
 // on every piece (a) the 15-point Kronrod rule agrees with the 7-point Gauss rule and (b) a
 // septic Hermite interpolant of w as a function of s, built from the speed and its first two
-// derivatives at the piece's ends, reproduces the piece's midpoint. The normalised polynomials
+// derivatives at the piece's ends (so w', w'', w''' in s), reproduces s at σ = ¼, ½, ¾. Pieces
+// too close to a stall for that take a straight line and are halved until short. The normalised polynomials
 // have the same shape whatever the step size T, so nothing here costs more as T grows.
 //
 // Inverting s is then a table look-up (a uniform grid over [0, L) points at the first piece of
@@ -27,7 +28,7 @@ const GAUSS_WEIGHTS = Float64Array.from(GAUSS_W);
  * partial sum, and so lengthAt, is accurate relative to its value, however short (SPEC: 1e-10).
  */
 const QUADRATURE_TOLERANCE = 1e-10;
-/** Error of the inverse at a piece's midpoint, in s, relative to L (SPEC.md promises 1e-9). */
+/** Error of the inverse at σ = ¼, ½, ¾ of a piece, in s, relative to L (SPEC.md promises 1e-9). */
 const INVERSE_TOLERANCE = 1e-10;
 /**
  * Largest ratio of the speeds at a piece's ends (the speed is monotone on a piece, so this bounds
