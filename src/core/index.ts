@@ -22,4 +22,4 @@ export { toSVG, type SVGOptions } from "./export/svg.ts";
 export { toCSV } from "./export/csv.ts";
 export { embedSnippets, escapeAttribute, type EmbedSnippets } from "./embed.ts";
 export { wrapModulo } from "./wrap.ts";
-export { isDecimalNumber } from "./query.ts";
+export { isDecimalNumber, orderPairs, truncateSeed } from "./query.ts";

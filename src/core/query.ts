@@ -57,8 +57,21 @@ function readNumber(spec: ParamSpec, text: string): { value: number; problem?: s
   return { value };
 }
 
-function truncateSeed(seed: string): string {
-  return [...seed].slice(0, LIMITS.maxSeedLength).join("");
+/** A seed cut to its first 64 characters (code points), with a sentence when it had to be. */
+export function truncateSeed(seed: string): { seed: string; problem?: string } {
+  const cut = [...seed].slice(0, LIMITS.maxSeedLength).join("");
+  if (cut === seed) return { seed };
+  return { seed: cut, problem: `seed is longer than ${LIMITS.maxSeedLength} characters; using its first ${LIMITS.maxSeedLength}` };
+}
+
+/** Swaps each min/max pair that arrived the wrong way round, saying so. */
+export function orderPairs(params: ContourParams, problems: string[]): void {
+  for (const [lo, hi] of ORDERED_PAIRS) {
+    if (params[lo] > params[hi]) {
+      problems.push(`${PARAM_SPEC[lo].key}=${params[lo]} is above ${PARAM_SPEC[hi].key}=${params[hi]}; swapped them`);
+      [params[lo], params[hi]] = [params[hi], params[lo]];
+    }
+  }
 }
 
 export function parseQuery(query: string | URLSearchParams): ParsedQuery {
@@ -86,8 +99,9 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
     if (key === SEED_KEY) {
       if (value === "") problems.push("seed is empty; using a new random seed");
       else {
-        seed = truncateSeed(value);
-        if (seed !== value) problems.push(`seed is longer than ${LIMITS.maxSeedLength} characters; using its first ${LIMITS.maxSeedLength}`);
+        const cut = truncateSeed(value);
+        seed = cut.seed;
+        if (cut.problem !== undefined) problems.push(cut.problem);
       }
       continue;
     }
@@ -107,12 +121,7 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
     if (read.problem !== undefined) problems.push(read.problem);
   }
 
-  for (const [lo, hi] of ORDERED_PAIRS) {
-    if (params[lo] > params[hi]) {
-      problems.push(`${PARAM_SPEC[lo].key}=${params[lo]} is above ${PARAM_SPEC[hi].key}=${params[hi]}; swapped them`);
-      [params[lo], params[hi]] = [params[hi], params[lo]];
-    }
-  }
+  orderPairs(params, problems);
 
   if (problems.length > MAX_PROBLEMS) {
     const more = problems.length - (MAX_PROBLEMS - 1);

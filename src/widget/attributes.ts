@@ -4,7 +4,7 @@
 // own. Every value that had to change yields one sentence naming the attribute and the value used.
 
 import {
-  LIMITS, ORDERED_PAIRS, PARAM_SPEC, PARAM_SPECS, correctParam, type ContourParams, type ParamSpec, seedProblem,
+  PARAM_SPECS, correctParam, orderPairs, seedProblem, truncateSeed, type ContourParams, type ParamSpec,
 } from "../core/index.ts";
 import type { DrawMode, Pacing } from "../render/index.ts";
 // pacing.ts, not the index: reading attributes needs one constant, not the painters.
@@ -114,9 +114,8 @@ function readSeed(get: Get, freshSeed: () => string, problems: string[]): string
     return seed;
   }
   // Same rule as a share link: the first 64 characters (code points, not UTF-16 units).
-  const chars = [...raw];
-  const seed = chars.length > LIMITS.maxSeedLength ? chars.slice(0, LIMITS.maxSeedLength).join("") : raw;
-  if (seed !== raw) problems.push(`seed is longer than ${LIMITS.maxSeedLength} characters; using its first ${LIMITS.maxSeedLength}: ${quote(seed)}`);
+  const { seed, problem } = truncateSeed(raw);
+  if (problem !== undefined) problems.push(`${problem}: ${quote(seed)}`);
   const unusable = seedProblem(seed);
   if (unusable !== null) {
     const fresh = freshSeed();
@@ -143,12 +142,7 @@ export function readAttributes(get: Get, freshSeed: () => string): AttributeRead
     params[spec.name] = read.value;
     if (read.problem !== undefined) problems.push(read.problem);
   }
-  for (const [lo, hi] of ORDERED_PAIRS) {
-    if (params[lo] > params[hi]) {
-      problems.push(`${PARAM_SPEC[lo].key}=${params[lo]} is above ${PARAM_SPEC[hi].key}=${params[hi]}; using them swapped`);
-      [params[lo], params[hi]] = [params[hi], params[lo]];
-    }
-  }
+  orderPairs(params, problems);
   const seed = readSeed(get, freshSeed, problems);
   const appUrl = get("app-url");
   const display: WidgetDisplay = {
