@@ -17,19 +17,51 @@ export default tseslint.config(
     files: ["src/core/**/*.ts"],
     languageOptions: { globals: {} },
     rules: {
-      "no-restricted-imports": ["error", { patterns: ["**/render/**", "**/app/**", "**/widget/**", "**/embed/**", "lil-gui"] }],
+      "no-restricted-imports": [
+        "error",
+        { patterns: ["**/render/**", "**/app/**", "**/widget/**", "**/embed/**", "lil-gui"] },
+      ],
       "no-restricted-globals": ["error", "window", "document", "navigator", "location", "localStorage"],
       // Output must be identical in every engine: only + − × ÷ √ are correctly rounded everywhere.
-      "no-restricted-properties": ["error",
-        ...["hypot", "pow", "exp", "expm1", "log", "log1p", "log2", "log10", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "cbrt"]
-          .map((property) => ({ object: "Math", property, message: "engine-dependent rounding; the core's output must be bit-identical everywhere" })),
+      "no-restricted-properties": [
+        "error",
+        ...[
+          "hypot",
+          "pow",
+          "exp",
+          "expm1",
+          "log",
+          "log1p",
+          "log2",
+          "log10",
+          "sin",
+          "cos",
+          "tan",
+          "asin",
+          "acos",
+          "atan",
+          "atan2",
+          "sinh",
+          "cosh",
+          "tanh",
+          "cbrt",
+        ].map((property) => ({
+          object: "Math",
+          property,
+          message: "engine-dependent rounding; the core's output must be bit-identical everywhere",
+        })),
       ],
-      "no-restricted-syntax": ["error", { selector: "BinaryExpression[operator='**']", message: "engine-dependent rounding (Math.pow)" }],
+      "no-restricted-syntax": [
+        "error",
+        { selector: "BinaryExpression[operator='**']", message: "engine-dependent rounding (Math.pow)" },
+      ],
     },
   },
   {
     files: ["src/render/**/*.ts"],
-    rules: { "no-restricted-imports": ["error", { patterns: ["**/app/**", "**/widget/**", "**/embed/**", "lil-gui"] }] },
+    rules: {
+      "no-restricted-imports": ["error", { patterns: ["**/app/**", "**/widget/**", "**/embed/**", "lil-gui"] }],
+    },
   },
   {
     files: ["src/app/**/*.ts"],

@@ -9,7 +9,9 @@ export default defineConfig({
   resolve: {
     // seedrandom's index adds five other generators the core never calls (it uses the default,
     // ARC4, which is this file's export): about 1.5 KB gzipped of the size budget.
-    alias: [{ find: /^seedrandom$/, replacement: resolve(import.meta.dirname, "node_modules/seedrandom/seedrandom.js") }],
+    alias: [
+      { find: /^seedrandom$/, replacement: resolve(import.meta.dirname, "node_modules/seedrandom/seedrandom.js") },
+    ],
   },
   build: {
     target: "es2022",

@@ -8,12 +8,19 @@ const cases = fc.sample(fc.tuple(params(6), seed), 3000);
 let worst = 0;
 let worstCase: unknown = null;
 for (const [p, s] of cases) {
-  const c = generate(p, s).contour; const L = c.length; if (L === 0) continue;
+  const c = generate(p, s).contour;
+  const L = c.length;
+  if (L === 0) continue;
   for (let k = 0; k < 1500; k++) {
-    const u = Math.random(); const x = k % 3 === 0 ? u ** 6 : k % 3 === 1 ? 1 - u ** 6 : u;
-    const target = x * L; const diff = Math.abs(c.lengthAt(c.tAtLength(target)) - target);
+    const u = Math.random();
+    const x = k % 3 === 0 ? u ** 6 : k % 3 === 1 ? 1 - u ** 6 : u;
+    const target = x * L;
+    const diff = Math.abs(c.lengthAt(c.tAtLength(target)) - target);
     const e = Math.min(diff, L - diff) / L;
-    if (e > worst) { worst = e; worstCase = [p, s, x]; }
+    if (e > worst) {
+      worst = e;
+      worstCase = [p, s, x];
+    }
   }
 }
 console.log("worst", worst, JSON.stringify(worstCase));

@@ -4,7 +4,12 @@
 import { mkdirSync, writeFileSync } from "node:fs";
 import seedrandom from "seedrandom";
 import {
-  buildContour, drawViaPoints, generate, samplePointsAtFractions, samplePointsAtTimeFractions, type Contour,
+  buildContour,
+  drawViaPoints,
+  generate,
+  samplePointsAtFractions,
+  samplePointsAtTimeFractions,
+  type Contour,
 } from "../src/core/index.ts";
 import { seedAlgorithm, seedBuild, seedSample } from "./seedAlgorithm.ts";
 
@@ -66,43 +71,91 @@ function versusSeed(stepSize: number, points: number) {
   const oursSampleMs = time(() => samplePointsAtFractions(contour, u, out), 20, 200);
   const table = seedBuild(via, stepSize);
   const seedSampleMs = time(() => seedSample(table, points, seedrandom("versus/points")), 3, 200);
-  return { stepSize, points, seedMs, oursMs, speedup: seedMs / oursMs, seedSampleMs, oursSampleMs, samplingSpeedup: seedSampleMs / oursSampleMs };
+  return {
+    stepSize,
+    points,
+    seedMs,
+    oursMs,
+    speedup: seedMs / oursMs,
+    seedSampleMs,
+    oursSampleMs,
+    samplingSpeedup: seedSampleMs / oursSampleMs,
+  };
 }
 
 // --- build time --------------------------------------------------------------------------------
 function buildFigures(viaPointCount: number, stepSize: number, seeds: number) {
   const vias = Array.from({ length: seeds }, (_, k) => drawViaPoints({ viaPointCount, stepSize }, `build-${k}`));
   let pieces = 0;
-  const ms = time(() => {
-    pieces = 0;
-    for (const via of vias) pieces += buildContour(via, stepSize).arcLengthPieces;
-  }, 3, 300);
+  const ms = time(
+    () => {
+      pieces = 0;
+      for (const via of vias) pieces += buildContour(via, stepSize).arcLengthPieces;
+    },
+    3,
+    300,
+  );
   return { viaPointCount, stepSize, msPerContour: ms / seeds, piecesPerSegment: pieces / (seeds * viaPointCount) };
 }
 
 const results = {
   machine: { node: process.version, platform: process.platform, arch: process.arch },
-  sampling: [5, 100, 10_000].map((n) => ({ viaPointCount: n, ...samplingFigures(generate({ viaPointCount: n }, "sampling").contour) })),
+  sampling: [5, 100, 10_000].map((n) => ({
+    viaPointCount: n,
+    ...samplingFigures(generate({ viaPointCount: n }, "sampling").contour),
+  })),
   versusSeed: [versusSeed(10, 1000), versusSeed(1000, 1000)],
   buildByStepSize: [0.5, 10, 1000, 10_000].map((T) => buildFigures(5, T, 200)),
   buildByViaPoints: [5, 100, 10_000].map((n) => buildFigures(n, 10, n === 10_000 ? 1 : n === 100 ? 10 : 200)),
-  accuracy: [0.5, 10, 1000].map((T) => ({ stepSize: T, worstRelativeError: worstInverseError(generate({ stepSize: T }, "accuracy").contour) })),
+  accuracy: [0.5, 10, 1000].map((T) => ({
+    stepSize: T,
+    worstRelativeError: worstInverseError(generate({ stepSize: T }, "accuracy").contour),
+  })),
 };
 
 const f = (v: number, d = 2) => v.toFixed(d);
 console.log("\nUniform-by-arc-length sampling vs one evaluation at a random t (same process, 10^6 points)");
-console.table(results.sampling.map((r) => ({ n: r.viaPointCount, "naive ns/pt": f(r.naiveNsPerPoint), "uniform ns/pt": f(r.uniformNsPerPoint), ratio: f(r.ratio) })));
+console.table(
+  results.sampling.map((r) => ({
+    n: r.viaPointCount,
+    "naive ns/pt": f(r.naiveNsPerPoint),
+    "uniform ns/pt": f(r.uniformNsPerPoint),
+    ratio: f(r.ratio),
+  })),
+);
 console.log("Against the seed document's algorithm (100 samples per time unit, linear scan per point), n = 5");
-console.table(results.versusSeed.map((r) => ({
-  T: r.stepSize, points: r.points, "seed ms": f(r.seedMs), "ours ms (generate)": f(r.oursMs, 3), "speed-up": f(r.speedup, 0),
-  "seed sampling ms": f(r.seedSampleMs), "ours sampling ms": f(r.oursSampleMs, 4), "sampling speed-up": f(r.samplingSpeedup, 0),
-})));
+console.table(
+  results.versusSeed.map((r) => ({
+    T: r.stepSize,
+    points: r.points,
+    "seed ms": f(r.seedMs),
+    "ours ms (generate)": f(r.oursMs, 3),
+    "speed-up": f(r.speedup, 0),
+    "seed sampling ms": f(r.seedSampleMs),
+    "ours sampling ms": f(r.oursSampleMs, 4),
+    "sampling speed-up": f(r.samplingSpeedup, 0),
+  })),
+);
 console.log("Contour build time against STEP_SIZE (n = 5, mean of 200 seeds)");
-console.table(results.buildByStepSize.map((r) => ({ T: r.stepSize, "ms": f(r.msPerContour, 3), "pieces/segment": f(r.piecesPerSegment, 1) })));
+console.table(
+  results.buildByStepSize.map((r) => ({
+    T: r.stepSize,
+    ms: f(r.msPerContour, 3),
+    "pieces/segment": f(r.piecesPerSegment, 1),
+  })),
+);
 console.log("Contour build time against VIA_POINT_COUNT (T = 10)");
-console.table(results.buildByViaPoints.map((r) => ({ n: r.viaPointCount, "ms": f(r.msPerContour, 2), "pieces/segment": f(r.piecesPerSegment, 1) })));
+console.table(
+  results.buildByViaPoints.map((r) => ({
+    n: r.viaPointCount,
+    ms: f(r.msPerContour, 2),
+    "pieces/segment": f(r.piecesPerSegment, 1),
+  })),
+);
 console.log("Worst |lengthAt(tAtLength(s)) − s| / L over 10^5 samples");
-console.table(results.accuracy.map((r) => ({ T: r.stepSize, "worst error / L": r.worstRelativeError.toExponential(2) })));
+console.table(
+  results.accuracy.map((r) => ({ T: r.stepSize, "worst error / L": r.worstRelativeError.toExponential(2) })),
+);
 
 mkdirSync(new URL("./results/", import.meta.url), { recursive: true });
 writeFileSync(new URL("./results/core.json", import.meta.url), `${JSON.stringify(results, null, 2)}\n`);

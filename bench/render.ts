@@ -51,26 +51,39 @@ async function main(): Promise<void> {
       const page = await context.newPage();
       progress(`n = ${n}: loading`);
       await page.goto(`${served.url}?seed=${SEED}&n=${n}`);
-      await page.waitForFunction(() => {
-        const hooks = (window as unknown as { quinticLoops?: Hooks }).quinticLoops;
-        return hooks !== undefined && hooks.snapshot().frames > 0;
-      }, undefined, { timeout: 120_000 });
+      await page.waitForFunction(
+        () => {
+          const hooks = (window as unknown as { quinticLoops?: Hooks }).quinticLoops;
+          return hooks !== undefined && hooks.snapshot().frames > 0;
+        },
+        undefined,
+        { timeout: 120_000 },
+      );
       progress(`n = ${n}: first frame drawn`);
-      const result = await page.evaluate(({ warm, cold }) => {
-        const hooks = (window as unknown as { quinticLoops: Hooks }).quinticLoops;
-        hooks.configure({ playing: false, mode: "trail", velocity: true, acceleration: true });
-        hooks.benchmark(10, false); // warm-up: JIT, layers, polyline cache
-        return { warm: hooks.benchmark(warm, false), cold: hooks.benchmark(cold, true) };
-      }, { warm: WARM_FRAMES, cold: COLD_FRAMES });
-      const penResult = await page.evaluate(({ warm }) => {
-        const hooks = (window as unknown as { quinticLoops: Hooks }).quinticLoops;
-        hooks.configure({ mode: "pen" });
-        hooks.benchmark(10, false);
-        return hooks.benchmark(warm, false);
-      }, { warm: WARM_FRAMES });
-      const warm = stats(result.warm), cold = stats(result.cold), pen = stats(penResult);
+      const result = await page.evaluate(
+        ({ warm, cold }) => {
+          const hooks = (window as unknown as { quinticLoops: Hooks }).quinticLoops;
+          hooks.configure({ playing: false, mode: "trail", velocity: true, acceleration: true });
+          hooks.benchmark(10, false); // warm-up: JIT, layers, polyline cache
+          return { warm: hooks.benchmark(warm, false), cold: hooks.benchmark(cold, true) };
+        },
+        { warm: WARM_FRAMES, cold: COLD_FRAMES },
+      );
+      const penResult = await page.evaluate(
+        ({ warm }) => {
+          const hooks = (window as unknown as { quinticLoops: Hooks }).quinticLoops;
+          hooks.configure({ mode: "pen" });
+          hooks.benchmark(10, false);
+          return hooks.benchmark(warm, false);
+        },
+        { warm: WARM_FRAMES },
+      );
+      const warm = stats(result.warm),
+        cold = stats(result.cold),
+        pen = stats(penResult);
       rows.push({
-        viaPoints: n, targetMs: target,
+        viaPoints: n,
+        targetMs: target,
         frameMs: { median: round(warm.median), p95: round(warm.p95), max: round(warm.max) },
         penFrameMs: { median: round(pen.median), p95: round(pen.p95) },
         uncachedFrameMs: { median: round(cold.median), max: round(cold.max) },
@@ -96,9 +109,15 @@ async function main(): Promise<void> {
       date: new Date().toISOString(),
       browser: `Chromium ${browser.version()} (headless, --disable-gpu)`,
       viewport: { ...VIEWPORT, devicePixelRatio: DPR },
-      frame: "full redraw: canvas (contour, fading trail, via points, random points, tracing point, velocity and acceleration arrows) and plots, flushed to pixels",
+      frame:
+        "full redraw: canvas (contour, fading trail, via points, random points, tracing point, velocity and acceleration arrows) and plots, flushed to pixels",
       rows,
-      firstFrameMs: { median: round(first.median), max: round(first.max), targetMs: FIRST_FRAME_TARGET, meetsTarget: first.median <= FIRST_FRAME_TARGET },
+      firstFrameMs: {
+        median: round(first.median),
+        max: round(first.max),
+        targetMs: FIRST_FRAME_TARGET,
+        meetsTarget: first.median <= FIRST_FRAME_TARGET,
+      },
     };
 
     console.log(`\nRender benchmark, ${report.browser}, ${VIEWPORT.width}×${VIEWPORT.height} @ dpr ${DPR}\n`);
@@ -109,7 +128,9 @@ async function main(): Promise<void> {
         `${String(r.viaPoints).padStart(10)} | ${r.frameMs.median.toFixed(2).padStart(9)} ms | ${r.frameMs.p95.toFixed(2).padStart(6)} ms | ${r.penFrameMs.p95.toFixed(2).padStart(4)} ms | ${r.uncachedFrameMs.median.toFixed(2).padStart(12)} ms | ${String(r.targetMs).padStart(3)} ms | ${r.meetsTarget ? "yes" : "NO"}`,
       );
     }
-    console.log(`\nfirst frame after navigation: median ${report.firstFrameMs.median} ms, max ${report.firstFrameMs.max} ms (target ${FIRST_FRAME_TARGET} ms) ${report.firstFrameMs.meetsTarget ? "ok" : "NOT MET"}\n`);
+    console.log(
+      `\nfirst frame after navigation: median ${report.firstFrameMs.median} ms, max ${report.firstFrameMs.max} ms (target ${FIRST_FRAME_TARGET} ms) ${report.firstFrameMs.meetsTarget ? "ok" : "NOT MET"}\n`,
+    );
 
     const dir = join(ROOT, "bench", "results");
     await mkdir(dir, { recursive: true });

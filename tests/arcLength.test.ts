@@ -50,7 +50,8 @@ function speedMinima(c: Contour, t0: number, t1: number): number[] {
   const T = c.stepSize;
   for (let k = 0; k <= 1024 * c.viaPointCount; k++) grid.add(t0 + ((t1 - t0) * k) / (1024 * c.viaPointCount));
   for (let i = 0; i <= c.viaPointCount; i++) {
-    for (let k = 1; k <= 45; k++) for (const t of [i * T - T * 2 ** -k, i * T + T * 2 ** -k]) if (t > t0 && t < t1) grid.add(t);
+    for (let k = 1; k <= 45; k++)
+      for (const t of [i * T - T * 2 ** -k, i * T + T * 2 ** -k]) if (t > t0 && t < t1) grid.add(t);
   }
   const ts = [...grid].sort((a, b) => a - b);
   const speeds = ts.map((t) => speedAt(c, t));
@@ -163,7 +164,11 @@ const relative = (a: number, b: number) => Math.abs(a - b) / Math.max(Math.abs(b
 describe("arc length", () => {
   it("is exact on contours along an axis, where every turning point is a cusp", () => {
     const axisContour = fc.array(
-      fc.record({ x: fc.integer({ min: -800, max: 800 }), vx: fc.integer({ min: -500, max: 500 }), ax: fc.integer({ min: -100, max: 100 }) }),
+      fc.record({
+        x: fc.integer({ min: -800, max: 800 }),
+        vx: fc.integer({ min: -500, max: 500 }),
+        ax: fc.integer({ min: -100, max: 100 }),
+      }),
       { minLength: 1, maxLength: 6 },
     );
     fc.assert(
@@ -195,11 +200,17 @@ describe("arc length", () => {
 
   it("makes lengthAt monotone in t", () => {
     fc.assert(
-      fc.property(params(5), seed, fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), (p, s, f, g) => {
-        const c = generate(p, s).contour;
-        const [a, b] = [f, g].sort((x, y) => x - y).map((v) => v * c.period * (1 - 1e-12));
-        expect(c.lengthAt(a)).toBeLessThanOrEqual(c.lengthAt(b));
-      }),
+      fc.property(
+        params(5),
+        seed,
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (p, s, f, g) => {
+          const c = generate(p, s).contour;
+          const [a, b] = [f, g].sort((x, y) => x - y).map((v) => v * c.period * (1 - 1e-12));
+          expect(c.lengthAt(a)).toBeLessThanOrEqual(c.lengthAt(b));
+        },
+      ),
       { numRuns: 200 },
     );
     const c = generate({ viaPointCount: 20 }, "monotone").contour;

@@ -121,11 +121,16 @@ describe("buildContour", () => {
 
   it("computes a bounding box that holds every point and is touched", () => {
     const c = generate({ viaPointCount: 7, stepSize: 40 }, "box").contour;
-    let minX = Infinity, maxX = -Infinity, minY = Infinity, maxY = -Infinity;
+    let minX = Infinity,
+      maxX = -Infinity,
+      minY = Infinity,
+      maxY = -Infinity;
     for (let k = 0; k <= 20000; k++) {
       const p = c.pointAt((k / 20000) * c.period);
-      minX = Math.min(minX, p.x); maxX = Math.max(maxX, p.x);
-      minY = Math.min(minY, p.y); maxY = Math.max(maxY, p.y);
+      minX = Math.min(minX, p.x);
+      maxX = Math.max(maxX, p.x);
+      minY = Math.min(minY, p.y);
+      maxY = Math.max(maxY, p.y);
     }
     const tol = 1e-9 * (maxX - minX);
     expect(c.bounds.minX).toBeLessThanOrEqual(minX + tol);
@@ -138,7 +143,10 @@ describe("buildContour", () => {
   });
 
   it("accepts a contour of length zero: every sample is its point", () => {
-    const g = generate({ minX: 5, maxX: 5, minY: -2, maxY: -2, velThresh: 0, accThresh: 0, randPointCount: 4 }, "still");
+    const g = generate(
+      { minX: 5, maxX: 5, minY: -2, maxY: -2, velThresh: 0, accThresh: 0, randPointCount: 4 },
+      "still",
+    );
     const c = g.contour;
     expect(c.length).toBe(0);
     expect(c.pointAtLength(123)).toEqual({ x: 5, y: -2 });
@@ -156,7 +164,9 @@ describe("buildContour", () => {
     expect(() => buildContour([ok], NaN)).toThrow(/stepSize .* got NaN/);
     expect(() => buildContour([ok, { ...ok, vy: NaN }], 1)).toThrow(/viaPoints\[1\]\.vy .* got NaN/);
     expect(() => buildContour([{ ...ok, ax: "1" as never }], 1)).toThrow(TypeError);
-    expect(() => buildContour([{ ...ok, x: 1e300 }], 1)).toThrow(/viaPoints\[0\]\.x must be a number from -1000000000 to 1000000000/);
+    expect(() => buildContour([{ ...ok, x: 1e300 }], 1)).toThrow(
+      /viaPoints\[0\]\.x must be a number from -1000000000 to 1000000000/,
+    );
     const c = buildContour([ok, { ...ok, x: 10 }], 2);
     expect(() => c.pointAt(NaN)).toThrow(/t must be a finite number, got NaN/);
     expect(() => c.tAtLength(Infinity)).toThrow(/s must be a finite number, got Infinity/);
@@ -164,7 +174,10 @@ describe("buildContour", () => {
   });
 
   it("ignores unknown fields of via points and copies them", () => {
-    const pts = [{ x: 0, y: 0, vx: 3, vy: 1, ax: 0, ay: 0, colour: "red" }, { x: 4, y: 1, vx: 0, vy: 2, ax: 1, ay: 0 }];
+    const pts = [
+      { x: 0, y: 0, vx: 3, vy: 1, ax: 0, ay: 0, colour: "red" },
+      { x: 4, y: 1, vx: 0, vy: 2, ax: 1, ay: 0 },
+    ];
     const c = buildContour(pts, 1);
     pts[0].x = 99;
     expect(c.viaPoints[0]).toEqual({ x: 0, y: 0, vx: 3, vy: 1, ax: 0, ay: 0 });

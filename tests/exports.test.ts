@@ -24,7 +24,11 @@ function worstDeviation(contour: Contour, xy: ArrayLike<number>, t: ArrayLike<nu
 
 describe("flattenContour", () => {
   it("stays within the tolerance of the true curve, at small and large step sizes", () => {
-    for (const [stepSize, tolerance] of [[10, 0.05], [0.2, 0.05], [300, 5]] as const) {
+    for (const [stepSize, tolerance] of [
+      [10, 0.05],
+      [0.2, 0.05],
+      [300, 5],
+    ] as const) {
       const c = generate({ viaPointCount: 6, stepSize }, `flat-${stepSize}`).contour;
       const line = flattenContour(c, tolerance);
       expect(worstDeviation(c, line.xy, line.t, line.count)).toBeLessThanOrEqual(tolerance);
@@ -45,7 +49,9 @@ describe("flattenContour", () => {
     expect(() => flattenContour(c, 0)).toThrow(/tolerance must be a positive number of world units, got 0/);
     expect(() => flattenContour(c, NaN)).toThrow(RangeError);
     expect(() => flattenContour(c, "1" as never)).toThrow(TypeError);
-    expect(() => flattenContour(null as never, 1)).toThrow(/contour must be a contour from buildContour or generate, got null/);
+    expect(() => flattenContour(null as never, 1)).toThrow(
+      /contour must be a contour from buildContour or generate, got null/,
+    );
     expect(() => flattenContour(c, 1, NaN)).toThrow(/maxPoints/);
   });
 });
@@ -55,7 +61,9 @@ describe("toSVG", () => {
   const svg = toSVG(g.contour, { showViaPoints: true, randomPoints: g.randomPoints });
 
   it("is a standalone SVG document with the path, via points and random points", () => {
-    expect(svg.startsWith('<?xml version="1.0" encoding="UTF-8"?>\n<svg xmlns="http://www.w3.org/2000/svg"')).toBe(true);
+    expect(svg.startsWith('<?xml version="1.0" encoding="UTF-8"?>\n<svg xmlns="http://www.w3.org/2000/svg"')).toBe(
+      true,
+    );
     expect(svg.trimEnd().endsWith("</svg>")).toBe(true);
     expect(svg.match(/<circle /g)).toHaveLength(5 + 7);
     expect(svg).toMatch(/<path d="M[-\d.]+ [-\d.]+L/);
@@ -73,7 +81,10 @@ describe("toSVG", () => {
   it("draws a contour of length zero as its point in a one-unit picture", () => {
     const still = generate({ minX: 5, maxX: 5, minY: 7, maxY: 7, velThresh: 0, accThresh: 0 }, "still");
     const doc = toSVG(still.contour, { showViaPoints: true, randomPoints: still.randomPoints });
-    const viewBox = doc.match(/viewBox="([^"]+)"/)![1].split(" ").map(Number);
+    const viewBox = doc
+      .match(/viewBox="([^"]+)"/)![1]
+      .split(" ")
+      .map(Number);
     expect(viewBox[2]).toBeGreaterThan(0);
     expect(viewBox[3]).toBeGreaterThan(0);
     expect(doc).not.toMatch(/NaN|r="0"/);
@@ -82,7 +93,9 @@ describe("toSVG", () => {
   it("checks its options", () => {
     expect(() => toSVG(g.contour, null as never)).toThrow(/options must be an object/);
     expect(() => toSVG(g.contour, { width: "100" as never })).toThrow(TypeError);
-    expect(() => toSVG(g.contour, { randomPoints: [{ x: NaN, y: 0, t: 0, s: 0 }] })).toThrow(/randomPoints\[0\] must have finite numbers/);
+    expect(() => toSVG(g.contour, { randomPoints: [{ x: NaN, y: 0, t: 0, s: 0 }] })).toThrow(
+      /randomPoints\[0\] must have finite numbers/,
+    );
     expect(() => toSVG(g.contour, { tolerance: -1 })).toThrow(/tolerance must be a number of world units above/);
     expect(() => toSVG(g.contour, { stroke: '"><script>' })).toThrow(/stroke must be a CSS colour/);
     expect(() => toSVG({} as never)).toThrow(TypeError);
@@ -93,7 +106,13 @@ describe("toJSON", () => {
   it("holds the format version, seed, params, via points, coefficients, length and random points", () => {
     const g = generate({ viaPointCount: 3, randPointCount: 2 }, "json");
     const doc = JSON.parse(toJSON(g));
-    expect(doc).toMatchObject({ format: "quintic-loops", formatVersion: 1, seed: "json", query: "seed=json&n=3", params: g.params });
+    expect(doc).toMatchObject({
+      format: "quintic-loops",
+      formatVersion: 1,
+      seed: "json",
+      query: "seed=json&n=3",
+      params: g.params,
+    });
     expect(doc.viaPoints).toEqual(g.viaPoints);
     expect(doc.segments).toHaveLength(3);
     expect(doc.segments[1]).toEqual(g.contour.segmentCoefficients(1));

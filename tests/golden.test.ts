@@ -14,7 +14,10 @@ describe("format v1 freeze", () => {
     expect(golden.cases.map(({ seed, params }) => ({ seed, params }))).toEqual(GOLDEN_CASES);
   });
 
-  it.each(golden.cases.map((c, k) => [k, c] as const))("case %i reproduces its JSON export to the byte", (_, { seed, params, json }) => {
-    expect(toJSON(generate(params, seed))).toBe(`${JSON.stringify(json, null, 2)}\n`);
-  });
+  it.each(golden.cases.map((c, k) => [k, c] as const))(
+    "case %i reproduces its JSON export to the byte",
+    (_, { seed, params, json }) => {
+      expect(toJSON(generate(params, seed))).toBe(`${JSON.stringify(json, null, 2)}\n`);
+    },
+  );
 });

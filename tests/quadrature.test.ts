@@ -22,7 +22,9 @@ describe("Gauss–Kronrod constants", () => {
 describe("rootsInInterval", () => {
   it("finds every root, however close together", () => {
     // (x − 0.3)(x − 0.3 − 1e-7)(x − 0.8)
-    const a = 0.3, b = 0.3 + 1e-7, c = 0.8;
+    const a = 0.3,
+      b = 0.3 + 1e-7,
+      c = 0.8;
     const poly = [-a * b * c, a * b + a * c + b * c, -(a + b + c), 1];
     const roots = rootsInInterval(poly, 0, 1);
     expect(roots).toHaveLength(3);

@@ -1,6 +1,14 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { DEFAULT_PARAMS, PARAM_SPECS, correctParam, generate, parseQuery, resolveParams, toQuery } from "../src/core/index.ts";
+import {
+  DEFAULT_PARAMS,
+  PARAM_SPECS,
+  correctParam,
+  generate,
+  parseQuery,
+  resolveParams,
+  toQuery,
+} from "../src/core/index.ts";
 import { params } from "./support/arbitraries.ts";
 
 describe("toQuery / parseQuery", () => {
@@ -25,7 +33,17 @@ describe("toQuery / parseQuery", () => {
   it("reads SPEC.md's keys", () => {
     const q = parseQuery("seed=s&n=9&r=3&T=2.5&x0=-10&x1=10&y0=-5&y1=5&v=7&a=8&fv=1");
     expect(q.problems).toEqual([]);
-    expect(q.params).toEqual({ viaPointCount: 9, randPointCount: 3, stepSize: 2.5, minX: -10, maxX: 10, minY: -5, maxY: 5, velThresh: 7, accThresh: 8 });
+    expect(q.params).toEqual({
+      viaPointCount: 9,
+      randPointCount: 3,
+      stepSize: 2.5,
+      minX: -10,
+      maxX: 10,
+      minY: -5,
+      maxY: 5,
+      velThresh: 7,
+      accThresh: 8,
+    });
     expect(PARAM_SPECS.map((s) => s.key)).toEqual(["n", "r", "T", "x0", "x1", "y0", "y1", "v", "a"]);
   });
 
@@ -37,7 +55,9 @@ describe("toQuery / parseQuery", () => {
     expect(q.params.randPointCount).toBe(100_000);
     expect([q.params.minX, q.params.maxX]).toEqual([100, 900]);
     expect(q.params.velThresh).toBe(3);
-    expect(q.problems.join("\n")).toMatch(/n="abc" is not a number; using 5 \(allowed: a whole number from 1 to 10000\)/);
+    expect(q.problems.join("\n")).toMatch(
+      /n="abc" is not a number; using 5 \(allowed: a whole number from 1 to 10000\)/,
+    );
     expect(q.problems.join("\n")).toMatch(/T="-1" is out of range; using 0.001/);
     expect(q.problems.join("\n")).toMatch(/x0=900 is above x1=100; swapped them/);
     expect(q.problems.join("\n")).toMatch(/v="2.6" is not a whole number; using 3/);
@@ -65,20 +85,38 @@ describe("toQuery / parseQuery", () => {
     const keys = fc.constantFrom("seed", "n", "r", "T", "x0", "x1", "y0", "y1", "v", "a", "fv", "<b>", "");
     const junk = fc.oneof(
       fc.string({ maxLength: 30 }),
-      fc.constantFrom("", "NaN", "Infinity", "-Infinity", "1e308", "-0", "0x10", "  7 ", "5e-400", "<script>alert(1)</script>", "%00", "１２"),
+      fc.constantFrom(
+        "",
+        "NaN",
+        "Infinity",
+        "-Infinity",
+        "1e308",
+        "-0",
+        "0x10",
+        "  7 ",
+        "5e-400",
+        "<script>alert(1)</script>",
+        "%00",
+        "１２",
+      ),
       fc.double().map(String),
       fc.integer().map(String),
     );
-    const query = fc.array(fc.tuple(keys, junk), { maxLength: 20 }).map((pairs) => pairs.map(([k, v]) => `${encodeURIComponent(k)}=${encodeURIComponent(v)}`).join("&"));
+    const query = fc
+      .array(fc.tuple(keys, junk), { maxLength: 20 })
+      .map((pairs) => pairs.map(([k, v]) => `${encodeURIComponent(k)}=${encodeURIComponent(v)}`).join("&"));
     fc.assert(
-      fc.property(fc.oneof(query, fc.string({ maxLength: 200 }), fc.string({ unit: "binary", maxLength: 100 })), (q) => {
-        const parsed = parseQuery(q);
-        expect(() => resolveParams(parsed.params)).not.toThrow();
-        if (parsed.seed !== null) expect([...parsed.seed].length).toBeLessThanOrEqual(64);
-        for (const problem of parsed.problems) expect(problem.length).toBeLessThan(300);
-        const round = parseQuery(toQuery(parsed.params, parsed.seed ?? "s"));
-        expect(round.params).toEqual(parsed.params);
-      }),
+      fc.property(
+        fc.oneof(query, fc.string({ maxLength: 200 }), fc.string({ unit: "binary", maxLength: 100 })),
+        (q) => {
+          const parsed = parseQuery(q);
+          expect(() => resolveParams(parsed.params)).not.toThrow();
+          if (parsed.seed !== null) expect([...parsed.seed].length).toBeLessThanOrEqual(64);
+          for (const problem of parsed.problems) expect(problem.length).toBeLessThan(300);
+          const round = parseQuery(toQuery(parsed.params, parsed.seed ?? "s"));
+          expect(round.params).toEqual(parsed.params);
+        },
+      ),
       { numRuns: 1000 },
     );
     // and the state generates a contour with no NaN
@@ -104,9 +142,15 @@ describe("correctParam", () => {
   it("keeps valid values and corrects the rest to the nearest allowed", () => {
     expect(correctParam("viaPointCount", 12)).toEqual({ value: 12 });
     expect(correctParam("viaPointCount", "12")).toEqual({ value: 12 });
-    expect(correctParam("viaPointCount", 0)).toMatchObject({ value: 1, problem: expect.stringMatching(/n=.0. is out of range; using 1/) });
+    expect(correctParam("viaPointCount", 0)).toMatchObject({
+      value: 1,
+      problem: expect.stringMatching(/n=.0. is out of range; using 1/),
+    });
     expect(correctParam("stepSize", NaN)).toMatchObject({ value: 10 });
-    expect(correctParam("accThresh", "lots")).toMatchObject({ value: 100, problem: expect.stringMatching(/not a number/) });
+    expect(correctParam("accThresh", "lots")).toMatchObject({
+      value: 100,
+      problem: expect.stringMatching(/not a number/),
+    });
     expect(correctParam("minX", {})).toMatchObject({ value: 0 });
     expect(() => correctParam("zz" as never, 1)).toThrow(/name must be one of viaPointCount/);
   });

@@ -33,9 +33,18 @@ describe("quinticCoefficients", () => {
     const threshold = fc.integer({ min: -LIMITS.maxThreshold, max: LIMITS.maxThreshold });
     const step = fc.double({ min: LIMITS.minStepSize, max: LIMITS.maxStepSize, noNaN: true });
     fc.assert(
-      fc.property(coordinate, threshold, threshold, coordinate, threshold, threshold, step, (p0, v0, a0, p1, v1, a1, T) => {
-        expectExact([p0, v0, a0, p1, v1, a1, T]);
-      }),
+      fc.property(
+        coordinate,
+        threshold,
+        threshold,
+        coordinate,
+        threshold,
+        threshold,
+        step,
+        (p0, v0, a0, p1, v1, a1, T) => {
+          expectExact([p0, v0, a0, p1, v1, a1, T]);
+        },
+      ),
       { numRuns: 400 },
     );
   });
@@ -45,12 +54,17 @@ describe("quinticCoefficients", () => {
     expectExact([0, 100, 0, 1, 100, 0, 0.01]);
     expectExact([0, 0, 0, 0, 0, 0, 7.3]);
     fc.assert(
-      fc.property(fc.integer({ min: 1, max: 1000 }), fc.double({ min: 0.001, max: 100, noNaN: true }), fc.integer({ min: -5, max: 5 }), (k, T, nudge) => {
-        // choose p1 so that the c5 numerator nearly vanishes
-        const v = k;
-        const p1 = Math.round(v * T) + nudge;
-        expectExact([0, v, 0, p1, v, 0, T]);
-      }),
+      fc.property(
+        fc.integer({ min: 1, max: 1000 }),
+        fc.double({ min: 0.001, max: 100, noNaN: true }),
+        fc.integer({ min: -5, max: 5 }),
+        (k, T, nudge) => {
+          // choose p1 so that the c5 numerator nearly vanishes
+          const v = k;
+          const p1 = Math.round(v * T) + nudge;
+          expectExact([0, v, 0, p1, v, 0, T]);
+        },
+      ),
       { numRuns: 300 },
     );
   });
@@ -61,6 +75,8 @@ describe("quinticCoefficients", () => {
     expect(() => quinticCoefficients(0, 0, 0, 0, 0, 0, 0)).toThrow(/T must be a number from 0.001 to 10000, got 0/);
     expect(() => quinticCoefficients(0, 0, 0, 0, 0, 0, -1)).toThrow(RangeError);
     expect(() => quinticCoefficients(0, "1" as unknown as number, 0, 0, 0, 0, 1)).toThrow(TypeError);
-    expect(() => quinticCoefficients(1e308, 0, 0, -1e308, 0, 0, 1)).toThrow(/p0 must be a number from -1000000000 to 1000000000, got 1e\+308/);
+    expect(() => quinticCoefficients(1e308, 0, 0, -1e308, 0, 0, 1)).toThrow(
+      /p0 must be a number from -1000000000 to 1000000000, got 1e\+308/,
+    );
   });
 });

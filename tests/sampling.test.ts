@@ -1,5 +1,11 @@
 import { describe, expect, it } from "vitest";
-import { evenlySpacedPoints, generate, naiveRandomPoints, randomPoints, samplePointsAtFractions } from "../src/core/index.ts";
+import {
+  evenlySpacedPoints,
+  generate,
+  naiveRandomPoints,
+  randomPoints,
+  samplePointsAtFractions,
+} from "../src/core/index.ts";
 
 /** Kolmogorov–Smirnov statistic of values in [0, 1) against the uniform distribution. */
 function ksStatistic(values: number[]): number {
@@ -50,8 +56,12 @@ describe("random points", () => {
     expect(() => randomPoints(c, 2.5, "s")).toThrow(RangeError);
     expect(() => randomPoints(c, 2, "")).toThrow(/seed must be 1 to 64 characters long, got 0/);
     expect(() => evenlySpacedPoints(c, NaN)).toThrow(/m must be a whole number/);
-    expect(() => randomPoints(null as never, 1, "s")).toThrow(/contour must be a contour from buildContour or generate/);
-    expect(() => samplePointsAtFractions(c, new Float64Array([1]), new Float64Array(2))).toThrow(/fractions\[0\] must be in \[0, 1\), got 1/);
+    expect(() => randomPoints(null as never, 1, "s")).toThrow(
+      /contour must be a contour from buildContour or generate/,
+    );
+    expect(() => samplePointsAtFractions(c, new Float64Array([1]), new Float64Array(2))).toThrow(
+      /fractions\[0\] must be in \[0, 1\), got 1/,
+    );
   });
 });
 
@@ -71,6 +81,7 @@ describe("evenlySpacedPoints", () => {
     const fractions = Float64Array.from({ length: 64 }, (_, k) => k / 64);
     const out = new Float64Array(128);
     samplePointsAtFractions(c, fractions, out);
-    for (let k = 0; k < 64; k++) expect([out[2 * k], out[2 * k + 1]]).toEqual(Object.values(c.pointAtLength(fractions[k] * c.length)));
+    for (let k = 0; k < 64; k++)
+      expect([out[2 * k], out[2 * k + 1]]).toEqual(Object.values(c.pointAtLength(fractions[k] * c.length)));
   });
 });

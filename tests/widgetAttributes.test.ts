@@ -6,7 +6,11 @@ import { DEFAULT_PARAMS, parseQuery } from "../src/core/index.ts";
 import { readAttributes } from "../src/widget/attributes.ts";
 import { embedSnippets, escapeAttribute } from "../src/core/index.ts";
 
-const read = (attributes: Record<string, string>) => readAttributes((name) => attributes[name] ?? null, () => "fresh-seed-10");
+const read = (attributes: Record<string, string>) =>
+  readAttributes(
+    (name) => attributes[name] ?? null,
+    () => "fresh-seed-10",
+  );
 
 describe("readAttributes", () => {
   it("replaces a seed that no link can carry (half a surrogate pair) with a fresh one, saying why", () => {
@@ -19,7 +23,16 @@ describe("readAttributes", () => {
     const { config, problems } = read({});
     expect(config.params).toEqual(DEFAULT_PARAMS);
     expect(config.seed).toBe("fresh-seed-10");
-    expect(config.display).toMatchObject({ autoplay: true, speed: 1, pacing: "time", controls: false, theme: "auto", mode: "trail", appLink: true, appUrl: null });
+    expect(config.display).toMatchObject({
+      autoplay: true,
+      speed: 1,
+      pacing: "time",
+      controls: false,
+      theme: "auto",
+      mode: "trail",
+      appLink: true,
+      appUrl: null,
+    });
     expect(problems).toEqual([]);
   });
 
@@ -31,7 +44,16 @@ describe("readAttributes", () => {
   });
 
   it("replaces each bad value with one sentence naming the attribute and the value used", () => {
-    const { config, problems } = read({ n: "lots", t: "-3", seed: "", autoplay: "maybe", controls: "", "no-app-link": "", speed: "99", pacing: "fast" });
+    const { config, problems } = read({
+      n: "lots",
+      t: "-3",
+      seed: "",
+      autoplay: "maybe",
+      controls: "",
+      "no-app-link": "",
+      speed: "99",
+      pacing: "fast",
+    });
     expect(config.params.viaPointCount).toBe(5);
     expect(config.params.stepSize).toBe(0.001);
     expect(config.seed).toBe("fresh-seed-10");
@@ -56,21 +78,31 @@ describe("readAttributes", () => {
 
 describe("embedSnippets", () => {
   it("names a bad base address instead of failing inside URL", () => {
-    expect(() => embedSnippets("seed=x", "not a url")).toThrow(/baseUrl must be an absolute address such as location.href, got "not a url"/);
+    expect(() => embedSnippets("seed=x", "not a url")).toThrow(
+      /baseUrl must be an absolute address such as location.href, got "not a url"/,
+    );
     expect(() => embedSnippets(5 as never, "https://example.org/")).toThrow(TypeError);
   });
 
   it("writes the module tag with non-default attributes and the iframe of embed.html", () => {
-    const { script, iframe } = embedSnippets("?seed=misty-heron-42&n=7&T=2.5", "https://example.org/loops/index.html?seed=old");
+    const { script, iframe } = embedSnippets(
+      "?seed=misty-heron-42&n=7&T=2.5",
+      "https://example.org/loops/index.html?seed=old",
+    );
     expect(script).toBe(
       '<script type="module" src="https://example.org/loops/widget/quintic-loop.js"></script>\n' +
-      '<quintic-loop seed="misty-heron-42" n="7" T="2.5"></quintic-loop>',
+        '<quintic-loop seed="misty-heron-42" n="7" T="2.5"></quintic-loop>',
     );
-    expect(iframe).toBe('<iframe src="https://example.org/loops/embed.html?seed=misty-heron-42&amp;n=7&amp;T=2.5" title="Quintic loop" width="480" height="360" loading="lazy"></iframe>');
+    expect(iframe).toBe(
+      '<iframe src="https://example.org/loops/embed.html?seed=misty-heron-42&amp;n=7&amp;T=2.5" title="Quintic loop" width="480" height="360" loading="lazy"></iframe>',
+    );
   });
 
   it("escapes whatever the seed holds", () => {
-    const { script, iframe } = embedSnippets(`seed=${encodeURIComponent('"><script>alert(1)</script>')}`, "https://example.org/");
+    const { script, iframe } = embedSnippets(
+      `seed=${encodeURIComponent('"><script>alert(1)</script>')}`,
+      "https://example.org/",
+    );
     expect(script).toContain('seed="&quot;&gt;&lt;script&gt;alert(1)&lt;/script&gt;"');
     expect(script.match(/<script/g)).toHaveLength(1);
     expect(iframe).not.toMatch(/[<>"]script/);

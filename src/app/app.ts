@@ -2,11 +2,27 @@
 // panel, keyboard, pointer, URL and exports to it. Drawing is src/render's job.
 
 import {
-  ORDERED_PAIRS, PARAM_SPEC, embedSnippets, generate, randomSeedWord, toQuery, type Generated, type ParamName,
+  ORDERED_PAIRS,
+  PARAM_SPEC,
+  embedSnippets,
+  generate,
+  randomSeedWord,
+  toQuery,
+  type Generated,
+  type ParamName,
 } from "../core/index.ts";
 import {
-  ContourPainter, advanceTime, fitView, prepareScene, themeFor, wrapTime, type Insets, type Scene,
-  type Theme, type View, type Viewport,
+  ContourPainter,
+  advanceTime,
+  fitView,
+  prepareScene,
+  themeFor,
+  wrapTime,
+  type Insets,
+  type Scene,
+  type Theme,
+  type View,
+  type Viewport,
 } from "../render/index.ts";
 import { exportCSV, exportJSON, exportPNG, exportSVG } from "./exports.ts";
 import { buildHelp } from "./help.ts";
@@ -63,7 +79,12 @@ export class App implements PanelHost {
   private lastReadout = -Infinity;
   private frames = 0;
 
-  constructor(private readonly el: AppElements, start: UrlState, reducedMotion: boolean, dark: boolean) {
+  constructor(
+    private readonly el: AppElements,
+    start: UrlState,
+    reducedMotion: boolean,
+    dark: boolean,
+  ) {
     this.state = initialState(start.params, start.seed, reducedMotion);
     this.theme = themeFor(dark);
     const context = (canvas: HTMLCanvasElement, alpha: boolean) => {
@@ -71,7 +92,11 @@ export class App implements PanelHost {
       if (!ctx) throw new Error("this browser gives no 2D canvas context");
       return ctx;
     };
-    this.painter = new ContourPainter({ curve: context(el.stage, false), marks: context(el.marks, true), moving: context(el.moving, true) });
+    this.painter = new ContourPainter({
+      curve: context(el.stage, false),
+      marks: context(el.marks, true),
+      moving: context(el.moving, true),
+    });
     this.toast = new Toast(el.toast);
     this.plots = new PlotsPanel(el.plots, el.plotCanvas, el.coefficients, () => this.requestDraw());
     el.unshifted.addEventListener("change", () => {
@@ -136,7 +161,9 @@ export class App implements PanelHost {
   setParam(name: ParamName, value: number, finished: boolean): string | null {
     const params = this.state.params;
     if (params[name] === value) return null;
-    const crossed = ORDERED_PAIRS.filter(([lo, hi]) => (lo === name ? value : params[lo]) > (hi === name ? value : params[hi]));
+    const crossed = ORDERED_PAIRS.filter(
+      ([lo, hi]) => (lo === name ? value : params[lo]) > (hi === name ? value : params[hi]),
+    );
     // Typing "1200" passes through "1": moving the partner bound then would lose its value for
     // good. Keep the previous contour until the typing ends and the order can be enforced.
     if (!finished && crossed.length > 0) return null;
@@ -222,7 +249,9 @@ export class App implements PanelHost {
     const text = `${script}\n\n${iframe}\n`;
     const fallback = () => this.message(`Copy these snippets: ${text}`);
     if (!navigator.clipboard) return fallback();
-    navigator.clipboard.writeText(text).then(() => this.message("Embed snippets copied: a script tag and an iframe"), fallback);
+    navigator.clipboard
+      .writeText(text)
+      .then(() => this.message("Embed snippets copied: a script tag and an iframe"), fallback);
   }
 
   message(text: string): void {
@@ -273,7 +302,11 @@ export class App implements PanelHost {
 
   private resize(): void {
     const canvas = this.el.stage;
-    const viewport: Viewport = { width: canvas.clientWidth, height: canvas.clientHeight, dpr: window.devicePixelRatio || 1 };
+    const viewport: Viewport = {
+      width: canvas.clientWidth,
+      height: canvas.clientHeight,
+      dpr: window.devicePixelRatio || 1,
+    };
     this.painter.resize(viewport);
     if (this.viewAuto) this.fitNow();
     this.requestDraw();
@@ -283,7 +316,10 @@ export class App implements PanelHost {
   private insets(viewport: Viewport): Insets {
     const insets = { top: 48, right: 0, bottom: 0, left: 0 };
     // Before the panel exists: where it is going to be (fixed at the top right, PANEL_WIDTH wide).
-    const gui = this.panel?.gui.domElement.getBoundingClientRect() ?? { width: PANEL_WIDTH, left: viewport.width - PANEL_WIDTH };
+    const gui = this.panel?.gui.domElement.getBoundingClientRect() ?? {
+      width: PANEL_WIDTH,
+      left: viewport.width - PANEL_WIDTH,
+    };
     if (gui.width > 0 && gui.left > viewport.width / 2) insets.right = viewport.width - gui.left + 8;
     if (this.state.showPlots && !this.el.plots.hidden) {
       const plots = this.el.plots.getBoundingClientRect();
@@ -298,9 +334,10 @@ export class App implements PanelHost {
   private fitNow(): void {
     const viewport = this.painter.getViewport();
     const p = this.state.params;
-    const box = this.state.framing === "viaBox"
-      ? { minX: p.minX, maxX: p.maxX, minY: p.minY, maxY: p.maxY }
-      : this.scene.contour.bounds;
+    const box =
+      this.state.framing === "viaBox"
+        ? { minX: p.minX, maxX: p.maxX, minY: p.minY, maxY: p.maxY }
+        : this.scene.contour.bounds;
     this.view = fitView(box, viewport, 0.05, this.insets(viewport));
   }
 
@@ -331,7 +368,13 @@ export class App implements PanelHost {
   };
 
   private drawNow(plots = true): void {
-    this.painter.draw({ scene: this.scene, view: this.view, t: this.state.t, options: this.state.display, theme: this.theme });
+    this.painter.draw({
+      scene: this.scene,
+      view: this.view,
+      t: this.state.t,
+      options: this.state.display,
+      theme: this.theme,
+    });
     if (plots) this.plots.draw(this.scene, this.state.t, this.state.unshifted, this.theme);
     if (this.frames++ === 0) performance.mark("quintic:first-frame");
   }
@@ -339,8 +382,7 @@ export class App implements PanelHost {
   private updateReadout(): void {
     const c = this.scene.contour;
     const digits = (v: number) => (Math.abs(v) >= 1e6 ? v.toExponential(3) : v.toFixed(2));
-    this.el.readout.textContent =
-      `seed ${this.state.seed} · n = ${c.viaPointCount} · t = ${digits(this.state.t)} of ${digits(c.period)} · L = ${digits(c.length)}`;
+    this.el.readout.textContent = `seed ${this.state.seed} · n = ${c.viaPointCount} · t = ${digits(this.state.t)} of ${digits(c.period)} · L = ${digits(c.length)}`;
   }
 
   // ---- for tests and the benchmark ----
@@ -353,7 +395,13 @@ export class App implements PanelHost {
       frames: this.frames,
       seed: this.state.seed,
       period: this.scene.contour.period,
-      canvas: { width: this.el.stage.width, height: this.el.stage.height, cssWidth: vp.width, cssHeight: vp.height, dpr: vp.dpr },
+      canvas: {
+        width: this.el.stage.width,
+        height: this.el.stage.height,
+        cssWidth: vp.width,
+        cssHeight: vp.height,
+        dpr: vp.dpr,
+      },
     };
   }
 

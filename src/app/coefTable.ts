@@ -46,8 +46,7 @@ export class CoefficientTable {
   setContour(contour: Contour): void {
     this.contour = contour;
     this.shown = "";
-    this.summary.textContent =
-      `${contour.viaPointCount} segments, T = ${contour.stepSize}, lap n·T = ${contour.period}, length L = ${contour.length.toFixed(3)}`;
+    this.summary.textContent = `${contour.viaPointCount} segments, T = ${contour.stepSize}, lap n·T = ${contour.period}, length L = ${contour.length.toFixed(3)}`;
     this.spacer.style.height = `${2 * contour.viaPointCount * ROW_HEIGHT}px`;
     // Closed (as on load): the rows wait for the box to open (its toggle renders them), so a
     // new loop costs no rows nobody sees and no layout read.

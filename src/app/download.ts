@@ -19,6 +19,10 @@ export function saveText(name: string, text: string, type: string): void {
 
 /** A file name from a seed, which may hold anything a link carried. */
 export function fileBase(seed: string): string {
-  const safe = seed.normalize("NFKD").replace(/[^A-Za-z0-9_-]+/g, "_").replace(/^_+|_+$/g, "").slice(0, 48);
+  const safe = seed
+    .normalize("NFKD")
+    .replace(/[^A-Za-z0-9_-]+/g, "_")
+    .replace(/^_+|_+$/g, "")
+    .slice(0, 48);
   return `quintic-loop-${safe || "seed"}`;
 }

@@ -14,13 +14,19 @@ export function bindPointer(canvas: HTMLCanvasElement, control: ViewControl): vo
   const pointers = new Map<number, { x: number; y: number }>();
   let pinch: { distance: number } | null = null;
 
-  canvas.addEventListener("wheel", (event) => {
-    event.preventDefault();
-    const unit = event.deltaMode === 1 ? 16 : event.deltaMode === 2 ? 400 : 1;
-    const factor = Math.exp(-event.deltaY * unit * (event.ctrlKey ? 0.01 : 0.0015));
-    const r = canvas.getBoundingClientRect();
-    control.setView(zoomAt(control.getView(), control.getViewport(), factor, event.clientX - r.left, event.clientY - r.top));
-  }, { passive: false });
+  canvas.addEventListener(
+    "wheel",
+    (event) => {
+      event.preventDefault();
+      const unit = event.deltaMode === 1 ? 16 : event.deltaMode === 2 ? 400 : 1;
+      const factor = Math.exp(-event.deltaY * unit * (event.ctrlKey ? 0.01 : 0.0015));
+      const r = canvas.getBoundingClientRect();
+      control.setView(
+        zoomAt(control.getView(), control.getViewport(), factor, event.clientX - r.left, event.clientY - r.top),
+      );
+    },
+    { passive: false },
+  );
 
   canvas.addEventListener("pointerdown", (event) => {
     canvas.setPointerCapture(event.pointerId);
@@ -42,7 +48,8 @@ export function bindPointer(canvas: HTMLCanvasElement, control: ViewControl): vo
       const [a, b] = [...pointers.values()];
       const distance = Math.hypot(a.x - b.x, a.y - b.y);
       const r = canvas.getBoundingClientRect();
-      const mx = (a.x + b.x) / 2 - r.left, my = (a.y + b.y) / 2 - r.top;
+      const mx = (a.x + b.x) / 2 - r.left,
+        my = (a.y + b.y) / 2 - r.top;
       let view = panBy(control.getView(), (now.x - last.x) / 2, (now.y - last.y) / 2);
       if (pinch.distance > 0) view = zoomAt(view, control.getViewport(), distance / pinch.distance, mx, my);
       pinch.distance = distance;

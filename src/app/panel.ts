@@ -4,7 +4,13 @@
 
 import GUI, { type Controller, type NumberController } from "lil-gui";
 import {
-  LIMITS, PARAM_SPECS, correctParam, describeRange, isDecimalNumber, type ContourParams, type ParamName,
+  LIMITS,
+  PARAM_SPECS,
+  correctParam,
+  describeRange,
+  isDecimalNumber,
+  type ContourParams,
+  type ParamName,
 } from "../core/index.ts";
 import { SPEED_RANGE } from "../render/index.ts";
 import { SVG_HINT } from "./exports.ts";
@@ -52,7 +58,10 @@ export class Panel {
   private readonly buttons: Record<string, () => void>;
   private readonly fields: ContourParams;
 
-  constructor(container: HTMLElement, private readonly host: PanelHost) {
+  constructor(
+    container: HTMLElement,
+    private readonly host: PanelHost,
+  ) {
     const state = host.state;
     this.fields = { ...state.params };
     // lil-gui's stylesheet comes bundled (main.ts), not injected: the app then runs under a strict CSP.
@@ -82,7 +91,9 @@ export class Panel {
       const input = (c as unknown as { $input?: HTMLInputElement }).$input;
       input?.addEventListener("change", () => {
         if (!isDecimalNumber(input.value)) {
-          host.message(`${spec.seedName}: ${JSON.stringify(input.value.slice(0, 20))} is not a number; keeping ${state.params[spec.name]}`);
+          host.message(
+            `${spec.seedName}: ${JSON.stringify(input.value.slice(0, 20))} is not a number; keeping ${state.params[spec.name]}`,
+          );
           c.updateDisplay();
         }
       });
@@ -91,18 +102,24 @@ export class Panel {
 
     const seed = this.gui.addFolder("Seed");
     this.seedField = { seed: state.seed };
-    this.seedController = seed.add(this.seedField, "seed").name("seed").onFinishChange((value: string) => {
-      // Untrimmed, as a share link and the widget take it: " x" is the loop of ?seed=%20x.
-      const chars = [...value];
-      if (chars.length < LIMITS.minSeedLength) {
-        host.message(`The seed cannot be empty; keeping ${JSON.stringify(state.seed)}`);
-        this.seedField.seed = state.seed;
-        this.seedController.updateDisplay();
-        return;
-      }
-      if (chars.length > LIMITS.maxSeedLength) host.message(`The seed is limited to ${LIMITS.maxSeedLength} characters; using the first ${LIMITS.maxSeedLength}`);
-      host.setSeed(chars.slice(0, LIMITS.maxSeedLength).join(""));
-    });
+    this.seedController = seed
+      .add(this.seedField, "seed")
+      .name("seed")
+      .onFinishChange((value: string) => {
+        // Untrimmed, as a share link and the widget take it: " x" is the loop of ?seed=%20x.
+        const chars = [...value];
+        if (chars.length < LIMITS.minSeedLength) {
+          host.message(`The seed cannot be empty; keeping ${JSON.stringify(state.seed)}`);
+          this.seedField.seed = state.seed;
+          this.seedController.updateDisplay();
+          return;
+        }
+        if (chars.length > LIMITS.maxSeedLength)
+          host.message(
+            `The seed is limited to ${LIMITS.maxSeedLength} characters; using the first ${LIMITS.maxSeedLength}`,
+          );
+        host.setSeed(chars.slice(0, LIMITS.maxSeedLength).join(""));
+      });
     this.seedController.domElement.title = `any text of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters`;
     seed.add(this.buttons, "newSeed").name("New seed (N)");
     seed.add(this.buttons, "link").name("Copy link");
@@ -111,14 +128,26 @@ export class Panel {
     const anim = this.gui.addFolder("Animation");
     this.playController = anim.add(this.buttons, "play").name(state.playing ? "Pause (space)" : "Play (space)");
     anim.add(state, "speed", SPEED_RANGE.min, SPEED_RANGE.max, 0.05).name("speed (laps / 12 s)");
-    this.tController = anim.add(state, "t", 0, 1, 0.001).name("t").decimals(2).onChange((v: number) => host.scrub(v));
-    anim.add(state, "pacing", { "by t (real, uneven speed)": "time", "by arc length (constant speed)": "length" }).name("pacing");
+    this.tController = anim
+      .add(state, "t", 0, 1, 0.001)
+      .name("t")
+      .decimals(2)
+      .onChange((v: number) => host.scrub(v));
+    anim
+      .add(state, "pacing", { "by t (real, uneven speed)": "time", "by arc length (constant speed)": "length" })
+      .name("pacing");
 
     const display = this.gui.addFolder("Display").close();
     const d = state.display;
     const redraw = () => host.displayChanged(false);
-    display.add(d, "mode", { "whole curve + fading trail": "trail", "pen: draw behind the point": "pen" }).name("drawing").onChange(redraw);
-    display.add(state, "framing", { "whole contour": "contour", "via-point box": "viaBox" }).name("frame").onChange(() => host.displayChanged(true));
+    display
+      .add(d, "mode", { "whole curve + fading trail": "trail", "pen: draw behind the point": "pen" })
+      .name("drawing")
+      .onChange(redraw);
+    display
+      .add(state, "framing", { "whole contour": "contour", "via-point box": "viaBox" })
+      .name("frame")
+      .onChange(() => host.displayChanged(true));
     display.add(this.buttons, "fit").name("Fit view (F)");
     display.add(d, "viaPoints").name("via points").onChange(redraw);
     display.add(d, "viaNumbers").name("via point numbers").onChange(redraw);
@@ -131,7 +160,10 @@ export class Panel {
     display.add(d, "acceleration").name("acceleration arrow").onChange(redraw);
     display.add(d, "lineWidth", 0.5, 6, 0.25).name("line width").onChange(redraw);
     display.add(state, "showPlots").name("plots and coefficients").onChange(redraw);
-    hint(display, "Red: random points uniform in arc length (the seed's method). Amber: the same numbers spent uniformly in t, bunched where the point moves slowly.");
+    hint(
+      display,
+      "Red: random points uniform in arc length (the seed's method). Amber: the same numbers spent uniformly in t, bunched where the point moves slowly.",
+    );
 
     const exp = this.gui.addFolder("Export");
     exp.add(this.buttons, "png").name("Export PNG");
@@ -140,7 +172,10 @@ export class Panel {
     exp.add(this.buttons, "csv").name("Export CSV");
     exp.add(state, "csvKind", { "random points": "random", "evenly spaced points": "even" }).name("CSV points");
     exp.add(state, "csvCount", 1, 100_000, 1).name("evenly spaced m");
-    hint(exp, `PNG: the canvas at device resolution. ${SVG_HINT}. JSON: the whole state, identical for the same link. CSV: x, y, t, s.`);
+    hint(
+      exp,
+      `PNG: the canvas at device resolution. ${SVG_HINT}. JSON: the whole state, identical for the same link. CSV: x, y, t, s.`,
+    );
 
     this.setPeriod(1);
   }
@@ -165,7 +200,10 @@ export class Panel {
   }
 
   setPeriod(period: number): void {
-    this.tController.min(0).max(period).step(period / 10_000);
+    this.tController
+      .min(0)
+      .max(period)
+      .step(period / 10_000);
     this.tController.updateDisplay();
   }
 

@@ -28,7 +28,9 @@ export class PlotsPanel {
   }
 
   private measure(): void {
-    const width = this.canvas.clientWidth, height = this.canvas.clientHeight, dpr = window.devicePixelRatio || 1;
+    const width = this.canvas.clientWidth,
+      height = this.canvas.clientHeight,
+      dpr = window.devicePixelRatio || 1;
     if (width === this.size.width && height === this.size.height && dpr === this.size.dpr) return;
     this.size = { width, height, dpr };
     this.painter.resize(this.size);

@@ -64,18 +64,36 @@ export interface ArcLengthMap {
  * fields once, so that the quadrature's inner loop touches no arrays and allocates nothing.
  */
 class SpeedIntegrand {
-  private x1 = 0; private x2 = 0; private x3 = 0; private x4 = 0; private x5 = 0;
-  private y1 = 0; private y2 = 0; private y3 = 0; private y4 = 0; private y5 = 0;
+  private x1 = 0;
+  private x2 = 0;
+  private x3 = 0;
+  private x4 = 0;
+  private x5 = 0;
+  private y1 = 0;
+  private y2 = 0;
+  private y3 = 0;
+  private y4 = 0;
+  private y5 = 0;
   /** Set by integrate(): the Kronrod value and |Kronrod − Gauss|. */
   value = 0;
   error = 0;
   /** Set by derivatives(): |P'|, d|P'|/dw, d²|P'|/dw². */
-  v = 0; v1 = 0; v2 = 0;
+  v = 0;
+  v1 = 0;
+  v2 = 0;
 
   load(c: Float64Array, i: number): void {
     const o = i * SEGMENT_STRIDE;
-    this.x1 = c[o + 1]; this.x2 = c[o + 2]; this.x3 = c[o + 3]; this.x4 = c[o + 4]; this.x5 = c[o + 5];
-    this.y1 = c[o + 7]; this.y2 = c[o + 8]; this.y3 = c[o + 9]; this.y4 = c[o + 10]; this.y5 = c[o + 11];
+    this.x1 = c[o + 1];
+    this.x2 = c[o + 2];
+    this.x3 = c[o + 3];
+    this.x4 = c[o + 4];
+    this.x5 = c[o + 5];
+    this.y1 = c[o + 7];
+    this.y2 = c[o + 8];
+    this.y3 = c[o + 9];
+    this.y4 = c[o + 10];
+    this.y5 = c[o + 11];
   }
 
   // Not Math.hypot: its rounding differs between engines, and lengths must agree to the bit.
@@ -134,8 +152,16 @@ function endAt(f: SpeedIntegrand, w: number): End {
  * (f, g, h, j) at both ends.
  */
 function unitSeptic(
-  f0: number, g0: number, h0: number, j0: number, f1: number, g1: number, h1: number, j1: number,
-  out: Float64Array, o: number,
+  f0: number,
+  g0: number,
+  h0: number,
+  j0: number,
+  f1: number,
+  g1: number,
+  h1: number,
+  j1: number,
+  out: Float64Array,
+  o: number,
 ): void {
   const q2 = h0 / 2;
   const q3 = j0 / 6;
@@ -153,7 +179,6 @@ function unitSeptic(
   out[o + 7] = -20 * r0 + 10 * r1 - 2 * r2 + r3 / 6;
 }
 
-
 /**
  * w(σ) on a piece [a, b] of length ℓ: dw/dσ = ℓ/v, d²w/dσ² = −ℓ² v'/v³,
  * d³w/dσ³ = ℓ³ (3 v'² − v v'') / v⁵, from the speed's derivatives at the ends. Pieces whose
@@ -170,9 +195,16 @@ function inverseInterpolant(a: End, b: End, ell: number, out: Float64Array, o: n
   const va3 = a.v * a.v * a.v;
   const vb3 = b.v * b.v * b.v;
   unitSeptic(
-    a.w, ell / a.v, (-e2 * a.v1) / va3, (e3 * (3 * a.v1 * a.v1 - a.v * a.v2)) / (va3 * a.v * a.v),
-    b.w, ell / b.v, (-e2 * b.v1) / vb3, (e3 * (3 * b.v1 * b.v1 - b.v * b.v2)) / (vb3 * b.v * b.v),
-    out, o,
+    a.w,
+    ell / a.v,
+    (-e2 * a.v1) / va3,
+    (e3 * (3 * a.v1 * a.v1 - a.v * a.v2)) / (va3 * a.v * a.v),
+    b.w,
+    ell / b.v,
+    (-e2 * b.v1) / vb3,
+    (e3 * (3 * b.v1 * b.v1 - b.v * b.v2)) / (vb3 * b.v * b.v),
+    out,
+    o,
   );
 }
 
@@ -204,10 +236,22 @@ function noiseBound(segments: Segments, i: number): (a: number, b: number) => nu
  * ∫_a^b |P'| to QUADRATURE_TOLERANCE of its own value. A piece is resolved relative to its
  * whole length; a short stretch at its start, where the speed may turn at a finer scale, is not.
  */
-function integrateAdaptively(f: SpeedIntegrand, a: number, b: number, noise: (a: number, b: number) => number, depth: number): number {
+function integrateAdaptively(
+  f: SpeedIntegrand,
+  a: number,
+  b: number,
+  noise: (a: number, b: number) => number,
+  depth: number,
+): number {
   f.integrate(a, b);
   const m = 0.5 * (a + b);
-  if (f.error <= 0.1 * QUADRATURE_TOLERANCE * f.value || f.error <= noise(a, b) || depth >= MAX_DEPTH || !(m > a && m < b)) return f.value;
+  if (
+    f.error <= 0.1 * QUADRATURE_TOLERANCE * f.value ||
+    f.error <= noise(a, b) ||
+    depth >= MAX_DEPTH ||
+    !(m > a && m < b)
+  )
+    return f.value;
   return integrateAdaptively(f, a, m, noise, depth + 1) + integrateAdaptively(f, m, b, noise, depth + 1);
 }
 
@@ -319,9 +363,11 @@ function buildPieces(segments: Segments): PieceBuffer {
     const split = (a: End, b: End, m: number, depth: number): void => {
       const mid = endAt(f, m);
       f.integrate(a.w, m);
-      const lv = f.value, le = f.error;
+      const lv = f.value,
+        le = f.error;
       f.integrate(m, b.w);
-      const rv = f.value, re = f.error;
+      const rv = f.value,
+        re = f.error;
       refine(a, mid, lv, le, depth + 1);
       refine(mid, b, rv, re, depth + 1);
     };
@@ -358,7 +404,7 @@ export function buildArcLengthMap(segments: Segments): ArcLengthMap {
     start[k] = sum + carry;
     const x = pieceLength[k];
     const t = sum + x;
-    carry += Math.abs(sum) >= Math.abs(x) ? (sum - t) + x : (x - t) + sum;
+    carry += Math.abs(sum) >= Math.abs(x) ? sum - t + x : x - t + sum;
     sum = t;
     const o = k * RECORD;
     records[o] = start[k];

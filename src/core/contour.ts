@@ -7,8 +7,16 @@ import { wrapModulo } from "./wrap.ts";
 import { rootsInInterval, derivative } from "./polynomial.ts";
 import { quinticCoefficients, type Sextuple } from "./quintic.ts";
 import {
-  buildSegments, coordinatePolynomial, locateTime, pointsAtTimeFractions, quintic, quinticCurvature, quinticSlope,
-  SEGMENT_STRIDE, type Segments, type ViaPoint,
+  buildSegments,
+  coordinatePolynomial,
+  locateTime,
+  pointsAtTimeFractions,
+  quintic,
+  quinticCurvature,
+  quinticSlope,
+  SEGMENT_STRIDE,
+  type Segments,
+  type ViaPoint,
 } from "./segments.ts";
 
 export type { ViaPoint } from "./segments.ts";
@@ -63,17 +71,21 @@ export interface Contour {
 }
 
 function checkViaPoints(viaPoints: unknown): asserts viaPoints is readonly ViaPoint[] {
-  if (!Array.isArray(viaPoints)) throw new TypeError(`viaPoints must be an array of via points, got ${show(viaPoints)}`);
+  if (!Array.isArray(viaPoints))
+    throw new TypeError(`viaPoints must be an array of via points, got ${show(viaPoints)}`);
   if (viaPoints.length < 1 || viaPoints.length > LIMITS.maxViaPoints) {
     throw new RangeError(`viaPoints must hold 1 to ${LIMITS.maxViaPoints} via points, got ${viaPoints.length}`);
   }
   const limit = LIMITS.maxViaMagnitude;
   viaPoints.forEach((p: unknown, i) => {
-    if (p === null || typeof p !== "object") throw new TypeError(`viaPoints[${i}] must be an object { x, y, vx, vy, ax, ay }, got ${show(p)}`);
+    if (p === null || typeof p !== "object")
+      throw new TypeError(`viaPoints[${i}] must be an object { x, y, vx, vy, ax, ay }, got ${show(p)}`);
     for (const key of ["x", "y", "vx", "vy", "ax", "ay"] as const) {
       const v = (p as Record<string, unknown>)[key];
-      if (typeof v !== "number") throw new TypeError(`viaPoints[${i}].${key} must be a number from ${-limit} to ${limit}, got ${show(v)}`);
-      if (!(Math.abs(v) <= limit)) throw new RangeError(`viaPoints[${i}].${key} must be a number from ${-limit} to ${limit}, got ${v}`);
+      if (typeof v !== "number")
+        throw new TypeError(`viaPoints[${i}].${key} must be a number from ${-limit} to ${limit}, got ${show(v)}`);
+      if (!(Math.abs(v) <= limit))
+        throw new RangeError(`viaPoints[${i}].${key} must be a number from ${-limit} to ${limit}, got ${v}`);
     }
   });
 }
@@ -132,7 +144,10 @@ class QuinticContour implements Contour {
   private readonly xy = [0, 0];
   private coefficientCache: (SegmentCoefficients | undefined)[] = [];
 
-  constructor(readonly viaPoints: readonly ViaPoint[], readonly stepSize: number) {
+  constructor(
+    readonly viaPoints: readonly ViaPoint[],
+    readonly stepSize: number,
+  ) {
     this.viaPointCount = viaPoints.length;
     this.period = viaPoints.length * stepSize;
     this.segments = buildSegments(viaPoints, stepSize);
@@ -189,7 +204,10 @@ class QuinticContour implements Contour {
     locateTime(this.segments, checkReal("t", t), this.at);
     const o = this.at.segment * SEGMENT_STRIDE;
     const k = 1 / this.stepSize;
-    return { x: quinticSlope(this.segments.coef, o, this.at.w) * k, y: quinticSlope(this.segments.coef, o + 6, this.at.w) * k };
+    return {
+      x: quinticSlope(this.segments.coef, o, this.at.w) * k,
+      y: quinticSlope(this.segments.coef, o + 6, this.at.w) * k,
+    };
   }
 
   accelerationAt(t: number): Vec2 {

@@ -11,7 +11,7 @@ export function twoSum(a: number, b: number, out: number[]): void {
   const bv = hi - a;
   const av = hi - bv;
   out[0] = hi;
-  out[1] = (a - av) + (b - bv);
+  out[1] = a - av + (b - bv);
 }
 
 /** a · b = hi + lo exactly (no fma in JavaScript, so split each factor in halves). */
@@ -24,7 +24,7 @@ export function twoProduct(a: number, b: number, out: number[]): void {
   const bhi = c - (c - b);
   const blo = b - bhi;
   out[0] = hi;
-  out[1] = alo * blo - (((hi - ahi * bhi) - alo * bhi) - ahi * blo);
+  out[1] = alo * blo - (hi - ahi * bhi - alo * bhi - ahi * blo);
 }
 
 const pair = [0, 0];
@@ -80,6 +80,6 @@ export function divideDoubleDouble(nh: number, nl: number, dh: number, dl: numbe
   twoProduct(q1, dh, pair);
   const ph = pair[0];
   const pl = pair[1];
-  const r = ((nh - ph) - pl) + nl - q1 * dl;
+  const r = nh - ph - pl + nl - q1 * dl;
   return q1 + r / dh;
 }

@@ -19,7 +19,10 @@ const MAX_DEPTH = 40;
 
 /** Bound on |d²/dw² of the quintic at c[o…]| over [m − r, m + r]. */
 function curvatureBound(c: Float64Array, o: number, m: number, r: number): number {
-  const c2 = c[o + 2], c3 = c[o + 3], c4 = c[o + 4], c5 = c[o + 5];
+  const c2 = c[o + 2],
+    c3 = c[o + 3],
+    c4 = c[o + 4],
+    c5 = c[o + 5];
   const d2 = 2 * c2 + m * (6 * c3 + m * (12 * c4 + m * 20 * c5));
   const d3 = 6 * c3 + m * (24 * c4 + m * 60 * c5);
   const d4 = 24 * c4 + m * 120 * c5;
@@ -30,7 +33,8 @@ function curvatureBound(c: Float64Array, o: number, m: number, r: number): numbe
 /** The contour as a closed polyline no farther than `tolerance` (world units) from it. */
 export function flattenContour(contour: Contour, tolerance: number, maxPoints = 4_000_000): Polyline {
   checkContour(contour);
-  if (typeof tolerance !== "number") throw new TypeError(`tolerance must be a positive number of world units, got ${show(tolerance)}`);
+  if (typeof tolerance !== "number")
+    throw new TypeError(`tolerance must be a positive number of world units, got ${show(tolerance)}`);
   if (!(tolerance > 0) || !Number.isFinite(tolerance)) {
     throw new RangeError(`tolerance must be a positive number of world units, got ${show(tolerance)}`);
   }
@@ -43,7 +47,9 @@ export function flattenContour(contour: Contour, tolerance: number, maxPoints = 
   let count = 0;
   const push = (x: number, y: number, t: number) => {
     if (count >= maxPoints) {
-      throw new RangeError(`the contour needs more than ${maxPoints} points at tolerance ${tolerance}; use a larger tolerance`);
+      throw new RangeError(
+        `the contour needs more than ${maxPoints} points at tolerance ${tolerance}; use a larger tolerance`,
+      );
     }
     if (count === ts.length) {
       const bigger = new Float64Array(2 * xy.length);

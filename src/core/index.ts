@@ -2,16 +2,29 @@
 // anyone who imports the package. Everything else in src/core is internal.
 
 export {
-  DEFAULT_PARAMS, LIMITS, PARAM_SPECS, PARAM_SPEC, ORDERED_PAIRS, describeRange, resolveParams,
-  seedProblem, checkSeed,
-  type ContourParams, type ParamName, type ParamSpec,
+  DEFAULT_PARAMS,
+  LIMITS,
+  PARAM_SPECS,
+  PARAM_SPEC,
+  ORDERED_PAIRS,
+  describeRange,
+  resolveParams,
+  seedProblem,
+  checkSeed,
+  type ContourParams,
+  type ParamName,
+  type ParamSpec,
 } from "./params.ts";
 export { quinticCoefficients, type Sextuple } from "./quintic.ts";
 export { drawViaPoints } from "./viaPoints.ts";
 export { buildContour, type Contour, type ViaPoint, type Vec2, type Box, type SegmentCoefficients } from "./contour.ts";
 export { generate, FORMAT_VERSION, type Generated } from "./generate.ts";
 export {
-  randomPoints, naiveRandomPoints, evenlySpacedPoints, samplePointsAtFractions, samplePointsAtTimeFractions,
+  randomPoints,
+  naiveRandomPoints,
+  evenlySpacedPoints,
+  samplePointsAtFractions,
+  samplePointsAtTimeFractions,
   type ContourPoint,
 } from "./sampling.ts";
 export { flattenContour, type Polyline } from "./flatten.ts";

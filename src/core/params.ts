@@ -48,15 +48,96 @@ export const LIMITS = {
 const C = LIMITS.maxCoordinate;
 
 export const PARAM_SPECS: readonly ParamSpec[] = [
-  { name: "viaPointCount", key: "n", seedName: "VIA_POINT_COUNT", integer: true, min: 1, max: LIMITS.maxViaPoints, default: 5, description: "via points the contour visits" },
-  { name: "randPointCount", key: "r", seedName: "RAND_POINT_COUNT", integer: true, min: 0, max: LIMITS.maxRandPoints, default: 2, description: "random points drawn on the contour" },
-  { name: "stepSize", key: "T", seedName: "STEP_SIZE", integer: false, min: LIMITS.minStepSize, max: LIMITS.maxStepSize, default: 10, description: "time from one via point to the next" },
-  { name: "minX", key: "x0", seedName: "MIN_X_POS", integer: true, min: -C, max: C, default: 0, description: "smallest via point x" },
-  { name: "maxX", key: "x1", seedName: "MAX_X_POS", integer: true, min: -C, max: C, default: 800, description: "largest via point x" },
-  { name: "minY", key: "y0", seedName: "MIN_Y_POS", integer: true, min: -C, max: C, default: 0, description: "smallest via point y" },
-  { name: "maxY", key: "y1", seedName: "MAX_Y_POS", integer: true, min: -C, max: C, default: 600, description: "largest via point y" },
-  { name: "velThresh", key: "v", seedName: "VEL_THRESH", integer: true, min: 0, max: LIMITS.maxThreshold, default: 500, description: "via velocities drawn in [-v, v]" },
-  { name: "accThresh", key: "a", seedName: "ACC_THRESH", integer: true, min: 0, max: LIMITS.maxThreshold, default: 100, description: "via accelerations drawn in [-a, a]" },
+  {
+    name: "viaPointCount",
+    key: "n",
+    seedName: "VIA_POINT_COUNT",
+    integer: true,
+    min: 1,
+    max: LIMITS.maxViaPoints,
+    default: 5,
+    description: "via points the contour visits",
+  },
+  {
+    name: "randPointCount",
+    key: "r",
+    seedName: "RAND_POINT_COUNT",
+    integer: true,
+    min: 0,
+    max: LIMITS.maxRandPoints,
+    default: 2,
+    description: "random points drawn on the contour",
+  },
+  {
+    name: "stepSize",
+    key: "T",
+    seedName: "STEP_SIZE",
+    integer: false,
+    min: LIMITS.minStepSize,
+    max: LIMITS.maxStepSize,
+    default: 10,
+    description: "time from one via point to the next",
+  },
+  {
+    name: "minX",
+    key: "x0",
+    seedName: "MIN_X_POS",
+    integer: true,
+    min: -C,
+    max: C,
+    default: 0,
+    description: "smallest via point x",
+  },
+  {
+    name: "maxX",
+    key: "x1",
+    seedName: "MAX_X_POS",
+    integer: true,
+    min: -C,
+    max: C,
+    default: 800,
+    description: "largest via point x",
+  },
+  {
+    name: "minY",
+    key: "y0",
+    seedName: "MIN_Y_POS",
+    integer: true,
+    min: -C,
+    max: C,
+    default: 0,
+    description: "smallest via point y",
+  },
+  {
+    name: "maxY",
+    key: "y1",
+    seedName: "MAX_Y_POS",
+    integer: true,
+    min: -C,
+    max: C,
+    default: 600,
+    description: "largest via point y",
+  },
+  {
+    name: "velThresh",
+    key: "v",
+    seedName: "VEL_THRESH",
+    integer: true,
+    min: 0,
+    max: LIMITS.maxThreshold,
+    default: 500,
+    description: "via velocities drawn in [-v, v]",
+  },
+  {
+    name: "accThresh",
+    key: "a",
+    seedName: "ACC_THRESH",
+    integer: true,
+    min: 0,
+    max: LIMITS.maxThreshold,
+    default: 100,
+    description: "via accelerations drawn in [-a, a]",
+  },
 ];
 
 export const PARAM_SPEC: Readonly<Record<ParamName, ParamSpec>> = Object.fromEntries(
@@ -128,8 +209,10 @@ export function resolveParams(params: Partial<ContourParams> = {}): ContourParam
 const LONE_SURROGATE = /[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?<![\uD800-\uDBFF])[\uDC00-\uDFFF]/;
 
 export function seedProblem(seed: unknown): string | null {
-  if (typeof seed !== "string") return `seed must be a string of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters, got ${show(seed)}`;
-  if (LONE_SURROGATE.test(seed)) return "seed must be well-formed text (it holds half of a surrogate pair, which a link cannot carry)";
+  if (typeof seed !== "string")
+    return `seed must be a string of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters, got ${show(seed)}`;
+  if (LONE_SURROGATE.test(seed))
+    return "seed must be well-formed text (it holds half of a surrogate pair, which a link cannot carry)";
   const length = [...seed].length;
   if (length < LIMITS.minSeedLength || length > LIMITS.maxSeedLength) {
     return `seed must be ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters long, got ${length}`;

@@ -40,7 +40,7 @@ function bracketedRoot(p: Float64Array, dp: Float64Array, deg: number, lo: numbe
   for (let i = 0; i < 200; i++) {
     const fx = horner(p, 0, deg, x);
     if (fx === 0) return x;
-    if ((fx < 0) === (flo < 0)) lo = x;
+    if (fx < 0 === flo < 0) lo = x;
     else hi = x;
     // Newton where it stays inside the bracket, bisection otherwise
     const next = x - fx / horner(dp, 0, deg - 1, x);
@@ -80,7 +80,7 @@ export function rootsInInterval(c: ArrayLike<number>, lo: number, hi: number): n
       const fb = horner(p, 0, k, b);
       if (fa === 0) {
         if (a > lo) next.push(a);
-      } else if (fb !== 0 && (fa < 0) !== (fb < 0)) {
+      } else if (fb !== 0 && fa < 0 !== fb < 0) {
         next.push(bracketedRoot(p, chain[k - 1], k, a, b, fa));
       }
       a = b;

@@ -4,8 +4,18 @@
 
 import { FORMAT_VERSION } from "./generate.ts";
 import {
-  DEFAULT_PARAMS, LIMITS, ORDERED_PAIRS, PARAM_SPECS, PARAM_SPEC, describeRange, nearestAllowed,
-  checkSeed, resolveParams, show, type ContourParams, type ParamSpec,
+  DEFAULT_PARAMS,
+  LIMITS,
+  ORDERED_PAIRS,
+  PARAM_SPECS,
+  PARAM_SPEC,
+  describeRange,
+  nearestAllowed,
+  checkSeed,
+  resolveParams,
+  show,
+  type ContourParams,
+  type ParamSpec,
 } from "./params.ts";
 
 export const SEED_KEY = "seed";
@@ -47,7 +57,8 @@ function readNumber(spec: ParamSpec, text: string): { value: number; problem?: s
   const allowed = `allowed: ${describeRange(spec)}`;
   const trimmed = text.trim();
   if (trimmed === "") return { value: fallback, problem: `${key} is empty; using ${fallback} (${allowed})` };
-  if (!NUMBER.test(trimmed)) return { value: fallback, problem: `${key}=${show(text)} is not a number; using ${fallback} (${allowed})` };
+  if (!NUMBER.test(trimmed))
+    return { value: fallback, problem: `${key}=${show(text)} is not a number; using ${fallback} (${allowed})` };
   const raw = Number(trimmed);
   const value = nearestAllowed(spec, raw);
   if (value !== raw) {
@@ -61,7 +72,10 @@ function readNumber(spec: ParamSpec, text: string): { value: number; problem?: s
 export function truncateSeed(seed: string): { seed: string; problem?: string } {
   const cut = [...seed].slice(0, LIMITS.maxSeedLength).join("");
   if (cut === seed) return { seed };
-  return { seed: cut, problem: `seed is longer than ${LIMITS.maxSeedLength} characters; using its first ${LIMITS.maxSeedLength}` };
+  return {
+    seed: cut,
+    problem: `seed is longer than ${LIMITS.maxSeedLength} characters; using its first ${LIMITS.maxSeedLength}`,
+  };
 }
 
 /** Swaps each min/max pair that arrived the wrong way round, saying so. */
@@ -107,7 +121,9 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
     }
     if (key === FORMAT_KEY) {
       if (value.trim() !== String(FORMAT_VERSION)) {
-        problems.push(`format version fv=${show(value)} is not one this release knows; reading the link as version ${FORMAT_VERSION}`);
+        problems.push(
+          `format version fv=${show(value)} is not one this release knows; reading the link as version ${FORMAT_VERSION}`,
+        );
       }
       continue;
     }
@@ -141,7 +157,10 @@ export function correctParam(name: keyof ContourParams, input: unknown): { value
   }
   const text = typeof input === "number" ? String(input) : typeof input === "string" ? input : "";
   if (typeof input !== "number" && typeof input !== "string") {
-    return { value: spec.default, problem: `${spec.key}=${show(input)} is not a number; using ${spec.default} (allowed: ${describeRange(spec)})` };
+    return {
+      value: spec.default,
+      problem: `${spec.key}=${show(input)} is not a number; using ${spec.default} (allowed: ${describeRange(spec)})`,
+    };
   }
   return readNumber(spec, text);
 }

@@ -15,20 +15,25 @@ const pair = [0, 0];
 
 /** Exact terms of α(p1 − p0) + (β1 v1 + β0 v0) T + (γ0 a0 + γ1 a1) T². */
 function numeratorTerms(
-  alpha: number, beta1: number, beta0: number, gamma0: number, gamma1: number,
-  p0: number, v0: number, a0: number, p1: number, v1: number, a1: number,
-  T: number, T2: readonly number[],
+  alpha: number,
+  beta1: number,
+  beta0: number,
+  gamma0: number,
+  gamma1: number,
+  p0: number,
+  v0: number,
+  a0: number,
+  p1: number,
+  v1: number,
+  a1: number,
+  T: number,
+  T2: readonly number[],
 ): number[] {
   twoSum(p1, -p0, pair);
   const dp = [pair[1], pair[0]];
   const vel = sumExpansion([...scaleTerms([v1], beta1), ...scaleTerms([v0], beta0)]);
   const acc = sumExpansion([...scaleTerms([a0], gamma0), ...scaleTerms([a1], gamma1)]);
-  return [
-    ...scaleTerms(dp, alpha),
-    ...scaleTerms(vel, T),
-    ...scaleTerms(acc, T2[0]),
-    ...scaleTerms(acc, T2[1]),
-  ];
+  return [...scaleTerms(dp, alpha), ...scaleTerms(vel, T), ...scaleTerms(acc, T2[0]), ...scaleTerms(acc, T2[1])];
 }
 
 /** T^k as a double-double, relative error about 2^-104 · k. */
@@ -63,13 +68,21 @@ function checkFinite(name: string, value: unknown): asserts value is number {
  * document's formulas, each within one rounding of the exact value.
  */
 export function quinticCoefficients(
-  p0: number, v0: number, a0: number, p1: number, v1: number, a1: number, T: number,
+  p0: number,
+  v0: number,
+  a0: number,
+  p1: number,
+  v1: number,
+  a1: number,
+  T: number,
 ): Sextuple {
   const args = { p0, v0, a0, p1, v1, a1 };
   for (const [name, value] of Object.entries(args)) {
     checkFinite(name, value);
     if (Math.abs(value) > LIMITS.maxViaMagnitude) {
-      throw new RangeError(`${name} must be a number from ${-LIMITS.maxViaMagnitude} to ${LIMITS.maxViaMagnitude}, got ${value}`);
+      throw new RangeError(
+        `${name} must be a number from ${-LIMITS.maxViaMagnitude} to ${LIMITS.maxViaMagnitude}, got ${value}`,
+      );
     }
   }
   checkFinite("T", T);
@@ -89,8 +102,14 @@ export function quinticCoefficients(
  * q''(0) = h0 and q(1) = f1, q'(1) = g1, q''(1) = h1.
  */
 export function unitQuintic(
-  f0: number, g0: number, h0: number, f1: number, g1: number, h1: number,
-  out: Float64Array, offset: number,
+  f0: number,
+  g0: number,
+  h0: number,
+  f1: number,
+  g1: number,
+  h1: number,
+  out: Float64Array,
+  offset: number,
 ): void {
   const d = f1 - f0;
   out[offset] = f0;

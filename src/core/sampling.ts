@@ -15,7 +15,8 @@ export interface ContourPoint {
 }
 
 function checkCount(name: string, count: unknown, max: number): number {
-  if (typeof count !== "number") throw new TypeError(`${name} must be a whole number from 0 to ${max}, got ${show(count)}`);
+  if (typeof count !== "number")
+    throw new TypeError(`${name} must be a whole number from 0 to ${max}, got ${show(count)}`);
   if (!Number.isInteger(count) || count < 0 || count > max) {
     throw new RangeError(`${name} must be a whole number from 0 to ${max}, got ${count}`);
   }
@@ -31,7 +32,8 @@ function checkBatch(contour: unknown, fractions: unknown, out: unknown): asserts
     throw new RangeError(`out must hold 2 numbers a point: ${2 * fractions.length} or more, got ${out.length}`);
   }
   for (let k = 0; k < fractions.length; k++) {
-    if (!(fractions[k] >= 0 && fractions[k] < 1)) throw new RangeError(`fractions[${k}] must be in [0, 1), got ${fractions[k]}`);
+    if (!(fractions[k] >= 0 && fractions[k] < 1))
+      throw new RangeError(`fractions[${k}] must be in [0, 1), got ${fractions[k]}`);
   }
 }
 

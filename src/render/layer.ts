@@ -9,9 +9,10 @@ export interface Layer {
 }
 
 export function createLayer(width: number, height: number): Layer {
-  const canvas = typeof OffscreenCanvas !== "undefined"
-    ? new OffscreenCanvas(width, height)
-    : Object.assign(document.createElement("canvas"), { width, height });
+  const canvas =
+    typeof OffscreenCanvas !== "undefined"
+      ? new OffscreenCanvas(width, height)
+      : Object.assign(document.createElement("canvas"), { width, height });
   const ctx = canvas.getContext("2d") as Ctx2D | null;
   if (ctx === null) throw new Error("no 2D canvas context available");
   return { canvas, ctx };

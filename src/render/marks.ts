@@ -36,8 +36,14 @@ function strokeChunks(s: Surface, xy: Float64Array, from: number, to: number): v
 
 /** Strokes polyline points from..to, one colour after the other. */
 export function strokeRange(
-  s: Surface, scene: Scene, line: ScenePolyline, from: number, to: number,
-  options: DisplayOptions, theme: Theme, colour: string,
+  s: Surface,
+  scene: Scene,
+  line: ScenePolyline,
+  from: number,
+  to: number,
+  options: DisplayOptions,
+  theme: Theme,
+  colour: string,
 ): void {
   const { ctx } = s;
   ctx.lineWidth = line.count > DENSE_POINTS ? 1 : options.lineWidth * s.dpr;
@@ -56,8 +62,20 @@ export function strokeRange(
   for (let c = 0; c < colours.length; c++) {
     ctx.strokeStyle = colours[c];
     ctx.beginPath();
-    for (let i = first + ((c - (first % colours.length)) + colours.length) % colours.length; i <= last; i += colours.length) {
-      tracePolyline(ctx, line.xy, Math.max(from, line.segmentStart[i]), Math.min(to, line.segmentStart[i + 1]), s.tf, s.width, s.height);
+    for (
+      let i = first + ((c - (first % colours.length) + colours.length) % colours.length);
+      i <= last;
+      i += colours.length
+    ) {
+      tracePolyline(
+        ctx,
+        line.xy,
+        Math.max(from, line.segmentStart[i]),
+        Math.min(to, line.segmentStart[i + 1]),
+        s.tf,
+        s.width,
+        s.height,
+      );
     }
     ctx.stroke();
   }
@@ -71,8 +89,10 @@ export function drawViaBox(s: Surface, scene: Scene, theme: Theme): void {
   ctx.strokeStyle = theme.viaBox;
   ctx.lineWidth = s.dpr;
   ctx.setLineDash([4 * s.dpr, 4 * s.dpr]);
-  const x0 = a * p.minX + e, x1 = a * p.maxX + e;
-  const y0 = d * p.maxY + f, y1 = d * p.minY + f;
+  const x0 = a * p.minX + e,
+    x1 = a * p.maxX + e;
+  const y0 = d * p.maxY + f,
+    y1 = d * p.minY + f;
   ctx.strokeRect(x0, y0, Math.max(x1 - x0, 1), Math.max(y1 - y0, 1));
   ctx.restore();
 }

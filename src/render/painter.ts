@@ -101,14 +101,17 @@ export class ContourPainter {
     for (const ctx of this.contexts()) out.ctx.drawImage(ctx.canvas, 0, 0);
     const canvas = out.canvas;
     if ("convertToBlob" in canvas) return canvas.convertToBlob({ type: "image/png" });
-    return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error("PNG encoding failed"))), "image/png"));
+    return new Promise((resolve, reject) =>
+      canvas.toBlob((b) => (b ? resolve(b) : reject(new Error("PNG encoding failed"))), "image/png"),
+    );
   }
 
   draw(frame: Frame): void {
     const { scene, view, t, options, theme } = frame;
     const vp = this.viewport;
     const { curve: curveCtx, marks: marksCtx, moving: movingCtx } = this.layers;
-    const W = curveCtx.canvas.width, H = curveCtx.canvas.height;
+    const W = curveCtx.canvas.width,
+      H = curveCtx.canvas.height;
     const tf = deviceTransform(view, vp);
     const line = scene.polyline(TOLERANCE_PX / view.scale);
     const surface = (ctx: Ctx2D): Surface => ({ ctx, width: W, height: H, dpr: vp.dpr, tf });
@@ -126,14 +129,21 @@ export class ContourPainter {
     // Curve: whole, or (pen) grown from where the last frame stopped.
     const curveKey = `${theme.name}|${options.mode}|${options.colourSegments}|${options.lineWidth}|${W}x${H}`;
     const c = this.curve;
-    const curveValid = !this.single && c.key === curveKey && c.scene === scene && c.line === line && c.view !== null && sameView(c.view, view);
+    const curveValid =
+      !this.single &&
+      c.key === curveKey &&
+      c.scene === scene &&
+      c.line === line &&
+      c.view !== null &&
+      sameView(c.view, view);
     const paintBackground = () => {
       curveCtx.fillStyle = theme.background;
       curveCtx.fillRect(0, 0, W, H);
     };
     if (pen) {
       if (curveValid && tracerIndex >= c.drawnTo) {
-        if (tracerIndex > c.drawnTo) strokeRange(surface(curveCtx), scene, line, c.drawnTo, tracerIndex, options, theme, theme.curve);
+        if (tracerIndex > c.drawnTo)
+          strokeRange(surface(curveCtx), scene, line, c.drawnTo, tracerIndex, options, theme, theme.curve);
       } else {
         paintBackground();
         strokeRange(surface(curveCtx), scene, line, 0, tracerIndex, options, theme, theme.curve);
@@ -168,7 +178,8 @@ export class ContourPainter {
     const reach = Math.max(options.lineWidth + 2, 8) * vp.dpr;
     if (pen) {
       // The last bit, from the polyline to the exact tracing point.
-      const qx = tf[0] * line.xy[2 * tracerIndex] + tf[2], qy = tf[1] * line.xy[2 * tracerIndex + 1] + tf[3];
+      const qx = tf[0] * line.xy[2 * tracerIndex] + tf[2],
+        qy = tf[1] * line.xy[2 * tracerIndex + 1] + tf[3];
       movingCtx.beginPath();
       movingCtx.moveTo(qx, qy);
       movingCtx.lineTo(px, py);
@@ -186,14 +197,24 @@ export class ContourPainter {
     drawTracer(moving, scene, t, px, py, options, theme);
     if (box[0] <= box[2]) {
       const pad = reach;
-      box[0] -= pad; box[1] -= pad; box[2] += pad; box[3] += pad;
+      box[0] -= pad;
+      box[1] -= pad;
+      box[2] += pad;
+      box[3] += pad;
     }
   }
 
   /** The last stretch of the lap behind the tracing point, fading with age. */
   private drawTrail(
-    s: Surface, scene: Scene, line: ScenePolyline, t: number, px: number, py: number,
-    options: DisplayOptions, theme: Theme, box: DirtyBox,
+    s: Surface,
+    scene: Scene,
+    line: ScenePolyline,
+    t: number,
+    px: number,
+    py: number,
+    options: DisplayOptions,
+    theme: Theme,
+    box: DirtyBox,
   ): void {
     const { period, stepSize } = scene.contour;
     const span = Math.min(0.25 * period, 1.5 * stepSize);
@@ -227,7 +248,16 @@ export class ContourPainter {
         if (current === from) ctx.moveTo(tf[0] * line.xy[2 * from] + tf[2], tf[1] * line.xy[2 * from + 1] + tf[3]);
         ctx.lineTo(px, py);
       } else {
-        tracePolyline(ctx, line.xy, from, Math.min(line.count - 1, indexAtTime(line, b) + 1), tf, s.width, s.height, box);
+        tracePolyline(
+          ctx,
+          line.xy,
+          from,
+          Math.min(line.count - 1, indexAtTime(line, b) + 1),
+          tf,
+          s.width,
+          s.height,
+          box,
+        );
       }
       ctx.stroke();
     }

@@ -12,11 +12,20 @@ export interface PlotOptions {
   unshifted: boolean;
 }
 
-const LEFT = 52, RIGHT = 10, TOP = 16, BOTTOM = 18, GAP = 10;
+const LEFT = 52,
+  RIGHT = 10,
+  TOP = 16,
+  BOTTOM = 18,
+  GAP = 10;
 /** Segment boundaries are marked up to this many segments. */
 const MAX_BOUNDARIES = 400;
 
-interface Box { x: number; y: number; w: number; h: number }
+interface Box {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
 
 function formatValue(v: number): string {
   if (v === 0) return "0";
@@ -70,7 +79,10 @@ export class PlotPainter {
     scene.contour.writePointAt(t, this.point, 0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const [bx, by] = this.boxes();
-    const ranges: [number, number][] = [[bounds.minX, bounds.maxX], [bounds.minY, bounds.maxY]];
+    const ranges: [number, number][] = [
+      [bounds.minX, bounds.maxX],
+      [bounds.minY, bounds.maxY],
+    ];
     [bx, by].forEach((box, axis) => {
       const x = box.x + (span > 0 ? (local / span) * box.w : 0);
       const [lo, hi] = ranges[axis];
@@ -98,7 +110,10 @@ export class PlotPainter {
     const { period, stepSize: T, viaPointCount: n, bounds } = contour;
     const span = options.unshifted ? T : period;
     const boxes = this.boxes();
-    const ranges: [number, number][] = [[bounds.minX, bounds.maxX], [bounds.minY, bounds.maxY]];
+    const ranges: [number, number][] = [
+      [bounds.minX, bounds.maxX],
+      [bounds.minY, bounds.maxY],
+    ];
     const names = ["x(t)", "y(t)"];
     const colours = [theme.plotX, theme.plotY];
     ctx.font = "10px system-ui, sans-serif";
@@ -114,7 +129,7 @@ export class PlotPainter {
       if (!options.unshifted && n > 1 && n <= MAX_BOUNDARIES) {
         ctx.beginPath();
         for (let i = 1; i < n; i++) {
-          const x = Math.round(box.x + (i * T / period) * box.w) + 0.5;
+          const x = Math.round(box.x + ((i * T) / period) * box.w) + 0.5;
           ctx.moveTo(x, box.y);
           ctx.lineTo(x, box.y + box.h);
         }
@@ -149,14 +164,25 @@ export class PlotPainter {
   }
 
   /** The lap's curve as, per pixel column, first → min → max → last: exact for dense data. */
-  private envelope(ctx: Ctx2D, scene: Scene, axis: number, box: Box, mapY: (v: number) => number, colour: string): void {
+  private envelope(
+    ctx: Ctx2D,
+    scene: Scene,
+    axis: number,
+    box: Box,
+    mapY: (v: number) => number,
+    colour: string,
+  ): void {
     const b = scene.contour.bounds;
     const line = scene.polyline(Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-9) / 4000);
     const period = scene.contour.period;
     const columns = Math.max(1, Math.round(box.w * this.viewport.dpr));
     ctx.strokeStyle = colour;
     ctx.beginPath();
-    let column = -1, first = 0, min = 0, max = 0, last = 0;
+    let column = -1,
+      first = 0,
+      min = 0,
+      max = 0,
+      last = 0;
     const flush = () => {
       const x = box.x + ((column + 0.5) / columns) * box.w;
       ctx.lineTo(x, mapY(first));
@@ -184,7 +210,14 @@ export class PlotPainter {
   }
 
   /** Segment i drawn as x_i(u), u ∈ [0, T], all from the same origin, coloured by index. */
-  private unshiftedCurves(ctx: Ctx2D, scene: Scene, axis: number, box: Box, mapY: (v: number) => number, theme: Theme): void {
+  private unshiftedCurves(
+    ctx: Ctx2D,
+    scene: Scene,
+    axis: number,
+    box: Box,
+    mapY: (v: number) => number,
+    theme: Theme,
+  ): void {
     const { stepSize: T, viaPointCount: n } = scene.contour;
     const samples = Math.max(8, Math.min(96, Math.floor(200_000 / n)));
     const colours = theme.segmentColours;

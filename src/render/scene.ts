@@ -3,7 +3,12 @@
 // flattening is the one expensive step, and a frame must never redo it).
 
 import {
-  flattenContour, naiveRandomPoints, type Contour, type ContourPoint, type Generated, type Polyline,
+  flattenContour,
+  naiveRandomPoints,
+  type Contour,
+  type ContourPoint,
+  type Generated,
+  type Polyline,
 } from "../core/index.ts";
 
 export interface ScenePolyline extends Polyline {
@@ -85,7 +90,11 @@ export function prepareScene(generated: Generated): Scene {
       const tol = 2 ** exponent;
       try {
         const line = flattenContour(contour, tol, MAX_POLYLINE_POINTS);
-        const entry: ScenePolyline = { ...line, tolerance: tol, segmentStart: segmentStarts(line, contour.viaPointCount, contour.stepSize) };
+        const entry: ScenePolyline = {
+          ...line,
+          tolerance: tol,
+          segmentStart: segmentStarts(line, contour.viaPointCount, contour.stepSize),
+        };
         cache.set(exponent, entry);
         if (cache.size > CACHE_SIZE) cache.delete(cache.keys().next().value as number);
         return entry;

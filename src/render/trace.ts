@@ -33,7 +33,12 @@ export function growBox(box: DirtyBox, x: number, y: number, pad: number): void 
  */
 export function tracePolyline(
   ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D,
-  xy: Float64Array, from: number, to: number, tf: DeviceTransform, w: number, h: number,
+  xy: Float64Array,
+  from: number,
+  to: number,
+  tf: DeviceTransform,
+  w: number,
+  h: number,
   box?: DirtyBox,
 ): void {
   if (to <= from) return;
@@ -49,7 +54,9 @@ export function tracePolyline(
     if ((c & pc) !== 0) {
       // Both ends beyond the same edge: this piece cannot show.
       penDown = false;
-      px = x; py = y; pc = c;
+      px = x;
+      py = y;
+      pc = c;
       continue;
     }
     if (!penDown) {
@@ -63,14 +70,21 @@ export function tracePolyline(
       growBox(box, px, py, 0);
       growBox(box, x, y, 0);
     }
-    px = x; py = y; pc = c;
+    px = x;
+    py = y;
+    pc = c;
   }
 }
 
 /** Adds a dot (a small square, cheap to fill by the thousand) for every pair of `xy`. */
 export function traceDots(
   ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D,
-  xy: Float64Array, tf: DeviceTransform, w: number, h: number, radius: number, round: boolean,
+  xy: Float64Array,
+  tf: DeviceTransform,
+  w: number,
+  h: number,
+  radius: number,
+  round: boolean,
 ): void {
   const [a, d, e, f] = tf;
   const n = xy.length >> 1;

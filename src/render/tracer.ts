@@ -17,8 +17,10 @@ function arrow(s: Surface, x: number, y: number, vx: number, vy: number, mean: n
   if (!(m > 0) || !(mean > 0) || !Number.isFinite(m)) return;
   const len = Math.min(MAX_ARROW, (MEAN_ARROW * m) / mean) * s.dpr;
   // Screen y points down: flip the vector's y.
-  const ux = vx / m, uy = -vy / m;
-  const ex = x + ux * len, ey = y + uy * len;
+  const ux = vx / m,
+    uy = -vy / m;
+  const ex = x + ux * len,
+    ey = y + uy * len;
   const head = Math.min(9 * s.dpr, len * 0.5);
   const { ctx } = s;
   ctx.strokeStyle = colour;
@@ -38,7 +40,15 @@ function arrow(s: Surface, x: number, y: number, vx: number, vy: number, mean: n
 }
 
 /** x, y: the tracing point in device pixels. */
-export function drawTracer(s: Surface, scene: Scene, t: number, x: number, y: number, options: DisplayOptions, theme: Theme): void {
+export function drawTracer(
+  s: Surface,
+  scene: Scene,
+  t: number,
+  x: number,
+  y: number,
+  options: DisplayOptions,
+  theme: Theme,
+): void {
   if (options.velocity) {
     const v = scene.contour.velocityAt(t);
     arrow(s, x, y, v.x, v.y, scene.meanSpeed, theme.velocity);

@@ -80,7 +80,7 @@ export function panBy(view: View, dx: number, dy: number): View {
 /** Affine map world → device pixels, as [a, d, e, f]: sx = a·x + e, sy = d·y + f (d < 0). */
 export function deviceTransform(view: View, viewport: Viewport): [number, number, number, number] {
   const k = view.scale * viewport.dpr;
-  return [k, -k, viewport.width * viewport.dpr / 2 - view.cx * k, viewport.height * viewport.dpr / 2 + view.cy * k];
+  return [k, -k, (viewport.width * viewport.dpr) / 2 - view.cx * k, (viewport.height * viewport.dpr) / 2 + view.cy * k];
 }
 
 export function sameView(a: View, b: View): boolean {

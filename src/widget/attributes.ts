@@ -4,7 +4,13 @@
 // own. Every value that had to change yields one sentence naming the attribute and the value used.
 
 import {
-  PARAM_SPECS, correctParam, orderPairs, seedProblem, truncateSeed, type ContourParams, type ParamSpec,
+  PARAM_SPECS,
+  correctParam,
+  orderPairs,
+  seedProblem,
+  truncateSeed,
+  type ContourParams,
+  type ParamSpec,
 } from "../core/index.ts";
 import type { DrawMode, Pacing } from "../render/index.ts";
 // pacing.ts, not the index: reading attributes needs one constant, not the painters.
@@ -50,9 +56,23 @@ const CHOICES = {
   mode: ["trail", "pen"],
 } as const;
 
-export const DISPLAY_ATTRIBUTES = ["autoplay", "speed", "pacing", "controls", "theme", "mode", "app-link", "no-app-link", "app-url"] as const;
+export const DISPLAY_ATTRIBUTES = [
+  "autoplay",
+  "speed",
+  "pacing",
+  "controls",
+  "theme",
+  "mode",
+  "app-link",
+  "no-app-link",
+  "app-url",
+] as const;
 
-export const OBSERVED_ATTRIBUTES: readonly string[] = ["seed", ...PARAM_SPECS.map(attributeName), ...DISPLAY_ATTRIBUTES];
+export const OBSERVED_ATTRIBUTES: readonly string[] = [
+  "seed",
+  ...PARAM_SPECS.map(attributeName),
+  ...DISPLAY_ATTRIBUTES,
+];
 
 const TRUE = new Set(["", "true", "on", "yes", "1"]);
 const FALSE = new Set(["false", "off", "no", "0"]);
@@ -124,7 +144,8 @@ function readSeed(get: Get, freshSeed: () => string, problems: string[]): string
   }
   // Markup in a seed is still a valid seed (SPEC.md: any string), and the app draws the same loop
   // for it; what matters is that it is only ever text. Say so, since it usually means a mistake.
-  if (/[<>]/.test(seed)) problems.push(`seed=${quote(seed)} contains markup; using it as plain text ${quote(seed)}, never as HTML`);
+  if (/[<>]/.test(seed))
+    problems.push(`seed=${quote(seed)} contains markup; using it as plain text ${quote(seed)}, never as HTML`);
   return seed;
 }
 

@@ -5,10 +5,28 @@
 
 import { generate, randomSeedWord, toJSON, toQuery, PARAM_SPECS, type Generated } from "../core/index.ts";
 import {
-  ContourPainter, DEFAULT_DISPLAY, advanceTime, fitView, prepareScene, themeFor, wrapTime,
-  type DisplayOptions, type DrawMode, type Pacing, type Scene, type View, type Viewport,
+  ContourPainter,
+  DEFAULT_DISPLAY,
+  advanceTime,
+  fitView,
+  prepareScene,
+  themeFor,
+  wrapTime,
+  type DisplayOptions,
+  type DrawMode,
+  type Pacing,
+  type Scene,
+  type View,
+  type Viewport,
 } from "../render/index.ts";
-import { OBSERVED_ATTRIBUTES, attributeName, parseSwitch, readAttributes, type ThemeChoice, type WidgetConfig } from "./attributes.ts";
+import {
+  OBSERVED_ATTRIBUTES,
+  attributeName,
+  parseSwitch,
+  readAttributes,
+  type ThemeChoice,
+  type WidgetConfig,
+} from "./attributes.ts";
 import { Controls, type ControlsHost } from "./controls.ts";
 import { applyStyles } from "./styles.ts";
 import { Visibility } from "./visibility.ts";
@@ -122,12 +140,16 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
       return c;
     };
     // Three stacked layers, as in the app: a frame repaints only the moving point's area.
-    const curve = canvas(), marks = canvas(), moving = canvas("A closed quintic loop, traced by a moving point");
+    const curve = canvas(),
+      marks = canvas(),
+      moving = canvas("A closed quintic loop, traced by a moving point");
     this.panel = new Controls(this);
     this.frameEl.append(this.panel.bar, this.panel.link);
     root.append(this.frameEl);
     this.visibility = new Visibility(this, (visible) => this.guard(() => this.visibilityChanged(visible)));
-    const c = curve.getContext("2d", { alpha: false }), m = marks.getContext("2d"), p = moving.getContext("2d");
+    const c = curve.getContext("2d", { alpha: false }),
+      m = marks.getContext("2d"),
+      p = moving.getContext("2d");
     if (c && m && p) this.painter = new ContourPainter({ curve: c, marks: m, moving: p });
     else this.warnOnce("this browser gives no 2D canvas context; nothing will be drawn");
   }
@@ -229,7 +251,10 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   // ---- internals ----
 
   private read() {
-    return readAttributes((name) => this.getAttribute(name), () => (this.randomSeed ??= randomSeedWord(Math.random)));
+    return readAttributes(
+      (name) => this.getAttribute(name),
+      () => (this.randomSeed ??= randomSeedWord(Math.random)),
+    );
   }
 
   /** Properties set before the element was defined shadow the accessors: move them to attributes. */
@@ -278,7 +303,9 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     this.requestFrame();
     if (changed && this.generated !== null) {
       const detail = lazyDetail(this.generated, key);
-      this.dispatchEvent(new CustomEvent<ContourChangeDetail>("contour-change", { bubbles: true, composed: true, detail }));
+      this.dispatchEvent(
+        new CustomEvent<ContourChangeDetail>("contour-change", { bubbles: true, composed: true, detail }),
+      );
     }
   }
 
@@ -310,7 +337,9 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
 
   private resize(): void {
     if (this.painter === null) return;
-    const width = this.clientWidth, height = this.clientHeight, dpr = window.devicePixelRatio || 1;
+    const width = this.clientWidth,
+      height = this.clientHeight,
+      dpr = window.devicePixelRatio || 1;
     const vp = this.viewport;
     if (vp.width === width && vp.height === height && vp.dpr === dpr) return;
     this.viewport = { width, height, dpr };
@@ -416,7 +445,12 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
       const parsed = typeof value === "boolean" ? value : parseSwitch(String(value), name);
       return parsed === null ? String(value) : parsed ? on : off;
     };
-    const reflect = (property: string, attribute: string, get: (c: WidgetConfig) => unknown, toAttribute: (value: unknown) => string | null) => {
+    const reflect = (
+      property: string,
+      attribute: string,
+      get: (c: WidgetConfig) => unknown,
+      toAttribute: (value: unknown) => string | null,
+    ) => {
       QuinticLoopElement.propertyNames.push(property);
       Object.defineProperty(QuinticLoopElement.prototype, property, {
         configurable: true,

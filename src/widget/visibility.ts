@@ -6,7 +6,10 @@ export class Visibility {
   private observer: IntersectionObserver | null = null;
   private listening = false;
 
-  constructor(private readonly target: Element, private readonly changed: (visible: boolean) => void) {}
+  constructor(
+    private readonly target: Element,
+    private readonly changed: (visible: boolean) => void,
+  ) {}
 
   get visible(): boolean {
     return this.onScreen && document.visibilityState !== "hidden";

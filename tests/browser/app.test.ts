@@ -57,7 +57,11 @@ describe("the app page", () => {
     await paramInput("VIA_POINT_COUNT").fill("7");
     await paramInput("VIA_POINT_COUNT").press("Enter");
     await app.page.waitForFunction(() => new URLSearchParams(location.search).get("n") === "7");
-    await app.page.waitForFunction(() => (window as unknown as { quinticLoops: { snapshot(): { period: number } } }).quinticLoops.snapshot().period === 70);
+    await app.page.waitForFunction(
+      () =>
+        (window as unknown as { quinticLoops: { snapshot(): { period: number } } }).quinticLoops.snapshot().period ===
+        70,
+    );
     expect(await canvasImage(app.page)).not.toBe(before);
   });
 
@@ -84,7 +88,8 @@ describe("the app page", () => {
   it("typing a bound digit by digit keeps the other bound; the order is enforced when typing ends", async () => {
     const opened = await openApp(browser, `${base}?seed=bound-test-1&x0=500`);
     try {
-      const field = (name: string) => opened.page.locator(".lil-gui .lil-controller", { hasText: name }).first().locator("input");
+      const field = (name: string) =>
+        opened.page.locator(".lil-gui .lil-controller", { hasText: name }).first().locator("input");
       const query = () => opened.page.evaluate(() => location.search);
       const typeInto = async (name: string, text: string) => {
         await field(name).fill("");
@@ -134,7 +139,10 @@ describe("the app page", () => {
 
   it("sizes the canvas for devicePixelRatio 2 and starts paused for reduced motion", async () => {
     const hidpi = await openApp(browser, `${base}?seed=hidpi`, {
-      viewport: { width: 800, height: 600 }, deviceScaleFactor: 2, reducedMotion: "reduce", colorScheme: "dark",
+      viewport: { width: 800, height: 600 },
+      deviceScaleFactor: 2,
+      reducedMotion: "reduce",
+      colorScheme: "dark",
     });
     try {
       const s = await snapshot(hidpi.page);

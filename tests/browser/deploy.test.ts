@@ -25,7 +25,15 @@ const failed: string[] = [];
 
 beforeAll(async () => {
   browser = await launchChromium();
-  site = await serveUnder({ prefix: PREFIX, headers: (file) => (EMBEDDING.has(file) ? { "content-security-policy": STRICT_CSP } : file === "index.html" ? { "content-security-policy": APP_CSP } : {}) });
+  site = await serveUnder({
+    prefix: PREFIX,
+    headers: (file) =>
+      EMBEDDING.has(file)
+        ? { "content-security-policy": STRICT_CSP }
+        : file === "index.html"
+          ? { "content-security-policy": APP_CSP }
+          : {},
+  });
   context = await browser.newContext({ viewport: { width: 1200, height: 1000 } });
   await context.addInitScript(instrument);
   context.on("request", (request) => {
@@ -47,18 +55,19 @@ async function open(path: string): Promise<{ page: Page; warnings: string[]; err
   return { page, warnings, errors };
 }
 
-const loopsDrawn = (page: Page, count: number) => page.waitForFunction(
-  (n) => {
+const loopsDrawn = (page: Page, count: number) =>
+  page.waitForFunction((n) => {
     const loops = [...document.querySelectorAll("quintic-loop")] as unknown as { frameCount: number }[];
     return loops.length === n && loops.every((l) => l.frameCount > 0);
-  },
-  count,
-);
+  }, count);
 
 describe("static deployment under a sub-path", () => {
   it("the app, embed.html and the demo page load every file from the sub-path, with no CSP violation", async () => {
     const app = await open("");
-    await app.page.waitForFunction(() => (window as unknown as { quinticLoops?: { snapshot(): { frames: number } } }).quinticLoops?.snapshot().frames);
+    await app.page.waitForFunction(
+      () =>
+        (window as unknown as { quinticLoops?: { snapshot(): { frames: number } } }).quinticLoops?.snapshot().frames,
+    );
 
     const embed = await open(`embed.html?${QUERY}`);
     await loopsDrawn(embed.page, 1);
@@ -76,7 +85,14 @@ describe("static deployment under a sub-path", () => {
       expect(warnings).toEqual([]);
     }
     const paths = new Set(site.log.map((l) => l.path));
-    for (const path of [PREFIX, `${PREFIX}embed.html`, `${PREFIX}embed-demo.html`, `${PREFIX}embed-demo.css`, `${PREFIX}widget/quintic-loop.js`]) expect(paths).toContain(path);
+    for (const path of [
+      PREFIX,
+      `${PREFIX}embed.html`,
+      `${PREFIX}embed-demo.html`,
+      `${PREFIX}embed-demo.css`,
+      `${PREFIX}widget/quintic-loop.js`,
+    ])
+      expect(paths).toContain(path);
     expect(site.log.filter((l) => l.status !== 200)).toEqual([]);
     expect(foreign).toEqual([]);
     expect(failed).toEqual([]);

@@ -13,7 +13,10 @@ let app: OpenedPage;
 
 beforeAll(async () => {
   browser = await launchChromium();
-  app = await openApp(browser, `${base}?seed=${seed}&r=25`, { deviceScaleFactor: 2, viewport: { width: 900, height: 640 } });
+  app = await openApp(browser, `${base}?seed=${seed}&r=25`, {
+    deviceScaleFactor: 2,
+    viewport: { width: 900, height: 640 },
+  });
 });
 afterAll(async () => {
   await app?.close();
@@ -61,7 +64,10 @@ describe("exports", () => {
     expect(rows).toHaveLength(26);
     expect(rows.slice(1).every((row) => row.split(",").every((v) => Number.isFinite(Number(v))))).toBe(true);
 
-    await app.page.locator(".lil-gui .lil-controller", { hasText: "CSV points" }).locator("select").selectOption({ label: "evenly spaced points" });
+    await app.page
+      .locator(".lil-gui .lil-controller", { hasText: "CSV points" })
+      .locator("select")
+      .selectOption({ label: "evenly spaced points" });
     const m = app.page.locator(".lil-gui .lil-controller", { hasText: "evenly spaced m" }).locator("input");
     await m.fill("50");
     await m.press("Enter");

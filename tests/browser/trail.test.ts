@@ -4,7 +4,14 @@
 import { describe, expect, it } from "vitest";
 import { generate } from "../../src/core/index.ts";
 import {
-  ContourPainter, DEFAULT_DISPLAY, LIGHT, TOLERANCE_PX, deviceTransform, fitView, prepareScene, type Ctx2D,
+  ContourPainter,
+  DEFAULT_DISPLAY,
+  LIGHT,
+  TOLERANCE_PX,
+  deviceTransform,
+  fitView,
+  prepareScene,
+  type Ctx2D,
 } from "../../src/render/index.ts";
 
 /** A 2D context that does nothing but remember each stroked path's points. */
@@ -55,13 +62,16 @@ describe("the fading trail", () => {
     expect(moving.strokes).toHaveLength(chunks);
     moving.strokes.forEach((points, i) => {
       const j = chunks - 1 - i; // oldest first
-      const a = t - (span * (j + 1)) / chunks - gap, b = t - (span * j) / chunks + gap;
-      const within = (time: number) => (time - a - Math.floor((time - a) / period) * period) <= b - a;
+      const a = t - (span * (j + 1)) / chunks - gap,
+        b = t - (span * j) / chunks + gap;
+      const within = (time: number) => time - a - Math.floor((time - a) / period) * period <= b - a;
       expect(points.length).toBeGreaterThan(0);
       for (const [x, y] of points) {
         const times = timesAt.get(`${x},${y}`);
         if (times === undefined && j === 0) continue; // the tracing point itself
-        expect(times?.some(within), `chunk ${j}: point ${x},${y} at t = ${String(times)} is outside [${a}, ${b}]`).toBe(true);
+        expect(times?.some(within), `chunk ${j}: point ${x},${y} at t = ${String(times)} is outside [${a}, ${b}]`).toBe(
+          true,
+        );
       }
     });
   });

@@ -26,7 +26,12 @@ describe("share URLs", () => {
       const a = await download(first.page, "Export JSON");
       const b = await download(second.page, "Export JSON");
       expect(a.text).toBe(b.text);
-      const node = toJSON(generate({ viaPointCount: 12, randPointCount: 40, stepSize: 3.5, minX: -200, velThresh: 250, accThresh: 80 }, "amber-otter-17"));
+      const node = toJSON(
+        generate(
+          { viaPointCount: 12, randPointCount: 40, stepSize: 3.5, minX: -200, velThresh: 250, accThresh: 80 },
+          "amber-otter-17",
+        ),
+      );
       expect(a.text).toBe(node);
       // The URL keeps its state: same keys back, defaults omitted.
       expect(new URL(first.page.url()).search).toBe(`?${query}`);

@@ -23,12 +23,16 @@ interface Loop {
 
 beforeAll(async () => {
   browser = await launchChromium();
-  three = await openWidgetPage(browser, base, `
+  three = await openWidgetPage(
+    browser,
+    base,
+    `
     <quintic-loop id="a" seed="misty-heron-42" autoplay="off"></quintic-loop>
     <quintic-loop id="b" seed="amber-delta-17" autoplay="off"></quintic-loop>
     <quintic-loop id="c" seed="quiet-orbit-73" autoplay="off" controls></quintic-loop>
     <div style="height: 3000px"></div>
-    <quintic-loop id="far" seed="lunar-fjord-58"></quintic-loop>`);
+    <quintic-loop id="far" seed="lunar-fjord-58"></quintic-loop>`,
+  );
 });
 afterAll(async () => {
   await three?.close();
@@ -40,7 +44,9 @@ const sleep = (ms: number) => new Promise((done) => setTimeout(done, ms));
 describe("<quintic-loop>", () => {
   it("three widgets with different seeds draw three different pictures, each with the core's contour", async () => {
     const { page } = three;
-    await page.waitForFunction(() => ["a", "b", "c"].every((id) => (document.getElementById(id) as unknown as { frameCount: number }).frameCount > 0));
+    await page.waitForFunction(() =>
+      ["a", "b", "c"].every((id) => (document.getElementById(id) as unknown as { frameCount: number }).frameCount > 0),
+    );
     const images = await Promise.all(["#a", "#b", "#c"].map((s) => widgetImage(page, s)));
     for (const image of images) expect(image.colours).toBeGreaterThan(3);
     expect(new Set(images.map((i) => i.url)).size).toBe(3);
@@ -66,13 +72,21 @@ describe("<quintic-loop>", () => {
       el.setAttribute("r", "5");
       (el as unknown as { T: number }).T = 12.5; // a property reflects to the attribute
     });
-    await page.waitForFunction((count) => (window as unknown as { __changes: unknown[] }).__changes.length > count, changesBefore);
+    await page.waitForFunction(
+      (count) => (window as unknown as { __changes: unknown[] }).__changes.length > count,
+      changesBefore,
+    );
     await expect.poll(() => frameCount(page, "#a")).toBeGreaterThan(framesBefore);
     const { changes } = await counters(page);
     expect(changes.slice(changesBefore).map((c) => c.query)).toEqual(["seed=misty-heron-42&n=7&r=5&T=12.5"]);
-    expect(changes.at(-1)!.json).toBe(toJSON(generate({ viaPointCount: 7, randPointCount: 5, stepSize: 12.5 }, "misty-heron-42")));
+    expect(changes.at(-1)!.json).toBe(
+      toJSON(generate({ viaPointCount: 7, randPointCount: 5, stepSize: 12.5 }, "misty-heron-42")),
+    );
     expect((await widgetImage(page, "#a")).url).not.toBe(before.url);
-    expect(await page.$eval("#a", (el) => [el.getAttribute("t"), (el as unknown as { n: number }).n])).toEqual(["12.5", 7]);
+    expect(await page.$eval("#a", (el) => [el.getAttribute("t"), (el as unknown as { n: number }).n])).toEqual([
+      "12.5",
+      7,
+    ]);
 
     // Same state spelt differently: no regeneration, no event.
     await page.$eval("#a", (el) => el.setAttribute("n", "7.0"));
@@ -104,7 +118,8 @@ describe("<quintic-loop>", () => {
     });
     await sleep(50);
     const stopped = await counters(page);
-    const removedFrames = () => page.evaluate(() => (window as unknown as { removed: { frameCount: number } }).removed.frameCount);
+    const removedFrames = () =>
+      page.evaluate(() => (window as unknown as { removed: { frameCount: number } }).removed.frameCount);
     const framesStopped = await removedFrames();
     expect(stopped.observers).toBe(observersBefore - 2); // its IntersectionObserver and ResizeObserver
     await sleep(300);
@@ -131,10 +146,15 @@ describe("<quintic-loop>", () => {
   });
 
   it("bad attributes give one warning each, naming the value used, and still render a valid contour", async () => {
-    const page = await openWidgetPage(browser, base,
-      `<quintic-loop id="bad" n="lots" T="-3" seed="&lt;b&gt;hi&lt;/b&gt;&lt;img src=x onerror=alert(1)&gt;" speed="fast" theme="neon"></quintic-loop>`);
+    const page = await openWidgetPage(
+      browser,
+      base,
+      `<quintic-loop id="bad" n="lots" T="-3" seed="&lt;b&gt;hi&lt;/b&gt;&lt;img src=x onerror=alert(1)&gt;" speed="fast" theme="neon"></quintic-loop>`,
+    );
     try {
-      await page.page.waitForFunction(() => (document.getElementById("bad") as unknown as { frameCount: number }).frameCount > 0);
+      await page.page.waitForFunction(
+        () => (document.getElementById("bad") as unknown as { frameCount: number }).frameCount > 0,
+      );
       const warnings = () => page.warnings.filter((w) => w.startsWith("<quintic-loop>"));
       await expect.poll(() => warnings().length).toBe(5);
       const all = warnings().join("\n");
@@ -169,19 +189,53 @@ describe("<quintic-loop>", () => {
   it("autoplay and controls properties read text as the attributes do, not by truthiness", async () => {
     const page = await openWidgetPage(browser, base, `<quintic-loop id="p" seed="pale-comet-29"></quintic-loop>`);
     try {
-      const set = (patch: { autoplay?: unknown; controls?: unknown }) => page.page.$eval("#p", (el, patch) => {
-        const loop = Object.assign(el, patch) as Element & { autoplay: boolean; controls: boolean };
-        return { autoplay: loop.autoplay, controls: loop.controls, a: el.getAttribute("autoplay"), c: el.getAttribute("controls") };
-      }, patch);
-      expect(await set({ autoplay: "off", controls: "false" })).toEqual({ autoplay: false, controls: false, a: "off", c: null });
-      expect(await set({ autoplay: "Yes", controls: "on" })).toEqual({ autoplay: true, controls: true, a: "on", c: "" });
-      expect(await set({ autoplay: false, controls: true })).toEqual({ autoplay: false, controls: true, a: "off", c: "" });
-      expect(await set({ autoplay: 0, controls: "0" })).toEqual({ autoplay: false, controls: false, a: "off", c: null });
+      const set = (patch: { autoplay?: unknown; controls?: unknown }) =>
+        page.page.$eval(
+          "#p",
+          (el, patch) => {
+            const loop = Object.assign(el, patch) as Element & { autoplay: boolean; controls: boolean };
+            return {
+              autoplay: loop.autoplay,
+              controls: loop.controls,
+              a: el.getAttribute("autoplay"),
+              c: el.getAttribute("controls"),
+            };
+          },
+          patch,
+        );
+      expect(await set({ autoplay: "off", controls: "false" })).toEqual({
+        autoplay: false,
+        controls: false,
+        a: "off",
+        c: null,
+      });
+      expect(await set({ autoplay: "Yes", controls: "on" })).toEqual({
+        autoplay: true,
+        controls: true,
+        a: "on",
+        c: "",
+      });
+      expect(await set({ autoplay: false, controls: true })).toEqual({
+        autoplay: false,
+        controls: true,
+        a: "off",
+        c: "",
+      });
+      expect(await set({ autoplay: 0, controls: "0" })).toEqual({
+        autoplay: false,
+        controls: false,
+        a: "off",
+        c: null,
+      });
       expect(await set({ controls: "controls" })).toMatchObject({ controls: true, c: "" });
       // Neither on nor off: kept as given, so the attribute reader warns and uses the default.
       expect(await set({ autoplay: "sometimes" })).toMatchObject({ autoplay: true, a: "sometimes" });
-      await expect.poll(() => page.warnings.filter((w) => w.includes('autoplay="sometimes" is not on or off')).length).toBe(1);
-      await page.page.waitForFunction(() => document.getElementById("p")!.shadowRoot!.querySelector<HTMLElement>(".bar")!.hidden === false);
+      await expect
+        .poll(() => page.warnings.filter((w) => w.includes('autoplay="sometimes" is not on or off')).length)
+        .toBe(1);
+      await page.page.waitForFunction(
+        () => document.getElementById("p")!.shadowRoot!.querySelector<HTMLElement>(".bar")!.hidden === false,
+      );
       expect(page.errors).toEqual([]);
     } finally {
       await page.close();
@@ -190,10 +244,16 @@ describe("<quintic-loop>", () => {
 
   it("playing and appUrl set before the element is defined still reach the element", async () => {
     // A classic script runs before the deferred module script that defines the element.
-    const page = await openWidgetPage(browser, base, `<quintic-loop id="early" seed="early-bird-5"></quintic-loop>
-      <script>const e = document.getElementById("early"); e.playing = false; e.appUrl = "https://example.com/loops/";</script>`);
+    const page = await openWidgetPage(
+      browser,
+      base,
+      `<quintic-loop id="early" seed="early-bird-5"></quintic-loop>
+      <script>const e = document.getElementById("early"); e.playing = false; e.appUrl = "https://example.com/loops/";</script>`,
+    );
     try {
-      await page.page.waitForFunction(() => (document.getElementById("early") as unknown as { frameCount: number }).frameCount > 0);
+      await page.page.waitForFunction(
+        () => (document.getElementById("early") as unknown as { frameCount: number }).frameCount > 0,
+      );
       await sleep(200);
       const state = await page.page.$eval("#early", (el) => ({
         own: Object.prototype.hasOwnProperty.call(el, "playing") || Object.prototype.hasOwnProperty.call(el, "appUrl"),
@@ -202,7 +262,12 @@ describe("<quintic-loop>", () => {
         attribute: el.getAttribute("app-url"),
         link: el.shadowRoot!.querySelector("a")!.href,
       }));
-      expect(state).toMatchObject({ own: false, playing: false, attribute: "https://example.com/loops/", link: "https://example.com/loops/?seed=early-bird-5" });
+      expect(state).toMatchObject({
+        own: false,
+        playing: false,
+        attribute: "https://example.com/loops/",
+        link: "https://example.com/loops/?seed=early-bird-5",
+      });
       expect(state.frames).toBeLessThanOrEqual(2);
       expect(page.errors).toEqual([]);
     } finally {
@@ -217,10 +282,14 @@ describe("<quintic-loop>", () => {
       await page.page.evaluate(async () => {
         const source = await (await fetch("./widget/quintic-loop.js")).text();
         const { define, get } = customElements;
-        customElements.define = (name, constructor, options) => define.call(customElements, `${name}-blob`, constructor, options);
+        customElements.define = (name, constructor, options) =>
+          define.call(customElements, `${name}-blob`, constructor, options);
         customElements.get = (name) => get.call(customElements, `${name}-blob`);
         try {
-          const script = Object.assign(document.createElement("script"), { type: "module", src: URL.createObjectURL(new Blob([source], { type: "text/javascript" })) });
+          const script = Object.assign(document.createElement("script"), {
+            type: "module",
+            src: URL.createObjectURL(new Blob([source], { type: "text/javascript" })),
+          });
           await new Promise((done, fail) => {
             script.onload = done;
             script.onerror = fail;
@@ -234,11 +303,21 @@ describe("<quintic-loop>", () => {
           <quintic-loop-blob id="bad" seed="blob-fish-3" app-url="javascript:alert(1)" style="display:block;width:300px;height:200px"></quintic-loop-blob>`;
       });
       for (const id of ["blob", "bad"]) {
-        await page.page.waitForFunction((id) => (document.getElementById(id) as unknown as { frameCount: number }).frameCount > 0, id);
-        expect(await page.page.$eval(`#${id}`, (el) => [(el as unknown as { appLink: string | null }).appLink, el.shadowRoot!.querySelector("a")!.hidden])).toEqual([null, true]);
+        await page.page.waitForFunction(
+          (id) => (document.getElementById(id) as unknown as { frameCount: number }).frameCount > 0,
+          id,
+        );
+        expect(
+          await page.page.$eval(`#${id}`, (el) => [
+            (el as unknown as { appLink: string | null }).appLink,
+            el.shadowRoot!.querySelector("a")!.hidden,
+          ]),
+        ).toEqual([null, true]);
       }
       expect((await widgetImage(page.page, "#blob")).colours).toBeGreaterThan(3);
-      expect(page.warnings.filter((w) => w.includes("app-url"))).toEqual(['<quintic-loop>: attribute app-url="javascript:alert(1)" is not a web address; hiding the Open in app link']);
+      expect(page.warnings.filter((w) => w.includes("app-url"))).toEqual([
+        '<quintic-loop>: attribute app-url="javascript:alert(1)" is not a web address; hiding the Open in app link',
+      ]);
       expect(page.errors).toEqual([]);
     } finally {
       await page.close();
@@ -246,11 +325,19 @@ describe("<quintic-loop>", () => {
   });
 
   it("starts paused under prefers-reduced-motion, and is sharp on HiDPI screens", async () => {
-    const page = await openWidgetPage(browser, base, `<quintic-loop id="calm" seed="calm-brook-11"></quintic-loop>`, { reducedMotion: "reduce", deviceScaleFactor: 2 });
+    const page = await openWidgetPage(browser, base, `<quintic-loop id="calm" seed="calm-brook-11"></quintic-loop>`, {
+      reducedMotion: "reduce",
+      deviceScaleFactor: 2,
+    });
     try {
-      await page.page.waitForFunction(() => (document.getElementById("calm") as unknown as { frameCount: number }).frameCount > 0);
+      await page.page.waitForFunction(
+        () => (document.getElementById("calm") as unknown as { frameCount: number }).frameCount > 0,
+      );
       await sleep(300);
-      const still = await page.page.$eval("#calm", (el) => ({ playing: (el as unknown as Loop).playing, frames: (el as unknown as Loop).frameCount }));
+      const still = await page.page.$eval("#calm", (el) => ({
+        playing: (el as unknown as Loop).playing,
+        frames: (el as unknown as Loop).frameCount,
+      }));
       expect(still.playing).toBe(false);
       expect(still.frames).toBeLessThanOrEqual(2);
       expect(await widgetImage(page.page, "#calm")).toMatchObject({ width: 600, height: 400 });

@@ -2,7 +2,10 @@ import type { ContourParams } from "../../src/core/index.ts";
 
 /** The states whose exports are frozen for format v1: changing any output fails the suite. */
 export const GOLDEN_CASES: { seed: string; params: Partial<ContourParams> }[] = [
-  ...["alpha", "bravo", "charlie", "delta", "echo", "foxtrot", "misty-heron-42", "1"].map((seed) => ({ seed, params: {} })),
+  ...["alpha", "bravo", "charlie", "delta", "echo", "foxtrot", "misty-heron-42", "1"].map((seed) => ({
+    seed,
+    params: {},
+  })),
   { seed: "one", params: { viaPointCount: 1 } },
   { seed: "two", params: { viaPointCount: 2, randPointCount: 5 } },
   { seed: "twelve", params: { viaPointCount: 12 } },
@@ -26,5 +29,18 @@ export const GOLDEN_CASES: { seed: string; params: Partial<ContourParams> }[] = 
   { seed: "Grüße, 世界 😀", params: { viaPointCount: 4 } },
   { seed: "x".repeat(64), params: {} },
   { seed: "seed with spaces & symbols ?=#", params: { viaPointCount: 6, stepSize: 2 } },
-  { seed: "everything", params: { viaPointCount: 9, randPointCount: 9, stepSize: 42.5, minX: -300, maxX: 300, minY: 100, maxY: 900, velThresh: 77, accThresh: 33 } },
+  {
+    seed: "everything",
+    params: {
+      viaPointCount: 9,
+      randPointCount: 9,
+      stepSize: 42.5,
+      minX: -300,
+      maxX: 300,
+      minY: 100,
+      maxY: 900,
+      velThresh: 77,
+      accThresh: 33,
+    },
+  },
 ];

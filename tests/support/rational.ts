@@ -51,7 +51,15 @@ export function withinRelative(approx: number, exact: Rational, tolerance: Ratio
 }
 
 /** The seed document's six coefficients, exactly, for doubles p0 … a1 and T. */
-export function exactCoefficients(p0: number, v0: number, a0: number, p1: number, v1: number, a1: number, T: number): Rational[] {
+export function exactCoefficients(
+  p0: number,
+  v0: number,
+  a0: number,
+  p1: number,
+  v1: number,
+  a1: number,
+  T: number,
+): Rational[] {
   const [P0, V0, A0, P1, V1, A1, t] = [p0, v0, a0, p1, v1, a1, T].map(fromDouble);
   const t2 = mul(t, t);
   const t3 = mul(t2, t);
@@ -61,7 +69,10 @@ export function exactCoefficients(p0: number, v0: number, a0: number, p1: number
     mul(int(2), t3),
   );
   const c4 = div(
-    add(add(mul(int(30), sub(P0, P1)), mul(add(mul(int(14), V1), mul(int(16), V0)), t)), mul(sub(mul(int(3), A0), mul(int(2), A1)), t2)),
+    add(
+      add(mul(int(30), sub(P0, P1)), mul(add(mul(int(14), V1), mul(int(16), V0)), t)),
+      mul(sub(mul(int(3), A0), mul(int(2), A1)), t2),
+    ),
     mul(int(2), mul(t3, t)),
   );
   const c5 = div(

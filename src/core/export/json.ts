@@ -7,7 +7,12 @@ import { toQuery } from "../query.ts";
  * seed and parameters give the same text, to the byte, in every engine and release of format 1.
  */
 export function toJSON(result: Generated): string {
-  if (result === null || typeof result !== "object" || !Array.isArray(result.randomPoints) || typeof result.seed !== "string") {
+  if (
+    result === null ||
+    typeof result !== "object" ||
+    !Array.isArray(result.randomPoints) ||
+    typeof result.seed !== "string"
+  ) {
     throw new TypeError("toJSON expects the result of generate(params, seed)");
   }
   try {

@@ -32,9 +32,11 @@ function checkColor(name: string, value: string | undefined, fallback: string): 
 /** The contour as a standalone SVG document, y pointing up as in the seed's figures. */
 export function toSVG(contour: Contour, options: SVGOptions = {}): string {
   checkContour(contour);
-  if (options === null || typeof options !== "object") throw new TypeError(`options must be an object, got ${show(options)}`);
+  if (options === null || typeof options !== "object")
+    throw new TypeError(`options must be an object, got ${show(options)}`);
   const tolerance = options.tolerance ?? 0.05;
-  if (typeof tolerance !== "number") throw new TypeError(`tolerance must be a number of world units, got ${show(tolerance)}`);
+  if (typeof tolerance !== "number")
+    throw new TypeError(`tolerance must be a number of world units, got ${show(tolerance)}`);
   if (!(tolerance > ROUNDING * 2) || !Number.isFinite(tolerance)) {
     throw new RangeError(`tolerance must be a number of world units above ${ROUNDING * 2}, got ${show(tolerance)}`);
   }
@@ -75,9 +77,11 @@ export function toSVG(contour: Contour, options: SVGOptions = {}): string {
     parts.push(`</g>`);
   }
   const randomPoints = options.randomPoints ?? [];
-  if (!Array.isArray(randomPoints)) throw new TypeError(`randomPoints must be an array of { x, y }, got ${show(randomPoints)}`);
+  if (!Array.isArray(randomPoints))
+    throw new TypeError(`randomPoints must be an array of { x, y }, got ${show(randomPoints)}`);
   randomPoints.forEach((p, i) => {
-    if (!(Number.isFinite(p?.x) && Number.isFinite(p?.y))) throw new TypeError(`randomPoints[${i}] must have finite numbers x and y, got ${show(p)}`);
+    if (!(Number.isFinite(p?.x) && Number.isFinite(p?.y)))
+      throw new TypeError(`randomPoints[${i}] must have finite numbers x and y, got ${show(p)}`);
   });
   if (randomPoints.length > 0) {
     parts.push(`<g fill="#dc2626">`);

@@ -14,7 +14,11 @@ export interface OpenedPage {
 
 /** A page in its own context, collecting console errors and uncaught exceptions. */
 export async function openApp(browser: Browser, url: string, options: BrowserContextOptions = {}): Promise<OpenedPage> {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true, ...options });
+  const context = await browser.newContext({
+    viewport: { width: 1280, height: 800 },
+    acceptDownloads: true,
+    ...options,
+  });
   const page = await context.newPage();
   const errors: string[] = [];
   page.on("console", (message) => {
@@ -40,7 +44,8 @@ export function canvasColours(page: Page): Promise<number> {
     copy.width = 200;
     copy.height = 120;
     const ctx = copy.getContext("2d")!;
-    for (const layer of document.querySelectorAll<HTMLCanvasElement>("canvas.layer")) ctx.drawImage(layer, 0, 0, copy.width, copy.height);
+    for (const layer of document.querySelectorAll<HTMLCanvasElement>("canvas.layer"))
+      ctx.drawImage(layer, 0, 0, copy.width, copy.height);
     const data = ctx.getImageData(0, 0, copy.width, copy.height).data;
     const seen = new Set<number>();
     for (let i = 0; i < data.length; i += 4) seen.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);

@@ -49,7 +49,11 @@ export interface ServeOptions {
 }
 
 /** dist/ (or `dir`) served under `prefix`; anything outside it is a 404, logged like the rest. */
-export function serveUnder({ prefix = "/", dir = DIST, headers = () => ({}) }: ServeOptions = {}): Promise<LoggedServer> {
+export function serveUnder({
+  prefix = "/",
+  dir = DIST,
+  headers = () => ({}),
+}: ServeOptions = {}): Promise<LoggedServer> {
   const log: { path: string; status: number }[] = [];
   const server: Server = createServer(async (request, response) => {
     const path = decodeURIComponent(new URL(request.url ?? "/", "http://localhost").pathname);
@@ -57,10 +61,10 @@ export function serveUnder({ prefix = "/", dir = DIST, headers = () => ({}) }: S
       log.push({ path, status });
       response.writeHead(status, head);
     };
-    if (!path.startsWith(prefix)) return reply(404), response.end("outside the site");
+    if (!path.startsWith(prefix)) return (reply(404), response.end("outside the site"));
     let relative = path.slice(prefix.length);
     let file = normalize(join(dir, relative));
-    if (file !== dir && !file.startsWith(dir + sep)) return reply(403), response.end();
+    if (file !== dir && !file.startsWith(dir + sep)) return (reply(403), response.end());
     try {
       if ((await stat(file)).isDirectory()) {
         file = join(file, "index.html");
@@ -68,9 +72,13 @@ export function serveUnder({ prefix = "/", dir = DIST, headers = () => ({}) }: S
       }
       await stat(file);
     } catch {
-      return reply(404, { "content-type": "text/plain" }), response.end("not found");
+      return (reply(404, { "content-type": "text/plain" }), response.end("not found"));
     }
-    reply(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream", "cache-control": "no-cache", ...headers(relative) });
+    reply(200, {
+      "content-type": TYPES[extname(file)] ?? "application/octet-stream",
+      "cache-control": "no-cache",
+      ...headers(relative),
+    });
     createReadStream(file).pipe(response);
   });
   return new Promise((done, fail) => {
@@ -81,10 +89,11 @@ export function serveUnder({ prefix = "/", dir = DIST, headers = () => ({}) }: S
       done({
         url: `http://127.0.0.1:${port}${prefix}`,
         log,
-        close: () => new Promise((closed) => {
-          server.closeAllConnections();
-          server.close(() => closed());
-        }),
+        close: () =>
+          new Promise((closed) => {
+            server.closeAllConnections();
+            server.close(() => closed());
+          }),
       });
     });
   });

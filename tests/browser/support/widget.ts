@@ -33,7 +33,10 @@ export function instrument(): void {
   };
   for (const Observer of [IntersectionObserver, ResizeObserver] as const) {
     const live = new WeakSet<object>();
-    const { observe, disconnect } = Observer.prototype as unknown as { observe: (...a: unknown[]) => void; disconnect: () => void };
+    const { observe, disconnect } = Observer.prototype as unknown as {
+      observe: (...a: unknown[]) => void;
+      disconnect: () => void;
+    };
     (Observer.prototype as unknown as { observe: unknown }).observe = function (this: object, ...args: unknown[]) {
       if (!live.has(this)) {
         live.add(this);
@@ -70,17 +73,24 @@ export async function watchConsole(page: Page): Promise<{ warnings: string[]; er
 }
 
 /** A page at `${base}__widget-test.html` whose body is `body`, with the built widget module loaded. */
-export async function openWidgetPage(browser: Browser, base: string, body: string, options: BrowserContextOptions = {}): Promise<WidgetPage> {
+export async function openWidgetPage(
+  browser: Browser,
+  base: string,
+  body: string,
+  options: BrowserContextOptions = {},
+): Promise<WidgetPage> {
   const context = await browser.newContext({ viewport: { width: 1000, height: 700 }, ...options });
   const page = await context.newPage();
   const { warnings, errors } = await watchConsole(page);
   await page.addInitScript(instrument);
   const url = `${base}__widget-test.html`;
-  await page.route(url, (route) => route.fulfill({
-    contentType: "text/html; charset=utf-8",
-    body: `<!doctype html><html><head><meta charset="utf-8"><script type="module" src="./widget/quintic-loop.js"></script>
+  await page.route(url, (route) =>
+    route.fulfill({
+      contentType: "text/html; charset=utf-8",
+      body: `<!doctype html><html><head><meta charset="utf-8"><script type="module" src="./widget/quintic-loop.js"></script>
 <style>body { margin: 0 } quintic-loop { width: 300px; height: 200px; display: inline-block }</style></head><body>${body}</body></html>`,
-  }));
+    }),
+  );
   await page.goto(url);
   await page.waitForFunction(() => customElements.get("quintic-loop") !== undefined);
   return { page, warnings, errors, close: () => context.close() };
@@ -90,7 +100,9 @@ export function frameCount(page: Page, selector: string): Promise<number> {
   return page.$eval(selector, (el) => (el as unknown as { frameCount: number }).frameCount);
 }
 
-export function counters(page: Page): Promise<{ raf: number; observers: number; changes: Instrumented["__changes"]; violations: string[] }> {
+export function counters(
+  page: Page,
+): Promise<{ raf: number; observers: number; changes: Instrumented["__changes"]; violations: string[] }> {
   return page.evaluate(() => {
     const w = window as unknown as Instrumented;
     return { raf: w.__rafCalls, observers: w.__liveObservers, changes: w.__changes, violations: w.__violations };
@@ -98,7 +110,10 @@ export function counters(page: Page): Promise<{ raf: number; observers: number; 
 }
 
 /** The widget's stacked canvases as one data URL, and how many colours a coarse sample holds. */
-export function widgetImage(page: Page, selector: string): Promise<{ url: string; colours: number; width: number; height: number }> {
+export function widgetImage(
+  page: Page,
+  selector: string,
+): Promise<{ url: string; colours: number; width: number; height: number }> {
   return page.$eval(selector, (el) => {
     const layers = [...el.shadowRoot!.querySelectorAll("canvas")];
     const copy = document.createElement("canvas");
