@@ -11,6 +11,7 @@ import {
   samplePointsAtTimeFractions,
   type Contour,
 } from "../src/core/index.ts";
+import { arcLengthPieceCount } from "../src/core/internal.ts";
 import { seedAlgorithm, seedBuild, seedSample } from "./seedAlgorithm.ts";
 
 const now = () => performance.now();
@@ -90,7 +91,7 @@ function buildFigures(viaPointCount: number, stepSize: number, seeds: number) {
   const ms = time(
     () => {
       pieces = 0;
-      for (const via of vias) pieces += buildContour(via, stepSize).arcLengthPieces;
+      for (const via of vias) pieces += arcLengthPieceCount(buildContour(via, stepSize));
     },
     3,
     300,

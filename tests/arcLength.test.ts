@@ -1,6 +1,7 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { buildContour, generate, type Contour, type ViaPoint } from "../src/core/index.ts";
+import { arcLengthPieceCount } from "../src/core/internal.ts";
 import { params, seed, stepSize } from "./support/arbitraries.ts";
 
 /** n-point Gauss–Legendre nodes and weights by Newton on P_n: a rule independent of the core's. */
@@ -257,6 +258,6 @@ describe("arc length", () => {
   it("costs the same table size whatever the step size (no samples per unit of time)", () => {
     const small = generate({ viaPointCount: 200, stepSize: 10 }, "cost").contour;
     const large = generate({ viaPointCount: 200, stepSize: 10_000 }, "cost").contour;
-    expect(large.arcLengthPieces).toBeLessThan(2 * small.arcLengthPieces);
+    expect(arcLengthPieceCount(large)).toBeLessThan(2 * arcLengthPieceCount(small));
   });
 });

@@ -1,7 +1,8 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { buildContour, drawViaPoints, generate, type Contour } from "../src/core/index.ts";
-import { quintic, quinticCurvature, quinticSlope, SEGMENT_STRIDE } from "../src/core/segments.ts";
+import { contourSegments } from "../src/core/internal.ts";
+import { quintic, quinticSecondDerivative, quinticSlope, SEGMENT_STRIDE } from "../src/core/segments.ts";
 import { params, seed } from "./support/arbitraries.ts";
 
 /** Largest speed and |acceleration| over the lap, sampled densely, via points included. */
@@ -25,7 +26,7 @@ describe("buildContour", () => {
     fc.assert(
       fc.property(params(), seed, (p, s) => {
         const contour = generate(p, s).contour;
-        const { coef, stepSize: T, count: n } = contour.segments;
+        const { coef, stepSize: T, count: n } = contourSegments(contour);
         const { size, speed, acc } = scales(contour);
         for (let i = 0; i < n; i++) {
           const o = i * SEGMENT_STRIDE;
@@ -33,7 +34,9 @@ describe("buildContour", () => {
           for (const axis of [0, 6]) {
             const dp = Math.abs(quintic(coef, o + axis, 1) - quintic(coef, next + axis, 0));
             const dv = Math.abs(quinticSlope(coef, o + axis, 1) - quinticSlope(coef, next + axis, 0)) / T;
-            const da = Math.abs(quinticCurvature(coef, o + axis, 1) - quinticCurvature(coef, next + axis, 0)) / (T * T);
+            const da =
+              Math.abs(quinticSecondDerivative(coef, o + axis, 1) - quinticSecondDerivative(coef, next + axis, 0)) /
+              (T * T);
             expect(dp).toBeLessThanOrEqual(1e-9 * size);
             expect(dv).toBeLessThanOrEqual(1e-9 * speed);
             expect(da).toBeLessThanOrEqual(1e-9 * acc);

@@ -4,7 +4,8 @@
 import { describe, expect, it } from "vitest";
 import { DEFAULT_PARAMS, parseQuery } from "../src/core/index.ts";
 import { readAttributes } from "../src/widget/attributes.ts";
-import { embedSnippets, escapeAttribute } from "../src/core/index.ts";
+import { embedSnippets } from "../src/core/index.ts";
+import { escapeAttribute } from "../src/core/internal.ts";
 
 const read = (attributes: Record<string, string>) =>
   readAttributes(

@@ -3,15 +3,8 @@
 // correctParam corrects with a sentence the user sees.
 
 import GUI, { type Controller, type NumberController } from "lil-gui";
-import {
-  LIMITS,
-  PARAM_SPECS,
-  correctParam,
-  describeRange,
-  isDecimalNumber,
-  type ContourParams,
-  type ParamName,
-} from "../core/index.ts";
+import { LIMITS, PARAM_SPECS, correctParam, describeRange, type ContourParams, type ParamName } from "../core/index.ts";
+import { isDecimalNumber } from "../core/internal.ts";
 import { SPEED_RANGE } from "../render/index.ts";
 import { SVG_HINT } from "./exports.ts";
 import type { AppState } from "./state.ts";

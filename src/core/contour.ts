@@ -1,46 +1,60 @@
-// The closed contour: via points joined by quintic segments, with arc length both ways.
-// A thin facade over segments.ts (the polynomials) and arcLength.ts (the length map).
+// The closed contour: via points joined by quintic segments, with arc length both ways. The
+// object is a facade over one ContourData (contourData.ts) and the free functions over it
+// (evaluate.ts); it holds nothing that the data does not, besides a cache of exact coefficients.
 
-import { buildArcLengthMap, type ArcLengthMap, type SegmentTime } from "./arcLength.ts";
-import { LIMITS, show } from "./params.ts";
-import { wrapModulo } from "./wrap.ts";
-import { rootsInInterval, derivative } from "./polynomial.ts";
-import { quinticCoefficients, type Sextuple } from "./quintic.ts";
 import {
-  buildSegments,
-  coordinatePolynomial,
-  locateTime,
-  pointsAtTimeFractions,
-  quintic,
-  quinticCurvature,
-  quinticSlope,
-  SEGMENT_STRIDE,
-  type Segments,
-  type ViaPoint,
-} from "./segments.ts";
+  CONTOUR_DATA,
+  buildContourData,
+  checkContour,
+  packViaPoints,
+  unpackViaPoints,
+  type ContourData,
+} from "./contourData.ts";
+import type { Box } from "./bounds.ts";
+import {
+  lengthAtTime,
+  timeAtLength,
+  writeAccelerationAt,
+  writePointAt,
+  writePointAtLength,
+  writeVelocityAt,
+} from "./evaluate.ts";
+import { LIMITS, show } from "./params.ts";
+import { quinticCoefficients, type Sextuple } from "./quintic.ts";
+import { VIA_STRIDE, type ViaPoint } from "./segments.ts";
 
 export type { ViaPoint } from "./segments.ts";
+export type { Box } from "./bounds.ts";
 
+/** A point or a vector in world units (y up). */
 export interface Vec2 {
   x: number;
   y: number;
 }
 
-export interface Box {
-  minX: number;
-  minY: number;
-  maxX: number;
-  maxY: number;
-}
-
+/** c0…c5 of one segment's x(u) and y(u), u ∈ [0, T] its local time (SPEC.md's Segments). */
 export interface SegmentCoefficients {
   x: Sextuple;
   y: Sextuple;
 }
 
+/**
+ * A closed contour: n quintic segments through n via points, each taking T units of time, one
+ * lap of global time t ∈ [0, n·T) and of arc length s ∈ [0, L). Any real t or s is taken modulo
+ * the lap. Built by {@link buildContour} or {@link generate}, or rehydrated by
+ * {@link contourFromData}; immutable.
+ *
+ * @example
+ * const { contour } = generate({ viaPointCount: 7 }, "misty-heron-42");
+ * const half = contour.pointAtLength(contour.length / 2); // half way round, by length
+ * const t = contour.tAtLength(contour.length / 2); // when the tracing point gets there
+ */
 export interface Contour {
+  /** The via points, in order (frozen copies). */
   readonly viaPoints: readonly ViaPoint[];
+  /** n: via points, and segments. */
   readonly viaPointCount: number;
+  /** T: time from one via point to the next. */
   readonly stepSize: number;
   /** n·T: one lap of global time. */
   readonly period: number;
@@ -48,26 +62,59 @@ export interface Contour {
   readonly length: number;
   /** Bounding box of the curve itself (it leaves the via points' box). */
   readonly bounds: Box;
-  /** c0…c5 of segment i in local time u ∈ [0, T], as SPEC.md defines them. */
+  /**
+   * c0…c5 of segment i in local time u ∈ [0, T], as SPEC.md defines them.
+   * @param i - the segment, 0 … n − 1 (from via point i to via point i + 1 mod n)
+   * @returns fresh arrays, each coefficient within one rounding of the exact value
+   */
   segmentCoefficients(i: number): SegmentCoefficients;
+  /**
+   * @param t - global time, any finite number (taken modulo n·T)
+   * @returns the point at time t
+   */
   pointAt(t: number): Vec2;
+  /**
+   * @param t - global time, any finite number (taken modulo n·T)
+   * @returns the velocity dP/dt at time t
+   */
   velocityAt(t: number): Vec2;
+  /**
+   * @param t - global time, any finite number (taken modulo n·T)
+   * @returns the acceleration d²P/dt² at time t
+   */
   accelerationAt(t: number): Vec2;
+  /**
+   * @param t - global time, any finite number (taken modulo n·T)
+   * @returns the arc length from t = 0 to t, in [0, L]
+   */
   lengthAt(t: number): number;
+  /**
+   * The inverse of lengthAt.
+   * @param s - arc length, any finite number (taken modulo L)
+   * @returns the t in [0, n·T) at which the contour has come s along
+   */
   tAtLength(s: number): number;
+  /**
+   * @param s - arc length, any finite number (taken modulo L)
+   * @returns the point s along the contour from its start
+   */
   pointAtLength(s: number): Vec2;
-  /** pointAt without allocation: writes x, y at out[offset], out[offset + 1]. */
+  /**
+   * pointAt without allocation: writes x, y at out[offset], out[offset + 1].
+   * @param t - global time, any finite number
+   * @param out - where to write
+   * @param offset - index of x in out
+   * @returns nothing; out holds the point
+   */
   writePointAt(t: number, out: Float64Array | number[], offset: number): void;
-  /** pointAtLength without allocation; returns the t of the point. */
+  /**
+   * pointAtLength without allocation: writes x, y at out[offset], out[offset + 1].
+   * @param s - arc length, any finite number
+   * @param out - where to write
+   * @param offset - index of x in out
+   * @returns the t of the point
+   */
   writePointAtLength(s: number, out: Float64Array | number[], offset: number): number;
-  /** @internal Batch form of pointAtLength for samplers: s = u·L for each u in [0, 1). */
-  fillPointsAtLengthFractions(fractions: Float64Array, out: Float64Array): void;
-  /** @internal Batch form of pointAt: t = u·n·T for each u in [0, 1). */
-  fillPointsAtTimeFractions(fractions: Float64Array, out: Float64Array): void;
-  /** @internal The normalised polynomials, for the core's own flattener. */
-  readonly segments: Segments;
-  /** @internal Size of the arc-length table. */
-  readonly arcLengthPieces: number;
 }
 
 function checkViaPoints(viaPoints: unknown): asserts viaPoints is readonly ViaPoint[] {
@@ -90,18 +137,11 @@ function checkViaPoints(viaPoints: unknown): asserts viaPoints is readonly ViaPo
   });
 }
 
-/** For functions that take a contour: it must come from buildContour or generate. */
-export function checkContour(contour: unknown): asserts contour is Contour {
-  if (!(contour instanceof QuinticContour)) {
-    throw new TypeError(`contour must be a contour from buildContour or generate, got ${show(contour)}`);
-  }
-}
-
-export function checkStepSize(stepSize: unknown): number {
+export function checkStepSize(stepSize: unknown, name = "stepSize"): number {
   const range = `a number from ${LIMITS.minStepSize} to ${LIMITS.maxStepSize}`;
-  if (typeof stepSize !== "number") throw new TypeError(`stepSize must be ${range}, got ${show(stepSize)}`);
+  if (typeof stepSize !== "number") throw new TypeError(`${name} must be ${range}, got ${show(stepSize)}`);
   if (!(stepSize >= LIMITS.minStepSize && stepSize <= LIMITS.maxStepSize)) {
-    throw new RangeError(`stepSize must be ${range}, got ${stepSize}`);
+    throw new RangeError(`${name} must be ${range}, got ${stepSize}`);
   }
   return stepSize;
 }
@@ -112,62 +152,35 @@ function checkReal(name: string, value: unknown): number {
   return value;
 }
 
-/** Exact bounding box: each coordinate's extremes lie at segment ends or where its slope is 0. */
-function curveBounds(segments: Segments): Box {
-  const box = { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
-  for (let i = 0; i < segments.count; i++) {
-    for (const axis of [0, 1] as const) {
-      const poly = coordinatePolynomial(segments, i, axis);
-      for (const w of [0, ...rootsInInterval(derivative(poly), 0, 1)]) {
-        const v = quintic(segments.coef, i * SEGMENT_STRIDE + axis * 6, w);
-        if (axis === 0) {
-          box.minX = Math.min(box.minX, v);
-          box.maxX = Math.max(box.maxX, v);
-        } else {
-          box.minY = Math.min(box.minY, v);
-          box.maxY = Math.max(box.maxY, v);
-        }
-      }
-    }
-  }
-  return box;
-}
+const xy = [0, 0];
 
 class QuinticContour implements Contour {
+  // Own, but not enumerable or writable: a spread or Object.assign copy is not a contour.
+  declare readonly [CONTOUR_DATA]: ContourData;
+  readonly viaPoints: readonly ViaPoint[];
   readonly viaPointCount: number;
+  readonly stepSize: number;
   readonly period: number;
   readonly length: number;
   readonly bounds: Box;
-  readonly segments: Segments;
-  private readonly map: ArcLengthMap;
-  private readonly at: SegmentTime = { segment: 0, w: 0 };
-  private readonly xy = [0, 0];
+  // Derived on demand from the via points (exact arithmetic is slow), so not part of the data.
   private coefficientCache: (SegmentCoefficients | undefined)[] = [];
 
-  constructor(
-    readonly viaPoints: readonly ViaPoint[],
-    readonly stepSize: number,
-  ) {
-    this.viaPointCount = viaPoints.length;
-    this.period = viaPoints.length * stepSize;
-    this.segments = buildSegments(viaPoints, stepSize);
-    this.map = buildArcLengthMap(this.segments);
-    this.length = this.map.length;
-    this.bounds = curveBounds(this.segments);
+  constructor(data: ContourData) {
+    Object.defineProperty(this, CONTOUR_DATA, { value: data });
+    this.viaPoints = unpackViaPoints(data.viaPoints);
+    this.viaPointCount = data.count;
+    this.stepSize = data.stepSize;
+    this.period = data.count * data.stepSize;
+    this.length = data.arcLength.length;
+    this.bounds = data.bounds;
   }
 
-  fillPointsAtLengthFractions(fractions: Float64Array, out: Float64Array): void {
-    if (this.length === 0) {
-      for (let j = 0; j < fractions.length; j++) this.writePointAt(0, out, 2 * j);
-    } else this.map.pointsAtFractions(fractions, out);
-  }
-
-  fillPointsAtTimeFractions(fractions: Float64Array, out: Float64Array): void {
-    pointsAtTimeFractions(this.segments, fractions, out);
-  }
-
-  get arcLengthPieces(): number {
-    return this.map.pieceCount;
+  /** The data, unless its buffers were transferred away (then every read would be NaN). */
+  private data(): ContourData {
+    const data = this[CONTOUR_DATA];
+    if (data.coef.length === 0) checkContour(this);
+    return data;
   }
 
   segmentCoefficients(i: number): SegmentCoefficients {
@@ -176,12 +189,13 @@ class QuinticContour implements Contour {
     }
     let c = this.coefficientCache[i];
     if (c === undefined) {
-      const p = this.viaPoints[i];
-      const q = this.viaPoints[(i + 1) % this.viaPointCount];
+      const v = this.data().viaPoints;
+      const p = i * VIA_STRIDE;
+      const q = ((i + 1) % this.viaPointCount) * VIA_STRIDE;
       const T = this.stepSize;
       c = {
-        x: quinticCoefficients(p.x, p.vx, p.ax, q.x, q.vx, q.ax, T),
-        y: quinticCoefficients(p.y, p.vy, p.ay, q.y, q.vy, q.ay, T),
+        x: quinticCoefficients(v[p], v[p + 2], v[p + 4], v[q], v[q + 2], v[q + 4], T),
+        y: quinticCoefficients(v[p + 1], v[p + 3], v[p + 5], v[q + 1], v[q + 3], v[q + 5], T),
       };
       this.coefficientCache[i] = c;
     }
@@ -189,81 +203,68 @@ class QuinticContour implements Contour {
   }
 
   writePointAt(t: number, out: Float64Array | number[], offset: number): void {
-    locateTime(this.segments, checkReal("t", t), this.at);
-    const o = this.at.segment * SEGMENT_STRIDE;
-    out[offset] = quintic(this.segments.coef, o, this.at.w);
-    out[offset + 1] = quintic(this.segments.coef, o + 6, this.at.w);
+    writePointAt(this.data(), checkReal("t", t), out, offset);
   }
 
   pointAt(t: number): Vec2 {
-    this.writePointAt(t, this.xy, 0);
-    return { x: this.xy[0], y: this.xy[1] };
+    writePointAt(this.data(), checkReal("t", t), xy, 0);
+    return { x: xy[0], y: xy[1] };
   }
 
   velocityAt(t: number): Vec2 {
-    locateTime(this.segments, checkReal("t", t), this.at);
-    const o = this.at.segment * SEGMENT_STRIDE;
-    const k = 1 / this.stepSize;
-    return {
-      x: quinticSlope(this.segments.coef, o, this.at.w) * k,
-      y: quinticSlope(this.segments.coef, o + 6, this.at.w) * k,
-    };
+    writeVelocityAt(this.data(), checkReal("t", t), xy, 0);
+    return { x: xy[0], y: xy[1] };
   }
 
   accelerationAt(t: number): Vec2 {
-    locateTime(this.segments, checkReal("t", t), this.at);
-    const o = this.at.segment * SEGMENT_STRIDE;
-    const k = 1 / (this.stepSize * this.stepSize);
-    return {
-      x: quinticCurvature(this.segments.coef, o, this.at.w) * k,
-      y: quinticCurvature(this.segments.coef, o + 6, this.at.w) * k,
-    };
+    writeAccelerationAt(this.data(), checkReal("t", t), xy, 0);
+    return { x: xy[0], y: xy[1] };
   }
 
   lengthAt(t: number): number {
-    locateTime(this.segments, checkReal("t", t), this.at);
-    return this.map.lengthAt(this.at.segment, this.at.w);
-  }
-
-  /** s modulo L into [0, L), then (segment, w) in this.at. */
-  private locateLength(s: number): void {
-    const L = this.length;
-    if (L === 0) {
-      this.at.segment = 0;
-      this.at.w = 0;
-      return;
-    }
-    this.map.locate(wrapModulo(s, L), this.at);
-  }
-
-  private timeOfLocated(): number {
-    const t = this.at.segment * this.stepSize + this.at.w * this.stepSize;
-    return t < this.period ? t : this.period * (1 - Number.EPSILON);
+    return lengthAtTime(this.data(), checkReal("t", t));
   }
 
   tAtLength(s: number): number {
-    this.locateLength(checkReal("s", s));
-    return this.timeOfLocated();
+    return timeAtLength(this.data(), checkReal("s", s));
   }
 
   writePointAtLength(s: number, out: Float64Array | number[], offset: number): number {
-    this.locateLength(checkReal("s", s));
-    const o = this.at.segment * SEGMENT_STRIDE;
-    out[offset] = quintic(this.segments.coef, o, this.at.w);
-    out[offset + 1] = quintic(this.segments.coef, o + 6, this.at.w);
-    return this.timeOfLocated();
+    return writePointAtLength(this.data(), checkReal("s", s), out, offset);
   }
 
   pointAtLength(s: number): Vec2 {
-    this.writePointAtLength(s, this.xy, 0);
-    return { x: this.xy[0], y: this.xy[1] };
+    writePointAtLength(this.data(), checkReal("s", s), xy, 0);
+    return { x: xy[0], y: xy[1] };
   }
 }
 
-/** The closed contour through `viaPoints`, each segment taking `stepSize` units of time. */
+/** The facade over data that is already complete and checked. */
+export function contourOf(data: ContourData): Contour {
+  return new QuinticContour(data);
+}
+
+/**
+ * The closed contour through `viaPoints`, each segment taking `stepSize` units of time
+ * (SPEC.md's Segments; the last segment wraps to the first, C² everywhere).
+ *
+ * @param viaPoints - 1 to 10 000 points { x, y, vx, vy, ax, ay }, each |value| ≤ 1e9 (copied;
+ *   other fields are ignored)
+ * @param stepSize - T, from 0.001 to 10 000
+ * @returns the contour, with its arc-length table built
+ * @throws TypeError or RangeError naming the via point, the field and the allowed range
+ * @example
+ * const contour = buildContour(
+ *   [
+ *     { x: 0, y: 0, vx: 50, vy: 0, ax: 0, ay: 10 },
+ *     { x: 100, y: 80, vx: 0, vy: -40, ax: -5, ay: 0 },
+ *   ],
+ *   10,
+ * );
+ * contour.period; // 20
+ */
 export function buildContour(viaPoints: readonly ViaPoint[], stepSize: number): Contour {
   checkViaPoints(viaPoints);
   checkStepSize(stepSize);
-  const copy = viaPoints.map(({ x, y, vx, vy, ax, ay }) => Object.freeze({ x, y, vx, vy, ax, ay }));
-  return new QuinticContour(Object.freeze(copy), stepSize);
+  return contourOf(buildContourData(packViaPoints(viaPoints), stepSize));
 }

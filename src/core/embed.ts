@@ -5,6 +5,7 @@
 import { PARAM_SPECS, show } from "./params.ts";
 import { parseQuery, toQuery } from "./query.ts";
 
+/** Markup to paste into another page: the element with its module, or an iframe. */
 export interface EmbedSnippets {
   script: string;
   iframe: string;
@@ -17,9 +18,11 @@ export function escapeAttribute(value: string): string {
 }
 
 /**
- * `query`: the app's share query (with or without "?"); `baseUrl`: the app's address (any page
- * of the deployment, e.g. location.href). The query is read with the share link's rules, so the
- * snippets describe the loop the app shows, with only non-default attributes.
+ * The two ways to show a loop on another page. The query is read with the share link's rules,
+ * so the snippets describe the loop the app shows, with only non-default attributes.
+ * @param query - the app's share query (with or without "?")
+ * @param baseUrl - the app's address (any page of the deployment, e.g. location.href)
+ * @returns the script-and-element snippet and the iframe snippet, every value escaped
  */
 export function embedSnippets(query: string, baseUrl: string): EmbedSnippets {
   if (typeof query !== "string") throw new TypeError(`query must be a share query string, got ${show(query)}`);

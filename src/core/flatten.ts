@@ -3,10 +3,12 @@
 // from the Taylor expansion of the cubic P'' at the piece's centre, so the bound is rigorous and
 // pieces stay long where the curve is straight.
 
-import { checkContour, type Contour } from "./contour.ts";
+import type { Contour } from "./contour.ts";
+import { checkContour } from "./contourData.ts";
 import { show } from "./params.ts";
 import { quintic, SEGMENT_STRIDE } from "./segments.ts";
 
+/** A closed polyline with the time of each of its points. */
 export interface Polyline {
   /** x0, y0, x1, y1, … ; the last point repeats the first (the loop is closed). */
   readonly xy: Float64Array;
@@ -18,7 +20,7 @@ export interface Polyline {
 const MAX_DEPTH = 40;
 
 /** Bound on |d²/dw² of the quintic at c[o…]| over [m − r, m + r]. */
-function curvatureBound(c: Float64Array, o: number, m: number, r: number): number {
+function secondDerivativeBound(c: Float64Array, o: number, m: number, r: number): number {
   const c2 = c[o + 2],
     c3 = c[o + 3],
     c4 = c[o + 4],
@@ -30,9 +32,21 @@ function curvatureBound(c: Float64Array, o: number, m: number, r: number): numbe
   return Math.abs(d2) + r * (Math.abs(d3) + r * (Math.abs(d4) / 2 + r * (Math.abs(d5) / 6)));
 }
 
-/** The contour as a closed polyline no farther than `tolerance` (world units) from it. */
+/**
+ * The contour as a closed polyline no farther than `tolerance` (world units) from it, with
+ * long chords where it is straight.
+ *
+ * @param contour - the contour
+ * @param tolerance - the largest distance from the curve, in world units (> 0)
+ * @param maxPoints - refuse (RangeError) rather than return more points than this
+ * @returns the polyline, its last point the first
+ * @example
+ * const line = flattenContour(contour, 0.5 / pixelsPerUnit); // within half a pixel
+ * ctx.moveTo(line.xy[0], line.xy[1]);
+ * for (let k = 1; k < line.count; k++) ctx.lineTo(line.xy[2 * k], line.xy[2 * k + 1]);
+ */
 export function flattenContour(contour: Contour, tolerance: number, maxPoints = 4_000_000): Polyline {
-  checkContour(contour);
+  const { coef, count: n, stepSize: T } = checkContour(contour);
   if (typeof tolerance !== "number")
     throw new TypeError(`tolerance must be a positive number of world units, got ${show(tolerance)}`);
   if (!(tolerance > 0) || !Number.isFinite(tolerance)) {
@@ -41,7 +55,6 @@ export function flattenContour(contour: Contour, tolerance: number, maxPoints = 
   if (typeof maxPoints !== "number" || !Number.isInteger(maxPoints) || maxPoints < 2) {
     throw new RangeError(`maxPoints must be a whole number of at least 2, got ${show(maxPoints)}`);
   }
-  const { coef, count: n, stepSize: T } = contour.segments;
   let xy = new Float64Array(1024);
   let ts = new Float64Array(512);
   let count = 0;
@@ -70,8 +83,8 @@ export function flattenContour(contour: Contour, tolerance: number, maxPoints = 
     const emitUpTo = (a: number, b: number, depth: number): void => {
       const h = b - a;
       const m = 0.5 * (a + b);
-      const bx = curvatureBound(coef, o, m, 0.5 * h);
-      const by = curvatureBound(coef, o + 6, m, 0.5 * h);
+      const bx = secondDerivativeBound(coef, o, m, 0.5 * h);
+      const by = secondDerivativeBound(coef, o + 6, m, 0.5 * h);
       if (h * h * Math.sqrt(bx * bx + by * by) <= limit || depth >= MAX_DEPTH) {
         push(quintic(coef, o, b), quintic(coef, o + 6, b), (i + b) * T);
         return;

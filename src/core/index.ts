@@ -1,6 +1,9 @@
-// The public API of the core: pure functions over plain data, for the app, the widget and
-// anyone who imports the package. Everything else in src/core is internal.
+// The public API of the core, and only that: every name here is part of the package's semver
+// surface (tests/publicApi.test.ts lists them, so that a change to it is deliberate). Pure
+// functions over plain data, for the app, the widget and anyone who imports the package.
+// Helpers that the app shares with the core are in internal.ts, with no such promise.
 
+// Parameters, their ranges and the seed.
 export {
   DEFAULT_PARAMS,
   LIMITS,
@@ -15,10 +18,26 @@ export {
   type ParamName,
   type ParamSpec,
 } from "./params.ts";
-export { quinticCoefficients, type Sextuple } from "./quintic.ts";
-export { drawViaPoints } from "./viaPoints.ts";
-export { buildContour, type Contour, type ViaPoint, type Vec2, type Box, type SegmentCoefficients } from "./contour.ts";
+export { randomSeedWord, type Random } from "./random.ts";
+
+// The generator: via points, coefficients, contours.
 export { generate, FORMAT_VERSION, type Generated } from "./generate.ts";
+export { drawViaPoints } from "./viaPoints.ts";
+export { quinticCoefficients, type Sextuple } from "./quintic.ts";
+export { buildContour, type Contour, type ViaPoint, type Vec2, type Box, type SegmentCoefficients } from "./contour.ts";
+
+// Across a Worker boundary.
+export {
+  contourTransfer,
+  contourFromData,
+  generatedTransfer,
+  generatedFromData,
+  type Transfer,
+  type GeneratedData,
+} from "./transfer.ts";
+export type { ContourData } from "./contourData.ts";
+
+// Points on a contour, and the contour as a polyline.
 export {
   randomPoints,
   naiveRandomPoints,
@@ -28,11 +47,10 @@ export {
   type ContourPoint,
 } from "./sampling.ts";
 export { flattenContour, type Polyline } from "./flatten.ts";
+
+// Share links, exports and embedding.
 export { toQuery, parseQuery, correctParam, SEED_KEY, FORMAT_KEY, type ParsedQuery } from "./query.ts";
-export { randomSeedWord, type Random } from "./random.ts";
 export { toJSON } from "./export/json.ts";
 export { toSVG, type SVGOptions } from "./export/svg.ts";
 export { toCSV } from "./export/csv.ts";
-export { embedSnippets, escapeAttribute, type EmbedSnippets } from "./embed.ts";
-export { wrapModulo } from "./wrap.ts";
-export { isDecimalNumber, orderPairs, truncateSeed } from "./query.ts";
+export { embedSnippets, type EmbedSnippets } from "./embed.ts";

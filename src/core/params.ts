@@ -1,6 +1,7 @@
 // The nine generator parameters of SPEC.md, their ranges and defaults: the one place they live.
 // The library, the URL reader, the panel and the widget all read these tables.
 
+/** The nine generator parameters of SPEC.md (the seed's names in PARAM_SPECS[k].seedName). */
 export interface ContourParams {
   viaPointCount: number;
   randPointCount: number;
@@ -13,8 +14,10 @@ export interface ContourParams {
   accThresh: number;
 }
 
+/** The name of one parameter, e.g. "viaPointCount". */
 export type ParamName = keyof ContourParams;
 
+/** What one parameter is: its names, kind, range, default and a phrase for a label. */
 export interface ParamSpec {
   readonly name: ParamName;
   /** URL key and widget attribute (SPEC.md). */
@@ -28,10 +31,13 @@ export interface ParamSpec {
   readonly description: string;
 }
 
-// Upper limits are ours (SPEC.md leaves them to the project). They keep the app interactive:
-// build cost grows with the via point count only, never with the step size, and 10^5 random
-// points still draw in one frame. T has a floor because c5 grows like 1/T^5: much below 1e-3 the
-// coefficients leave the range where double arithmetic keeps SPEC's accuracy.
+/**
+ * The ranges every reader enforces (SPEC.md's Parameters). Upper limits are ours (SPEC.md leaves
+ * them to the project). They keep the app interactive: build cost grows with the via point count
+ * only, never with the step size, and 10^5 random points still draw in one frame. T has a floor
+ * because c5 grows like 1/T^5: much below 1e-3 the coefficients leave the range where double
+ * arithmetic keeps SPEC's accuracy.
+ */
 export const LIMITS = {
   maxViaPoints: 10_000,
   maxRandPoints: 100_000,
@@ -47,6 +53,7 @@ export const LIMITS = {
 
 const C = LIMITS.maxCoordinate;
 
+/** Every parameter, in SPEC.md's order (the order of a share link's keys). */
 export const PARAM_SPECS: readonly ParamSpec[] = [
   {
     name: "viaPointCount",
@@ -140,10 +147,12 @@ export const PARAM_SPECS: readonly ParamSpec[] = [
   },
 ];
 
+/** PARAM_SPECS by name. */
 export const PARAM_SPEC: Readonly<Record<ParamName, ParamSpec>> = Object.fromEntries(
   PARAM_SPECS.map((spec) => [spec.name, spec]),
 ) as Record<ParamName, ParamSpec>;
 
+/** The seed document's values: what a link without a key means. */
 export const DEFAULT_PARAMS: Readonly<ContourParams> = Object.freeze(
   Object.fromEntries(PARAM_SPECS.map((spec) => [spec.name, spec.default])) as unknown as ContourParams,
 );
@@ -154,6 +163,11 @@ export const ORDERED_PAIRS: readonly (readonly [ParamName, ParamName])[] = [
   ["minY", "maxY"],
 ];
 
+/**
+ * The allowed values in words, for labels and messages.
+ * @param spec - one of PARAM_SPECS
+ * @returns e.g. "a whole number from 1 to 10000"
+ */
 export function describeRange(spec: ParamSpec): string {
   const kind = spec.integer ? "a whole number" : "a number";
   return `${kind} from ${spec.min} to ${spec.max}`;
@@ -182,6 +196,8 @@ export function nearestAllowed(spec: ParamSpec, value: number): number {
 /**
  * Complete and check parameters for the library: missing fields take their defaults, unknown
  * fields are ignored, anything else wrong throws a TypeError or RangeError naming the field.
+ * @param params - any subset of the parameters
+ * @returns all nine, a new object
  */
 export function resolveParams(params: Partial<ContourParams> = {}): ContourParams {
   if (params === null || typeof params !== "object") {
@@ -208,6 +224,12 @@ export function resolveParams(params: Partial<ContourParams> = {}): ContourParam
 /** A UTF-16 surrogate without its partner: no URL can carry it, so no share link could. */
 const LONE_SURROGATE = /[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?<![\uD800-\uDBFF])[\uDC00-\uDFFF]/;
 
+/**
+ * Why `seed` cannot be a seed, or null when it can: 1 to 64 characters (code points), no half
+ * of a surrogate pair.
+ * @param seed - anything
+ * @returns a sentence naming the problem, or null
+ */
 export function seedProblem(seed: unknown): string | null {
   if (typeof seed !== "string")
     return `seed must be a string of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters, got ${show(seed)}`;
@@ -220,6 +242,11 @@ export function seedProblem(seed: unknown): string | null {
   return null;
 }
 
+/**
+ * The seed, if it can be one (see seedProblem); otherwise a TypeError or RangeError.
+ * @param seed - anything
+ * @returns seed, unchanged
+ */
 export function checkSeed(seed: unknown): string {
   const problem = seedProblem(seed);
   if (problem !== null) throw typeof seed === "string" ? new RangeError(problem) : new TypeError(problem);

@@ -18,10 +18,13 @@ import {
   type ParamSpec,
 } from "./params.ts";
 
+/** The share link's key of the seed. */
 export const SEED_KEY = "seed";
+/** The share link's key of the format version (absent means 1). */
 export const FORMAT_KEY = "fv";
 const MAX_PROBLEMS = 12;
 
+/** What a share link says, corrected where it had to be. */
 export interface ParsedQuery {
   params: ContourParams;
   /** null when the query holds no usable seed: the caller draws a fresh one. */
@@ -31,7 +34,16 @@ export interface ParsedQuery {
   problems: string[];
 }
 
-/** "seed=…&n=…": the seed first, then changed parameters in SPEC.md's order. */
+/**
+ * The share link's query: the seed first, then the parameters that differ from the defaults,
+ * in SPEC.md's order.
+ *
+ * @param params - any subset of the parameters
+ * @param seed - 1 to 64 characters
+ * @returns the query, without "?"
+ * @example
+ * toQuery({ viaPointCount: 7 }, "misty-heron-42"); // "seed=misty-heron-42&n=7"
+ */
 export function toQuery(params: Partial<ContourParams>, seed: string): string {
   const p = resolveParams(params);
   checkSeed(seed);
@@ -88,6 +100,16 @@ export function orderPairs(params: ContourParams, problems: string[]): void {
   }
 }
 
+/**
+ * Reads a share link's query. Never throws: whatever arrives, it returns a valid state and says,
+ * in one sentence each, what it corrected or ignored.
+ *
+ * @param query - the query, with or without "?", or its URLSearchParams
+ * @returns the parameters, the seed (null when there is none to use) and the problems
+ * @example
+ * const { params, seed, problems } = parseQuery(location.search);
+ * const result = generate(params, seed ?? randomSeedWord(Math.random));
+ */
 export function parseQuery(query: string | URLSearchParams): ParsedQuery {
   const problems: string[] = [];
   const params = { ...DEFAULT_PARAMS } as ContourParams;
@@ -149,6 +171,9 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
 /**
  * The nearest valid value for one parameter from anything a user typed (panel, widget
  * attribute), with a sentence when it had to change. Shares parseQuery's rules.
+ * @param name - the parameter
+ * @param input - a number or the text typed
+ * @returns the value to use, and the sentence if it is not what was typed
  */
 export function correctParam(name: keyof ContourParams, input: unknown): { value: number; problem?: string } {
   const spec = PARAM_SPEC[name];

@@ -9,6 +9,7 @@
 import { divideDoubleDouble, scaleTerms, sumExpansion, toDoubleDouble, twoProduct, twoSum } from "./exact.ts";
 import { LIMITS, show } from "./params.ts";
 
+/** c0…c5 of one quintic, lowest degree first. */
 export type Sextuple = [number, number, number, number, number, number];
 
 const pair = [0, 0];
@@ -66,6 +67,14 @@ function checkFinite(name: string, value: unknown): asserts value is number {
 /**
  * [c0, …, c5] of the quintic from (p0, v0, a0) at u = 0 to (p1, v1, a1) at u = T, by the seed
  * document's formulas, each within one rounding of the exact value.
+ * @param p0 - position at u = 0
+ * @param v0 - velocity at u = 0
+ * @param a0 - acceleration at u = 0
+ * @param p1 - position at u = T
+ * @param v1 - velocity at u = T
+ * @param a1 - acceleration at u = T
+ * @param T - the step size, 0.001 to 10 000
+ * @returns c0…c5
  */
 export function quinticCoefficients(
   p0: number,

@@ -2,6 +2,7 @@
 
 import seedrandom from "seedrandom";
 
+/** A source of uniform numbers in [0, 1), such as Math.random or a seeded generator. */
 export type Random = () => number;
 
 export function viaPointStream(seed: string): Random {
@@ -102,7 +103,11 @@ const NOUNS = [
   "zephyr",
 ];
 
-/** A readable seed such as "misty-heron-42", from any source of uniform numbers in [0, 1). */
+/**
+ * A readable seed such as "misty-heron-42".
+ * @param random - any source of uniform numbers in [0, 1), e.g. Math.random
+ * @returns adjective-noun-number, 1 of 40 · 40 · 90
+ */
 export function randomSeedWord(random: Random): string {
   if (typeof random !== "function")
     throw new TypeError(

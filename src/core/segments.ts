@@ -4,6 +4,7 @@
 import { unitQuintic } from "./quintic.ts";
 import { wrapModulo } from "./wrap.ts";
 
+/** A via point: position, velocity and acceleration the contour has there. */
 export interface ViaPoint {
   x: number;
   y: number;
@@ -22,16 +23,20 @@ export interface Segments {
   readonly coef: Float64Array;
 }
 
-export function buildSegments(via: readonly ViaPoint[], T: number): Segments {
-  const n = via.length;
+/** Via points packed 6 doubles a point: x, y, vx, vy, ax, ay. */
+export const VIA_STRIDE = 6;
+
+/** The normalised polynomials of the closed contour through the packed via points `via`. */
+export function buildSegments(via: Float64Array, T: number): Segments {
+  const n = via.length / VIA_STRIDE;
   const coef = new Float64Array(n * SEGMENT_STRIDE);
   const T2 = T * T;
   for (let i = 0; i < n; i++) {
-    const p = via[i];
-    const q = via[(i + 1) % n];
+    const p = i * VIA_STRIDE;
+    const q = ((i + 1) % n) * VIA_STRIDE;
     const o = i * SEGMENT_STRIDE;
-    unitQuintic(p.x, p.vx * T, p.ax * T2, q.x, q.vx * T, q.ax * T2, coef, o);
-    unitQuintic(p.y, p.vy * T, p.ay * T2, q.y, q.vy * T, q.ay * T2, coef, o + 6);
+    unitQuintic(via[p], via[p + 2] * T, via[p + 4] * T2, via[q], via[q + 2] * T, via[q + 4] * T2, coef, o);
+    unitQuintic(via[p + 1], via[p + 3] * T, via[p + 5] * T2, via[q + 1], via[q + 3] * T, via[q + 5] * T2, coef, o + 6);
   }
   return { count: n, stepSize: T, coef };
 }
@@ -47,7 +52,7 @@ export function quinticSlope(c: Float64Array, o: number, w: number): number {
 }
 
 /** Second derivative in w of the quintic at c[o…o+5]. */
-export function quinticCurvature(c: Float64Array, o: number, w: number): number {
+export function quinticSecondDerivative(c: Float64Array, o: number, w: number): number {
   return 2 * c[o + 2] + w * (6 * c[o + 3] + w * (12 * c[o + 4] + w * 20 * c[o + 5]));
 }
 

@@ -2,7 +2,12 @@ import { resolveParams, checkSeed, type ContourParams } from "./params.ts";
 import { randomInteger, viaPointStream } from "./random.ts";
 import type { ViaPoint } from "./segments.ts";
 
-/** The via points of SPEC.md: per point x, y, vx, vy, ax, ay, in that order, from one stream. */
+/**
+ * The via points of SPEC.md: per point x, y, vx, vy, ax, ay, in that order, from one stream.
+ * @param params - any subset of the parameters (viaPointCount and the ranges are used)
+ * @param seed - 1 to 64 characters
+ * @returns viaPointCount new via points
+ */
 export function drawViaPoints(params: Partial<ContourParams>, seed: string): ViaPoint[] {
   const p = resolveParams(params);
   const random = viaPointStream(checkSeed(seed));

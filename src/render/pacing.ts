@@ -1,7 +1,8 @@
 // How the tracing point moves: one lap takes `lapSeconds / speed` seconds either way. Paced by t
 // it shows the curve's real, uneven speed; paced by arc length it glides at constant speed.
 
-import { wrapModulo, type Contour } from "../core/index.ts";
+import type { Contour } from "../core/index.ts";
+import { wrapModulo } from "../core/internal.ts";
 
 export type Pacing = "time" | "length";
 

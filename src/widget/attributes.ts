@@ -3,15 +3,8 @@
 // `<quintic-loop n="7">` and `?n=7` mean the same loop; the display attributes are the widget's
 // own. Every value that had to change yields one sentence naming the attribute and the value used.
 
-import {
-  PARAM_SPECS,
-  correctParam,
-  orderPairs,
-  seedProblem,
-  truncateSeed,
-  type ContourParams,
-  type ParamSpec,
-} from "../core/index.ts";
+import { PARAM_SPECS, correctParam, seedProblem, type ContourParams, type ParamSpec } from "../core/index.ts";
+import { orderPairs, truncateSeed } from "../core/internal.ts";
 import type { DrawMode, Pacing } from "../render/index.ts";
 // pacing.ts, not the index: reading attributes needs one constant, not the painters.
 import { SPEED_RANGE } from "../render/pacing.ts";

@@ -2,7 +2,11 @@ import { show } from "../params.ts";
 import type { ContourPoint } from "../sampling.ts";
 import { exactNumber } from "./format.ts";
 
-/** "x,y,t,s" and one row a point, every number exact. */
+/**
+ * Points as CSV: the header "x,y,t,s" and one row a point, every number exact.
+ * @param points - e.g. randomPoints or evenlySpacedPoints
+ * @returns the text, ending in a newline
+ */
 export function toCSV(points: readonly ContourPoint[]): string {
   if (!Array.isArray(points)) throw new TypeError(`points must be an array of { x, y, t, s }, got ${show(points)}`);
   const rows = ["x,y,t,s"];

@@ -1,10 +1,16 @@
-import { checkContour } from "../contour.ts";
+import { checkContour } from "../contourData.ts";
 import type { Generated } from "../generate.ts";
 import { toQuery } from "../query.ts";
 
 /**
  * The whole generated state as a JSON document: what a share URL means, spelled out. The same
  * seed and parameters give the same text, to the byte, in every engine and release of format 1.
+ *
+ * @param result - the result of generate (or generatedFromData)
+ * @returns the document, indented, ending in a newline
+ * @example
+ * const text = toJSON(generate({}, "misty-heron-42"));
+ * JSON.parse(text).length; // L
  */
 export function toJSON(result: Generated): string {
   if (

@@ -1,10 +1,11 @@
 import type { Contour } from "../contour.ts";
 import { flattenContour } from "../flatten.ts";
-import { checkContour } from "../contour.ts";
+import { checkContour } from "../contourData.ts";
 import { show } from "../params.ts";
 import type { ContourPoint } from "../sampling.ts";
 import { roundedNumber } from "./format.ts";
 
+/** How toSVG draws. */
 export interface SVGOptions {
   /** Largest distance between the drawn path and the true curve, in world units. */
   tolerance?: number;
@@ -29,7 +30,16 @@ function checkColor(name: string, value: string | undefined, fallback: string): 
   return value;
 }
 
-/** The contour as a standalone SVG document, y pointing up as in the seed's figures. */
+/**
+ * The contour as a standalone SVG document, y pointing up as in the seed's figures.
+ *
+ * @param contour - the contour
+ * @param options - tolerance (world units, default 0.05), via and random points, colours, width
+ * @returns the document, ending in a newline
+ * @example
+ * const { contour, randomPoints } = generate({}, "misty-heron-42");
+ * const svg = toSVG(contour, { showViaPoints: true, randomPoints, width: 400 });
+ */
 export function toSVG(contour: Contour, options: SVGOptions = {}): string {
   checkContour(contour);
   if (options === null || typeof options !== "object")

@@ -1,0 +1,21 @@
+// What the app, the widget, the renderer, the benchmarks and the tests share with the core
+// beyond its public API: helpers with no promise of stability, kept out of index.ts so that the
+// package's surface is only what it means to offer.
+
+import type { Contour } from "./contour.ts";
+import { checkContour } from "./contourData.ts";
+import type { Segments } from "./segments.ts";
+
+export { wrapModulo } from "./wrap.ts";
+export { isDecimalNumber, orderPairs, truncateSeed } from "./query.ts";
+export { escapeAttribute } from "./embed.ts";
+
+/** The contour's normalised polynomials (count, stepSize, coef), read-only by convention. */
+export function contourSegments(contour: Contour): Segments {
+  return checkContour(contour);
+}
+
+/** Pieces in the contour's arc-length table: a measure of its size and build cost. */
+export function arcLengthPieceCount(contour: Contour): number {
+  return checkContour(contour).arcLength.pieceLength.length;
+}
