@@ -219,7 +219,7 @@ export class App implements PanelHost {
 
   exportPNG(): void {
     this.drawNow(); // the file shows this very moment
-    exportPNG(this.painter, this.generated).catch((error: Error) => this.message(error.message));
+    exportPNG(this.painter.canvases(), this.generated.seed).catch((error: Error) => this.message(error.message));
   }
 
   exportSVG(): void {

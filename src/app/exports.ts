@@ -1,7 +1,7 @@
 // The four exports. Each reads the current Generated result; none changes state.
 
 import { evenlySpacedPoints, toCSV, toJSON, toSVG, type Generated } from "../core/index.ts";
-import type { ContourPainter } from "../render/index.ts";
+import { compositePNG, type LayerCanvas } from "../render/index.ts";
 import { fileBase, saveBlob, saveText } from "./download.ts";
 import type { AppState } from "./state.ts";
 
@@ -13,9 +13,9 @@ export function svgTolerance(generated: Generated): number {
 
 export const SVG_HINT = "SVG path within max(0.05, 10⁻⁶ × the loop's size) world units of the curve";
 
-/** The stacked canvases as one PNG at device resolution. */
-export async function exportPNG(painter: ContourPainter, generated: Generated): Promise<void> {
-  saveBlob(`${fileBase(generated.seed)}.png`, await painter.toPNG());
+/** The stacked canvases (bottom first) as one PNG at device resolution, named after the seed. */
+export async function exportPNG(layers: readonly LayerCanvas[], seed: string): Promise<void> {
+  saveBlob(`${fileBase(seed)}.png`, await compositePNG(layers));
 }
 
 export function exportSVG(generated: Generated, state: AppState): void {

@@ -1,13 +1,24 @@
-// An offscreen bitmap for a cached part of the picture. OffscreenCanvas where it exists (every
-// current browser, and workers); a detached <canvas> otherwise.
+// Canvas set-up: an offscreen bitmap for a cached part of the picture, and the 2D contexts of
+// the three stacked canvases the app and the widget draw on.
 
 export type Ctx2D = CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
 
+/** A canvas a layer lives on: on the page, or offscreen. */
+export type LayerCanvas = HTMLCanvasElement | OffscreenCanvas;
+
 export interface Layer {
-  readonly canvas: OffscreenCanvas | HTMLCanvasElement;
+  readonly canvas: LayerCanvas;
   readonly ctx: Ctx2D;
 }
 
+/** Stacked canvases of equal size, bottom to top. `curve` is opaque, the others transparent. */
+export interface PainterLayers {
+  curve: Ctx2D;
+  marks: Ctx2D;
+  moving: Ctx2D;
+}
+
+/** OffscreenCanvas where it exists (every current browser, and workers); a detached <canvas> otherwise. */
 export function createLayer(width: number, height: number): Layer {
   const canvas =
     typeof OffscreenCanvas !== "undefined"
@@ -18,12 +29,29 @@ export function createLayer(width: number, height: number): Layer {
   return { canvas, ctx };
 }
 
-/** Same layer if the size fits, else a new one. Cleared either way. */
-export function sizedLayer(layer: Layer | null, width: number, height: number): Layer {
-  if (layer && layer.canvas.width === width && layer.canvas.height === height) {
-    layer.ctx.setTransform(1, 0, 0, 1, 0, 0);
-    layer.ctx.clearRect(0, 0, width, height);
-    return layer;
-  }
-  return createLayer(width, height);
+/**
+ * The stacked canvases' contexts (bottom to top), or null when the browser gives no 2D context.
+ * The bottom one is opaque: it is painted whole anyway, and the browser composites it without
+ * blending.
+ */
+export function findLayerContexts(
+  curve: HTMLCanvasElement,
+  marks: HTMLCanvasElement,
+  moving: HTMLCanvasElement,
+): PainterLayers | null {
+  const curveCtx = curve.getContext("2d", { alpha: false });
+  const marksCtx = marks.getContext("2d", { alpha: true });
+  const movingCtx = moving.getContext("2d", { alpha: true });
+  return curveCtx && marksCtx && movingCtx ? { curve: curveCtx, marks: marksCtx, moving: movingCtx } : null;
+}
+
+/** findLayerContexts for a page that cannot work without them: throws, saying so. */
+export function layerContexts(
+  curve: HTMLCanvasElement,
+  marks: HTMLCanvasElement,
+  moving: HTMLCanvasElement,
+): PainterLayers {
+  const layers = findLayerContexts(curve, marks, moving);
+  if (layers === null) throw new Error("this browser gives no 2D canvas context");
+  return layers;
 }

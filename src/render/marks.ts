@@ -13,7 +13,8 @@ export interface Surface {
   readonly width: number;
   readonly height: number;
   readonly dpr: number;
-  readonly tf: DeviceTransform;
+  /** World to device pixels. */
+  readonly toDevice: DeviceTransform;
 }
 
 /**
@@ -29,7 +30,7 @@ function strokeChunks(s: Surface, xy: Float64Array, from: number, to: number): v
   const { ctx } = s;
   for (let a = from; a < to; a += CHUNK) {
     ctx.beginPath();
-    tracePolyline(ctx, xy, a, Math.min(to, a + CHUNK), s.tf, s.width, s.height);
+    tracePolyline(ctx, xy, a, Math.min(to, a + CHUNK), s.toDevice, s.width, s.height);
     ctx.stroke();
   }
 }
@@ -72,7 +73,7 @@ export function strokeRange(
         line.xy,
         Math.max(from, line.segmentStart[i]),
         Math.min(to, line.segmentStart[i + 1]),
-        s.tf,
+        s.toDevice,
         s.width,
         s.height,
       );
@@ -83,7 +84,7 @@ export function strokeRange(
 
 export function drawViaBox(s: Surface, scene: Scene, theme: Theme): void {
   const p = scene.generated.params;
-  const [a, d, e, f] = s.tf;
+  const [a, d, e, f] = s.toDevice;
   const { ctx } = s;
   ctx.save();
   ctx.strokeStyle = theme.viaBox;
@@ -102,7 +103,7 @@ export function drawViaPoints(s: Surface, scene: Scene, options: DisplayOptions,
   const n = scene.contour.viaPointCount;
   const many = n > 2000;
   ctx.beginPath();
-  traceDots(ctx, scene.via, s.tf, s.width, s.height, (many ? 1.5 : 4) * dpr, !many);
+  traceDots(ctx, scene.via, s.toDevice, s.width, s.height, (many ? 1.5 : 4) * dpr, !many);
   if (many) {
     ctx.fillStyle = theme.viaPoint;
     ctx.fill();
@@ -114,7 +115,7 @@ export function drawViaPoints(s: Surface, scene: Scene, options: DisplayOptions,
     ctx.stroke();
   }
   if (!options.viaNumbers || n > MAX_NUMBERED_VIA_POINTS) return;
-  const [a, d, e, f] = s.tf;
+  const [a, d, e, f] = s.toDevice;
   ctx.fillStyle = theme.viaLabel;
   ctx.font = `${11 * dpr}px system-ui, sans-serif`;
   ctx.textBaseline = "bottom";
@@ -133,7 +134,7 @@ export function drawSamples(s: Surface, scene: Scene, options: DisplayOptions, t
     const count = xy.length / 2;
     const round = count <= 5000;
     ctx.beginPath();
-    traceDots(ctx, xy, s.tf, s.width, s.height, (round ? 3.5 * scale : 1.25) * dpr, round);
+    traceDots(ctx, xy, s.toDevice, s.width, s.height, (round ? 3.5 * scale : 1.25) * dpr, round);
     ctx.fillStyle = colour;
     ctx.fill();
   };

@@ -36,3 +36,30 @@ export const DEFAULT_DISPLAY: Readonly<DisplayOptions> = Object.freeze({
 
 /** Via point numbers are drawn up to this many via points; beyond, they are a grey smear. */
 export const MAX_NUMBERED_VIA_POINTS = 300;
+
+/** The painter's cached layers. The moving parts are redrawn every frame and need no entry. */
+export type CachedLayer = "curve" | "marks";
+
+/**
+ * The cached layers each option shows in: a layer is redrawn when one of its options changes.
+ * The type demands every field of DisplayOptions, so a new option cannot leave a stale picture
+ * (and tests/options.test.ts checks DEFAULT_DISPLAY against it). [] means the moving parts only.
+ */
+export const OPTION_LAYERS: { readonly [K in keyof DisplayOptions]: readonly CachedLayer[] } = Object.freeze({
+  mode: ["curve"],
+  viaPoints: ["marks"],
+  viaNumbers: ["marks"],
+  viaBox: ["marks"],
+  colourSegments: ["curve"],
+  randomPoints: ["marks"],
+  naivePoints: ["marks"],
+  tracer: [],
+  velocity: [],
+  acceleration: [],
+  lineWidth: ["curve"],
+});
+
+/** The options a cached layer depends on (OPTION_LAYERS read the other way). */
+export function layerOptions(layer: CachedLayer): readonly (keyof DisplayOptions)[] {
+  return (Object.keys(OPTION_LAYERS) as (keyof DisplayOptions)[]).filter((name) => OPTION_LAYERS[name].includes(layer));
+}

@@ -5,14 +5,16 @@
 // so a frame must not touch every pixel. Given one canvas, it draws everything every frame
 // (small pictures, e.g. an embedded widget).
 
-import { createLayer, type Ctx2D } from "./layer.ts";
+import type { Ctx2D, LayerCanvas, PainterLayers } from "./layer.ts";
 import { drawSamples, drawViaBox, drawViaPoints, strokeRange, type Surface } from "./marks.ts";
-import type { DisplayOptions } from "./options.ts";
+import { layerOptions, type DisplayOptions } from "./options.ts";
 import { indexAtTime, type Scene, type ScenePolyline } from "./scene.ts";
 import type { Theme } from "./theme.ts";
 import { ARROW_REACH, drawTracer } from "./tracer.ts";
 import { emptyBox, growBox, tracePolyline, type DeviceTransform, type DirtyBox } from "./trace.ts";
 import { deviceTransform, sameView, type View, type Viewport } from "./view.ts";
+
+export type { PainterLayers } from "./layer.ts";
 
 export interface Frame {
   scene: Scene;
@@ -23,19 +25,25 @@ export interface Frame {
   theme: Theme;
 }
 
-/** Stacked canvases of equal size, bottom to top. `curve` is opaque, the others transparent. */
-export interface PainterLayers {
-  curve: Ctx2D;
-  marks: Ctx2D;
-  moving: Ctx2D;
-}
-
 /** Flattening tolerance in CSS pixels. */
 export const TOLERANCE_PX = 0.3;
 const TRAIL_CHUNKS = 8;
 
+const CURVE_OPTIONS = layerOptions("curve");
+const MARKS_OPTIONS = layerOptions("marks");
+
+/**
+ * What a cached layer was last drawn from: it stays while all of it is the same. Which options
+ * count is OPTION_LAYERS's to say (options.ts), never a list here, so a new option cannot be
+ * forgotten; a theme counts as the object it is.
+ */
 interface LayerState {
-  key: string;
+  /** A copy of the options it was drawn with; null: it holds nothing usable. */
+  options: DisplayOptions | null;
+  theme: Theme | null;
+  /** Device pixels. */
+  width: number;
+  height: number;
   scene: Scene | null;
   view: View | null;
   line: ScenePolyline | null;
@@ -43,7 +51,42 @@ interface LayerState {
   drawnTo: number;
 }
 
-const blank = (): LayerState => ({ key: "", scene: null, view: null, line: null, drawnTo: 0 });
+const blank = (): LayerState => ({
+  options: null,
+  theme: null,
+  width: 0,
+  height: 0,
+  scene: null,
+  view: null,
+  line: null,
+  drawnTo: 0,
+});
+
+/** Whether `state` shows what `frame` asks of a layer that depends on `fields` of the options. */
+function shows(
+  state: LayerState,
+  frame: Frame,
+  fields: readonly (keyof DisplayOptions)[],
+  width: number,
+  height: number,
+): boolean {
+  const drawn = state.options;
+  if (drawn === null || state.scene !== frame.scene || state.theme !== frame.theme) return false;
+  if (state.width !== width || state.height !== height) return false;
+  for (const name of fields) if (drawn[name] !== frame.options[name]) return false;
+  return state.view !== null && sameView(state.view, frame.view);
+}
+
+function drawnFrom(
+  frame: Frame,
+  width: number,
+  height: number,
+  line: ScenePolyline | null,
+  drawnTo: number,
+): LayerState {
+  const { scene, view, options, theme } = frame;
+  return { options: { ...options }, theme, width, height, scene, view, line, drawnTo };
+}
 
 export class ContourPainter {
   private viewport: Viewport = { width: 300, height: 150, dpr: 1 };
@@ -63,6 +106,11 @@ export class ContourPainter {
   private contexts(): Ctx2D[] {
     const { curve, marks, moving } = this.layers;
     return this.single ? [curve] : [curve, marks, moving];
+  }
+
+  /** The canvases it draws on, bottom to top (one when it was given one): what a PNG composites. */
+  canvases(): LayerCanvas[] {
+    return this.contexts().map((ctx) => ctx.canvas);
   }
 
   /** Sizes the canvases to the viewport at device resolution. */
@@ -94,32 +142,20 @@ export class ContourPainter {
     for (const ctx of this.contexts()) ctx.getImageData(0, 0, 1, 1);
   }
 
-  /** The picture as one PNG at device resolution. */
-  async toPNG(): Promise<Blob> {
-    const { width, height } = this.layers.curve.canvas;
-    const out = createLayer(width, height);
-    for (const ctx of this.contexts()) out.ctx.drawImage(ctx.canvas, 0, 0);
-    const canvas = out.canvas;
-    if ("convertToBlob" in canvas) return canvas.convertToBlob({ type: "image/png" });
-    return new Promise((resolve, reject) =>
-      canvas.toBlob((b) => (b ? resolve(b) : reject(new Error("PNG encoding failed"))), "image/png"),
-    );
-  }
-
   draw(frame: Frame): void {
     const { scene, view, t, options, theme } = frame;
-    const vp = this.viewport;
+    const { dpr } = this.viewport;
     const { curve: curveCtx, marks: marksCtx, moving: movingCtx } = this.layers;
-    const W = curveCtx.canvas.width,
-      H = curveCtx.canvas.height;
-    const tf = deviceTransform(view, vp);
+    const width = curveCtx.canvas.width,
+      height = curveCtx.canvas.height;
+    const toDevice = deviceTransform(view, this.viewport);
     const line = scene.polyline(TOLERANCE_PX / view.scale);
-    const surface = (ctx: Ctx2D): Surface => ({ ctx, width: W, height: H, dpr: vp.dpr, tf });
+    const surface = (ctx: Ctx2D): Surface => ({ ctx, width, height, dpr, toDevice });
     const pen = options.mode === "pen";
     const tracerIndex = indexAtTime(line, t);
     scene.contour.writePointAt(t, this.point, 0);
-    const px = tf[0] * this.point[0] + tf[2];
-    const py = tf[1] * this.point[1] + tf[3];
+    const pointX = toDevice[0] * this.point[0] + toDevice[2];
+    const pointY = toDevice[1] * this.point[1] + toDevice[3];
 
     for (const ctx of this.contexts()) {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -127,135 +163,129 @@ export class ContourPainter {
     }
 
     // Curve: whole, or (pen) grown from where the last frame stopped.
-    const curveKey = `${theme.name}|${options.mode}|${options.colourSegments}|${options.lineWidth}|${W}x${H}`;
-    const c = this.curve;
+    const drawnCurve = this.curve;
     const curveValid =
-      !this.single &&
-      c.key === curveKey &&
-      c.scene === scene &&
-      c.line === line &&
-      c.view !== null &&
-      sameView(c.view, view);
+      !this.single && drawnCurve.line === line && shows(drawnCurve, frame, CURVE_OPTIONS, width, height);
     const paintBackground = () => {
       curveCtx.fillStyle = theme.background;
-      curveCtx.fillRect(0, 0, W, H);
+      curveCtx.fillRect(0, 0, width, height);
     };
     if (pen) {
-      if (curveValid && tracerIndex >= c.drawnTo) {
-        if (tracerIndex > c.drawnTo)
-          strokeRange(surface(curveCtx), scene, line, c.drawnTo, tracerIndex, options, theme, theme.curve);
+      if (curveValid && tracerIndex >= drawnCurve.drawnTo) {
+        if (tracerIndex > drawnCurve.drawnTo)
+          strokeRange(surface(curveCtx), scene, line, drawnCurve.drawnTo, tracerIndex, options, theme, theme.curve);
+        drawnCurve.drawnTo = tracerIndex;
       } else {
         paintBackground();
         strokeRange(surface(curveCtx), scene, line, 0, tracerIndex, options, theme, theme.curve);
+        this.curve = drawnFrom(frame, width, height, line, tracerIndex);
       }
-      this.curve = { key: curveKey, scene, view, line, drawnTo: tracerIndex };
     } else if (!curveValid) {
       paintBackground();
       strokeRange(surface(curveCtx), scene, line, 0, line.count - 1, options, theme, theme.curve);
-      this.curve = { key: curveKey, scene, view, line, drawnTo: 0 };
+      this.curve = drawnFrom(frame, width, height, line, 0);
     }
 
     // Marks: via-point box, via points and numbers, random points.
-    const marksKey = `${theme.name}|${options.viaBox}|${options.viaPoints}|${options.viaNumbers}|${options.randomPoints}|${options.naivePoints}|${W}x${H}`;
-    const m = this.marks;
-    if (this.single || m.key !== marksKey || m.scene !== scene || m.view === null || !sameView(m.view, view)) {
-      if (!this.single) marksCtx.clearRect(0, 0, W, H);
-      const s = surface(marksCtx);
-      if (options.viaBox) drawViaBox(s, scene, theme);
-      if (options.viaPoints) drawViaPoints(s, scene, options, theme);
-      drawSamples(s, scene, options, theme);
-      this.marks = { key: marksKey, scene, view, line: null, drawnTo: 0 };
+    if (this.single || !shows(this.marks, frame, MARKS_OPTIONS, width, height)) {
+      if (!this.single) marksCtx.clearRect(0, 0, width, height);
+      const marks = surface(marksCtx);
+      if (options.viaBox) drawViaBox(marks, scene, theme);
+      if (options.viaPoints) drawViaPoints(marks, scene, options, theme);
+      drawSamples(marks, scene, options, theme);
+      this.marks = drawnFrom(frame, width, height, null, 0);
     }
 
     // Moving parts: clear only where the last frame drew them.
     const box: DirtyBox = this.dirty;
     if (!this.single) {
-      if (box[0] === -Infinity) movingCtx.clearRect(0, 0, W, H);
+      if (box[0] === -Infinity) movingCtx.clearRect(0, 0, width, height);
       else if (box[0] <= box[2]) movingCtx.clearRect(box[0] - 2, box[1] - 2, box[2] - box[0] + 4, box[3] - box[1] + 4);
     }
     emptyBox(box);
     const moving = surface(movingCtx);
-    const reach = Math.max(options.lineWidth + 2, 8) * vp.dpr;
+    const reach = Math.max(options.lineWidth + 2, 8) * dpr;
     if (pen) {
       // The last bit, from the polyline to the exact tracing point.
-      const qx = tf[0] * line.xy[2 * tracerIndex] + tf[2],
-        qy = tf[1] * line.xy[2 * tracerIndex + 1] + tf[3];
+      const lineX = toDevice[0] * line.xy[2 * tracerIndex] + toDevice[2],
+        lineY = toDevice[1] * line.xy[2 * tracerIndex + 1] + toDevice[3];
       movingCtx.beginPath();
-      movingCtx.moveTo(qx, qy);
-      movingCtx.lineTo(px, py);
-      movingCtx.lineWidth = options.lineWidth * vp.dpr;
+      movingCtx.moveTo(lineX, lineY);
+      movingCtx.lineTo(pointX, pointY);
+      movingCtx.lineWidth = options.lineWidth * dpr;
       movingCtx.lineCap = "round";
       movingCtx.strokeStyle = options.colourSegments
         ? theme.segmentColours[Math.floor(t / scene.contour.stepSize) % theme.segmentColours.length]
         : theme.curve;
       movingCtx.stroke();
-      growBox(box, qx, qy, reach);
+      growBox(box, lineX, lineY, reach);
     } else {
-      this.drawTrail(moving, scene, line, t, px, py, options, theme, box);
+      this.drawTrail(moving, scene, line, t, pointX, pointY, options, theme, box);
     }
-    growBox(box, px, py, options.velocity || options.acceleration ? ARROW_REACH * vp.dpr : reach);
-    drawTracer(moving, scene, t, px, py, options, theme);
+    growBox(box, pointX, pointY, options.velocity || options.acceleration ? ARROW_REACH * dpr : reach);
+    drawTracer(moving, scene, t, pointX, pointY, options, theme);
     if (box[0] <= box[2]) {
-      const pad = reach;
-      box[0] -= pad;
-      box[1] -= pad;
-      box[2] += pad;
-      box[3] += pad;
+      box[0] -= reach;
+      box[1] -= reach;
+      box[2] += reach;
+      box[3] += reach;
     }
   }
 
   /** The last stretch of the lap behind the tracing point, fading with age. */
   private drawTrail(
-    s: Surface,
+    surface: Surface,
     scene: Scene,
     line: ScenePolyline,
     t: number,
-    px: number,
-    py: number,
+    pointX: number,
+    pointY: number,
     options: DisplayOptions,
     theme: Theme,
     box: DirtyBox,
   ): void {
     const { period, stepSize } = scene.contour;
     const span = Math.min(0.25 * period, 1.5 * stepSize);
-    const { ctx } = s;
-    const tf: DeviceTransform = s.tf;
-    ctx.lineWidth = (options.lineWidth + 1.5) * s.dpr;
+    const { ctx, width, height } = surface;
+    const toDevice: DeviceTransform = surface.toDevice;
+    ctx.lineWidth = (options.lineWidth + 1.5) * surface.dpr;
     ctx.lineCap = "round";
     ctx.lineJoin = "round";
     ctx.strokeStyle = theme.trail;
     const current = indexAtTime(line, t);
-    for (let j = TRAIL_CHUNKS - 1; j >= 0; j--) {
-      ctx.globalAlpha = 0.9 * (1 - j / TRAIL_CHUNKS);
+    for (let age = TRAIL_CHUNKS - 1; age >= 0; age--) {
+      ctx.globalAlpha = 0.9 * (1 - age / TRAIL_CHUNKS);
       ctx.beginPath();
-      let a = t - (span * (j + 1)) / TRAIL_CHUNKS;
-      const b = t - (span * j) / TRAIL_CHUNKS;
-      if (a < 0) {
+      // Chunk `age` (0: the newest) covers times start…end.
+      let start = t - (span * (age + 1)) / TRAIL_CHUNKS;
+      const end = t - (span * age) / TRAIL_CHUNKS;
+      if (start < 0) {
         // Just after t = 0 the older chunks lie at the end of the lap: a chunk wholly there
         // stops at its own end (else it overdraws newer ones and adds a piece at t = 0).
-        const whole = j > 0 && b <= 0;
-        const to = whole ? Math.min(line.count - 1, indexAtTime(line, b + period) + 1) : line.count - 1;
-        tracePolyline(ctx, line.xy, indexAtTime(line, a + period), to, tf, s.width, s.height, box);
+        const whole = age > 0 && end <= 0;
+        const to = whole ? Math.min(line.count - 1, indexAtTime(line, end + period) + 1) : line.count - 1;
+        tracePolyline(ctx, line.xy, indexAtTime(line, start + period), to, toDevice, width, height, box);
         if (whole) {
           ctx.stroke();
           continue;
         }
-        a = 0;
+        start = 0;
       }
-      const from = indexAtTime(line, a);
-      if (j === 0) {
-        tracePolyline(ctx, line.xy, from, current, tf, s.width, s.height, box);
-        if (current === from) ctx.moveTo(tf[0] * line.xy[2 * from] + tf[2], tf[1] * line.xy[2 * from + 1] + tf[3]);
-        ctx.lineTo(px, py);
+      const from = indexAtTime(line, start);
+      if (age === 0) {
+        tracePolyline(ctx, line.xy, from, current, toDevice, width, height, box);
+        if (current === from)
+          ctx.moveTo(toDevice[0] * line.xy[2 * from] + toDevice[2], toDevice[1] * line.xy[2 * from + 1] + toDevice[3]);
+        ctx.lineTo(pointX, pointY);
       } else {
         tracePolyline(
           ctx,
           line.xy,
           from,
-          Math.min(line.count - 1, indexAtTime(line, b) + 1),
-          tf,
-          s.width,
-          s.height,
+          Math.min(line.count - 1, indexAtTime(line, end) + 1),
+          toDevice,
+          width,
+          height,
           box,
         );
       }

@@ -1,6 +1,8 @@
-// x(t) and y(t) over one lap, stacked: the seed's second figure, with segment boundaries and a
-// cursor at the tracing point. Unshifted, every segment starts at t = 0: the seed's first
-// figure. The curves are drawn once into a layer; a frame adds only the cursor.
+// Quantities over one lap, stacked, one plot per series: x(t) and y(t) are the seed's second
+// figure, with segment boundaries and a cursor at the tracing point. Unshifted, every segment
+// starts at t = 0: the seed's first figure. A series is a label, a colour, a range, its value
+// at t and dense samples, so another quantity (speed, curvature) is one more entry. The curves
+// are drawn once into a layer; a frame adds only the cursor.
 
 import { createLayer, type Ctx2D, type Layer } from "./layer.ts";
 import type { Scene } from "./scene.ts";
@@ -12,6 +14,57 @@ export interface PlotOptions {
   unshifted: boolean;
 }
 
+/** Values sampled densely over one lap: value k is data[offset + k·stride], at time t[k]. */
+export interface SeriesSamples {
+  readonly count: number;
+  readonly t: Float64Array;
+  readonly data: Float64Array;
+  readonly offset: number;
+  readonly stride: number;
+}
+
+/** One plot of the stack. */
+export interface PlotSeries {
+  /** Printed above the plot, e.g. "x(t)". */
+  readonly label: string;
+  colour(theme: Theme): string;
+  /** The values the plot's height spans (lo = hi: a flat line in the middle). */
+  range(scene: Scene): { lo: number; hi: number };
+  /** The value at global time t: the cursor's dot and the unshifted segments. No allocation. */
+  valueAt(scene: Scene, t: number): number;
+  /** Dense samples over the lap, drawn as a per-pixel-column envelope (so exact for any density). */
+  samples(scene: Scene): SeriesSamples;
+}
+
+const scratch = new Float64Array(2);
+
+function coordinateSeries(axis: 0 | 1, label: string, colour: (theme: Theme) => string): PlotSeries {
+  return {
+    label,
+    colour,
+    range(scene) {
+      const b = scene.contour.bounds;
+      return axis === 0 ? { lo: b.minX, hi: b.maxX } : { lo: b.minY, hi: b.maxY };
+    },
+    valueAt(scene, t) {
+      scene.contour.writePointAt(t, scratch, 0);
+      return scratch[axis];
+    },
+    samples(scene) {
+      const b = scene.contour.bounds;
+      // Far finer than a pixel column of any plot: the envelope is then the curve's own.
+      const line = scene.polyline(Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-9) / 4000);
+      return { count: line.count, t: line.t, data: line.xy, offset: axis, stride: 2 };
+    },
+  };
+}
+
+/** x(t) above y(t). */
+export const POSITION_SERIES: readonly PlotSeries[] = Object.freeze([
+  coordinateSeries(0, "x(t)", (theme) => theme.plotX),
+  coordinateSeries(1, "y(t)", (theme) => theme.plotY),
+]);
+
 const LEFT = 52,
   RIGHT = 10,
   TOP = 16,
@@ -20,11 +73,26 @@ const LEFT = 52,
 /** Segment boundaries are marked up to this many segments. */
 const MAX_BOUNDARIES = 400;
 
-interface Box {
+/** A plot's frame in CSS pixels. */
+interface PlotRect {
   x: number;
   y: number;
   w: number;
   h: number;
+}
+
+/** The plots stacked top to bottom in the viewport, each with room for its labels. */
+function stack(viewport: Viewport, count: number): PlotRect[] {
+  const { width, height } = viewport;
+  const h = (height - count * (TOP + BOTTOM) - (count - 1) * GAP) / count;
+  const w = width - LEFT - RIGHT;
+  const rects: PlotRect[] = [];
+  let y = TOP;
+  for (let k = 0; k < count; k++) {
+    rects.push({ x: LEFT, y, w, h });
+    y = y + h + BOTTOM + GAP + TOP;
+  }
+  return rects;
 }
 
 function formatValue(v: number): string {
@@ -34,104 +102,120 @@ function formatValue(v: number): string {
   return String(Number(v.toPrecision(4)));
 }
 
+interface PlotCache {
+  layer: Layer;
+  scene: Scene;
+  theme: Theme;
+  options: PlotOptions;
+  width: number;
+  height: number;
+  /** lo, hi of each series, as drawn. */
+  ranges: Float64Array;
+}
+
+function sameOptions(a: PlotOptions, b: PlotOptions): boolean {
+  for (const name in b) if (a[name as keyof PlotOptions] !== b[name as keyof PlotOptions]) return false;
+  return true;
+}
+
 export class PlotPainter {
   private viewport: Viewport = { width: 300, height: 150, dpr: 1 };
-  private cache: { layer: Layer; key: string; scene: Scene } | null = null;
-  private readonly point = new Float64Array(2);
+  private rects: PlotRect[];
+  private cache: PlotCache | null = null;
 
-  constructor(readonly ctx: Ctx2D) {}
+  constructor(
+    readonly ctx: Ctx2D,
+    readonly series: readonly PlotSeries[] = POSITION_SERIES,
+  ) {
+    this.rects = stack(this.viewport, series.length);
+  }
 
   resize(viewport: Viewport): void {
     this.viewport = viewport;
+    this.rects = stack(viewport, this.series.length);
     const w = Math.max(1, Math.round(viewport.width * viewport.dpr));
     const h = Math.max(1, Math.round(viewport.height * viewport.dpr));
     if (this.ctx.canvas.width !== w) this.ctx.canvas.width = w;
     if (this.ctx.canvas.height !== h) this.ctx.canvas.height = h;
   }
 
-  private boxes(): [Box, Box] {
-    const { width, height } = this.viewport;
-    const h = (height - 2 * (TOP + BOTTOM) - GAP) / 2;
-    const w = width - LEFT - RIGHT;
-    return [
-      { x: LEFT, y: TOP, w, h },
-      { x: LEFT, y: TOP + h + BOTTOM + GAP + TOP, w, h },
-    ];
-  }
-
   draw(scene: Scene, t: number, options: PlotOptions, theme: Theme): void {
     const { ctx } = this;
     const dpr = this.viewport.dpr;
-    const key = `${theme.name}|${options.unshifted}|${ctx.canvas.width}x${ctx.canvas.height}`;
-    if (!this.cache || this.cache.scene !== scene || this.cache.key !== key) {
-      const layer = createLayer(ctx.canvas.width, ctx.canvas.height);
-      this.drawCurves(layer.ctx, scene, options, theme);
-      this.cache = { layer, key, scene };
+    const { width, height } = ctx.canvas;
+    let cache = this.cache;
+    if (
+      cache === null ||
+      cache.scene !== scene ||
+      cache.theme !== theme ||
+      cache.width !== width ||
+      cache.height !== height ||
+      !sameOptions(cache.options, options)
+    ) {
+      const layer = createLayer(width, height);
+      const ranges = new Float64Array(2 * this.series.length);
+      this.series.forEach((series, k) => {
+        const { lo, hi } = series.range(scene);
+        ranges[2 * k] = lo;
+        ranges[2 * k + 1] = hi;
+      });
+      this.drawCurves(layer.ctx, scene, options, theme, ranges);
+      cache = this.cache = { layer, scene, theme, options: { ...options }, width, height, ranges };
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
-    ctx.drawImage(this.cache.layer.canvas, 0, 0);
+    ctx.clearRect(0, 0, width, height);
+    ctx.drawImage(cache.layer.canvas, 0, 0);
 
     // Cursor: a line at the tracing point's t and a dot on each curve.
-    const { period, stepSize: T, bounds } = scene.contour;
+    const { period, stepSize: T } = scene.contour;
     const span = options.unshifted ? T : period;
     const local = options.unshifted ? t - Math.floor(t / T) * T : t;
-    scene.contour.writePointAt(t, this.point, 0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const [bx, by] = this.boxes();
-    const ranges: [number, number][] = [
-      [bounds.minX, bounds.maxX],
-      [bounds.minY, bounds.maxY],
-    ];
-    [bx, by].forEach((box, axis) => {
-      const x = box.x + (span > 0 ? (local / span) * box.w : 0);
-      const [lo, hi] = ranges[axis];
-      const v = this.point[axis];
-      const y = box.y + box.h - (hi > lo ? ((v - lo) / (hi - lo)) * box.h : box.h / 2);
+    for (let k = 0; k < this.series.length; k++) {
+      const rect = this.rects[k];
+      const x = rect.x + (span > 0 ? (local / span) * rect.w : 0);
+      const lo = cache.ranges[2 * k],
+        hi = cache.ranges[2 * k + 1];
+      const v = this.series[k].valueAt(scene, t);
+      const y = rect.y + rect.h - (hi > lo ? ((v - lo) / (hi - lo)) * rect.h : rect.h / 2);
       ctx.strokeStyle = theme.tracer;
       ctx.globalAlpha = 0.6;
       ctx.lineWidth = 1;
       ctx.beginPath();
-      ctx.moveTo(x, box.y);
-      ctx.lineTo(x, box.y + box.h);
+      ctx.moveTo(x, rect.y);
+      ctx.lineTo(x, rect.y + rect.h);
       ctx.stroke();
       ctx.globalAlpha = 1;
       ctx.beginPath();
       ctx.arc(x, y, 3.5, 0, 2 * Math.PI);
       ctx.fillStyle = theme.tracer;
       ctx.fill();
-    });
+    }
   }
 
-  private drawCurves(ctx: Ctx2D, scene: Scene, options: PlotOptions, theme: Theme): void {
+  private drawCurves(ctx: Ctx2D, scene: Scene, options: PlotOptions, theme: Theme, ranges: Float64Array): void {
     const dpr = this.viewport.dpr;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const { contour } = scene;
-    const { period, stepSize: T, viaPointCount: n, bounds } = contour;
+    const { period, stepSize: T, viaPointCount: n } = scene.contour;
     const span = options.unshifted ? T : period;
-    const boxes = this.boxes();
-    const ranges: [number, number][] = [
-      [bounds.minX, bounds.maxX],
-      [bounds.minY, bounds.maxY],
-    ];
-    const names = ["x(t)", "y(t)"];
-    const colours = [theme.plotX, theme.plotY];
     ctx.font = "10px system-ui, sans-serif";
 
-    boxes.forEach((box, axis) => {
-      const [lo, hi] = ranges[axis];
-      const sy = hi > lo ? box.h / (hi - lo) : 0;
-      const mapY = (v: number) => box.y + box.h - (sy > 0 ? (v - lo) * sy : box.h / 2);
+    this.series.forEach((series, k) => {
+      const rect = this.rects[k];
+      const lo = ranges[2 * k],
+        hi = ranges[2 * k + 1];
+      const sy = hi > lo ? rect.h / (hi - lo) : 0;
+      const mapY = (v: number) => rect.y + rect.h - (sy > 0 ? (v - lo) * sy : rect.h / 2);
       // Frame, segment boundaries, labels.
       ctx.strokeStyle = theme.grid;
       ctx.lineWidth = 1;
-      ctx.strokeRect(box.x + 0.5, box.y + 0.5, box.w, box.h);
+      ctx.strokeRect(rect.x + 0.5, rect.y + 0.5, rect.w, rect.h);
       if (!options.unshifted && n > 1 && n <= MAX_BOUNDARIES) {
         ctx.beginPath();
         for (let i = 1; i < n; i++) {
-          const x = Math.round(box.x + ((i * T) / period) * box.w) + 0.5;
-          ctx.moveTo(x, box.y);
-          ctx.lineTo(x, box.y + box.h);
+          const x = Math.round(rect.x + ((i * T) / period) * rect.w) + 0.5;
+          ctx.moveTo(x, rect.y);
+          ctx.lineTo(x, rect.y + rect.h);
         }
         ctx.setLineDash([3, 3]);
         ctx.stroke();
@@ -140,43 +224,42 @@ export class PlotPainter {
       ctx.fillStyle = theme.text;
       ctx.textBaseline = "top";
       ctx.textAlign = "right";
-      ctx.fillText(formatValue(hi), box.x - 4, box.y);
+      ctx.fillText(formatValue(hi), rect.x - 4, rect.y);
       ctx.textBaseline = "bottom";
-      ctx.fillText(formatValue(lo), box.x - 4, box.y + box.h);
+      ctx.fillText(formatValue(lo), rect.x - 4, rect.y + rect.h);
       ctx.textAlign = "left";
-      ctx.fillText(options.unshifted ? `${names[axis]}, segments from t = 0` : names[axis], box.x, box.y - 2);
+      ctx.fillText(options.unshifted ? `${series.label}, segments from t = 0` : series.label, rect.x, rect.y - 2);
       ctx.textBaseline = "top";
-      ctx.fillText("0", box.x, box.y + box.h + 3);
+      ctx.fillText("0", rect.x, rect.y + rect.h + 3);
       ctx.textAlign = "right";
-      ctx.fillText(`t = ${formatValue(span)}`, box.x + box.w, box.y + box.h + 3);
+      ctx.fillText(`t = ${formatValue(span)}`, rect.x + rect.w, rect.y + rect.h + 3);
       ctx.textAlign = "left";
 
       ctx.save();
       ctx.beginPath();
-      ctx.rect(box.x, box.y - 2, box.w, box.h + 4);
+      ctx.rect(rect.x, rect.y - 2, rect.w, rect.h + 4);
       ctx.clip();
       ctx.lineWidth = 1.25;
       ctx.lineJoin = "round";
-      if (options.unshifted) this.unshiftedCurves(ctx, scene, axis, box, mapY, theme);
-      else this.envelope(ctx, scene, axis, box, mapY, colours[axis]);
+      if (options.unshifted) this.unshiftedCurves(ctx, scene, series, rect, mapY, theme);
+      else this.envelope(ctx, scene, series, rect, mapY, theme);
       ctx.restore();
     });
   }
 
-  /** The lap's curve as, per pixel column, first → min → max → last: exact for dense data. */
+  /** The lap's values as, per pixel column, first → min → max → last: exact for dense data. */
   private envelope(
     ctx: Ctx2D,
     scene: Scene,
-    axis: number,
-    box: Box,
+    series: PlotSeries,
+    rect: PlotRect,
     mapY: (v: number) => number,
-    colour: string,
+    theme: Theme,
   ): void {
-    const b = scene.contour.bounds;
-    const line = scene.polyline(Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-9) / 4000);
+    const { count, t, data, offset, stride } = series.samples(scene);
     const period = scene.contour.period;
-    const columns = Math.max(1, Math.round(box.w * this.viewport.dpr));
-    ctx.strokeStyle = colour;
+    const columns = Math.max(1, Math.round(rect.w * this.viewport.dpr));
+    ctx.strokeStyle = series.colour(theme);
     ctx.beginPath();
     let column = -1,
       first = 0,
@@ -184,7 +267,7 @@ export class PlotPainter {
       max = 0,
       last = 0;
     const flush = () => {
-      const x = box.x + ((column + 0.5) / columns) * box.w;
+      const x = rect.x + ((column + 0.5) / columns) * rect.w;
       ctx.lineTo(x, mapY(first));
       if (max !== min) {
         ctx.lineTo(x, mapY(min));
@@ -192,9 +275,9 @@ export class PlotPainter {
       }
       ctx.lineTo(x, mapY(last));
     };
-    for (let k = 0; k < line.count; k++) {
-      const v = line.xy[2 * k + axis];
-      const c = Math.min(columns - 1, Math.floor((line.t[k] / period) * columns));
+    for (let k = 0; k < count; k++) {
+      const v = data[offset + k * stride];
+      const c = Math.min(columns - 1, Math.floor((t[k] / period) * columns));
       if (c !== column) {
         if (column >= 0) flush();
         column = c;
@@ -209,29 +292,28 @@ export class PlotPainter {
     ctx.stroke();
   }
 
-  /** Segment i drawn as x_i(u), u ∈ [0, T], all from the same origin, coloured by index. */
+  /** Segment i drawn over its own u ∈ [0, T], all from the same origin, coloured by index. */
   private unshiftedCurves(
     ctx: Ctx2D,
     scene: Scene,
-    axis: number,
-    box: Box,
+    series: PlotSeries,
+    rect: PlotRect,
     mapY: (v: number) => number,
     theme: Theme,
   ): void {
     const { stepSize: T, viaPointCount: n } = scene.contour;
     const samples = Math.max(8, Math.min(96, Math.floor(200_000 / n)));
     const colours = theme.segmentColours;
-    const p = this.point;
     for (let c = 0; c < colours.length; c++) {
       ctx.strokeStyle = colours[c];
       ctx.beginPath();
       for (let i = c; i < n; i += colours.length) {
         for (let k = 0; k <= samples; k++) {
           const u = (k / samples) * T;
-          scene.contour.writePointAt(i * T + u, p, 0);
-          const x = box.x + (k / samples) * box.w;
-          if (k === 0) ctx.moveTo(x, mapY(p[axis]));
-          else ctx.lineTo(x, mapY(p[axis]));
+          const v = series.valueAt(scene, i * T + u);
+          const x = rect.x + (k / samples) * rect.w;
+          if (k === 0) ctx.moveTo(x, mapY(v));
+          else ctx.lineTo(x, mapY(v));
         }
       }
       ctx.stroke();

@@ -36,13 +36,13 @@ export function tracePolyline(
   xy: Float64Array,
   from: number,
   to: number,
-  tf: DeviceTransform,
+  toDevice: DeviceTransform,
   w: number,
   h: number,
   box?: DirtyBox,
 ): void {
   if (to <= from) return;
-  const [a, d, e, f] = tf;
+  const [a, d, e, f] = toDevice;
   let px = a * xy[2 * from] + e;
   let py = d * xy[2 * from + 1] + f;
   let pc = outcode(px, py, w, h);
@@ -80,13 +80,13 @@ export function tracePolyline(
 export function traceDots(
   ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D,
   xy: Float64Array,
-  tf: DeviceTransform,
+  toDevice: DeviceTransform,
   w: number,
   h: number,
   radius: number,
   round: boolean,
 ): void {
-  const [a, d, e, f] = tf;
+  const [a, d, e, f] = toDevice;
   const n = xy.length >> 1;
   for (let k = 0; k < n; k++) {
     const x = a * xy[2 * k] + e;

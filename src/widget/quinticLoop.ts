@@ -3,15 +3,15 @@
 // only while someone can see it. Nothing it does may throw into the host page: every entry
 // point (callbacks, observers, frames) goes through guard().
 
-import { generate, randomSeedWord, toJSON, toQuery, PARAM_SPECS, type Generated } from "../core/index.ts";
+import { generate, randomSeedWord, toQuery, type Generated } from "../core/index.ts";
 import {
   ContourPainter,
   DEFAULT_DISPLAY,
-  advanceTime,
+  Playback,
+  findLayerContexts,
   fitView,
   prepareScene,
   themeFor,
-  wrapTime,
   type DisplayOptions,
   type DrawMode,
   type Pacing,
@@ -19,56 +19,18 @@ import {
   type View,
   type Viewport,
 } from "../render/index.ts";
-import {
-  OBSERVED_ATTRIBUTES,
-  attributeName,
-  parseSwitch,
-  readAttributes,
-  type ThemeChoice,
-  type WidgetConfig,
-} from "./attributes.ts";
+import { appHref } from "./appLink.ts";
+import { OBSERVED_ATTRIBUTES, readAttributes, type ThemeChoice, type WidgetConfig } from "./attributes.ts";
+import { ConsoleOnce } from "./consoleOnce.ts";
+import { contourChangeDetail, type ContourChangeDetail } from "./contourChange.ts";
 import { Controls, type ControlsHost } from "./controls.ts";
+import { installReflectedProperties } from "./properties.ts";
 import { applyStyles } from "./styles.ts";
 import { Visibility } from "./visibility.ts";
 
+export type { ContourChangeDetail } from "./contourChange.ts";
+
 export const TAG = "quintic-loop";
-const WARN = `<${TAG}>:`;
-
-// In dist/ the module sits one directory below the app (widget/quintic-loop.js, or assets/ when
-// embed.html bundles it), so the app is "../index.html" from import.meta.url on any host and
-// sub-path. Kept in a variable: Vite would try to bundle a literal `new URL("…", import.meta.url)`.
-const APP_FROM_MODULE = "../index.html";
-
-// A host that keeps setting new bad values must not grow the set of warnings said forever.
-const MAX_WARNED = 100;
-
-/** `ref` resolved against `base` when that gives an http(s) or file address, else null. */
-function webAddress(ref: string, base: string): URL | null {
-  try {
-    const url = new URL(ref, base);
-    return url.protocol === "http:" || url.protocol === "https:" || url.protocol === "file:" ? url : null;
-  } catch {
-    return null;
-  }
-}
-
-export interface ContourChangeDetail {
-  /** The share query of the contour now shown (seed first, then non-default keys). */
-  readonly query: string;
-  /** core's toJSON of it: the same text the app's Export JSON saves. Built on first read. */
-  readonly json: string;
-}
-
-function lazyDetail(generated: Generated, query: string): ContourChangeDetail {
-  let json: string | null = null;
-  return {
-    query,
-    get json() {
-      json ??= toJSON(generated);
-      return json;
-    },
-  };
-}
 
 function prefersReducedMotion(): boolean {
   return typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
@@ -99,7 +61,8 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
 
   private readonly frameEl: HTMLDivElement;
   private readonly painter: ContourPainter | null = null;
-  private readonly panel: Controls;
+  /** The play / new seed / speed bar and the app link (not `controls`: that is the attribute). */
+  private readonly controlBar: Controls;
   private readonly visibility: Visibility;
   private resizeObserver: ResizeObserver | null = null;
   private darkQuery: MediaQueryList | null = null;
@@ -114,14 +77,13 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   private view: View = { cx: 0, cy: 0, scale: 1 };
   private display: DisplayOptions = { ...DEFAULT_DISPLAY };
   private dark = false;
-  private t = 0;
-  private isPlaying = false;
+  private readonly playback = new Playback();
+  /** Whether to play was settled: by the first update (autoplay), or earlier by play() / pause(). */
   private playDecided = false;
-  private lastTime: number | null = null;
   private raf = 0;
   private frames = 0;
   private randomSeed: string | null = null;
-  private readonly warned = new Set<string>();
+  private readonly log = new ConsoleOnce(`<${TAG}>:`);
 
   constructor() {
     super();
@@ -143,15 +105,13 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     const curve = canvas(),
       marks = canvas(),
       moving = canvas("A closed quintic loop, traced by a moving point");
-    this.panel = new Controls(this);
-    this.frameEl.append(this.panel.bar, this.panel.link);
+    this.controlBar = new Controls(this);
+    this.frameEl.append(this.controlBar.bar, this.controlBar.link);
     root.append(this.frameEl);
     this.visibility = new Visibility(this, (visible) => this.guard(() => this.visibilityChanged(visible)));
-    const c = curve.getContext("2d", { alpha: false }),
-      m = marks.getContext("2d"),
-      p = moving.getContext("2d");
-    if (c && m && p) this.painter = new ContourPainter({ curve: c, marks: m, moving: p });
-    else this.warnOnce("this browser gives no 2D canvas context; nothing will be drawn");
+    const layers = findLayerContexts(curve, marks, moving);
+    if (layers !== null) this.painter = new ContourPainter(layers);
+    else this.log.warn("this browser gives no 2D canvas context; nothing will be drawn");
   }
 
   // ---- custom element callbacks ----
@@ -205,7 +165,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   }
 
   get playing(): boolean {
-    return this.isPlaying;
+    return this.playback.playing;
   }
 
   set playing(value: boolean) {
@@ -221,7 +181,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   }
 
   togglePlay(): void {
-    this.playing = !this.isPlaying;
+    this.playing = !this.playback.playing;
   }
 
   newSeed(): void {
@@ -281,16 +241,16 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   private update(): void {
     if (!this.connected) return; // connectedCallback schedules again
     const reading = this.read();
-    for (const problem of reading.problems) this.warnOnce(`attribute ${problem}`);
+    for (const problem of reading.problems) this.log.warn(`attribute ${problem}`);
     const previous = this.config;
     const config = (this.config = reading.config);
     const d = config.display;
-    if (!this.playDecided) {
+    if (!this.playDecided || (previous !== null && previous.display.autoplay !== d.autoplay)) {
       this.playDecided = true;
-      this.isPlaying = d.autoplay && !prefersReducedMotion();
-    } else if (previous !== null && previous.display.autoplay !== d.autoplay) {
-      this.isPlaying = d.autoplay && !prefersReducedMotion();
+      this.playback.setPlaying(d.autoplay && !prefersReducedMotion());
     }
+    this.playback.speed = d.speed;
+    this.playback.pacing = d.pacing;
     this.display = { ...DEFAULT_DISPLAY, mode: d.mode };
     this.dark = d.theme === "dark" || (d.theme === "auto" && this.darkQuery !== null && this.darkQuery.matches);
     this.frameEl.classList.toggle("dark", this.dark);
@@ -298,11 +258,11 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     const changed = key !== this.key;
     if (changed) this.regenerate(config, key);
     else if (previous !== null && previous.display.controls !== d.controls) this.fit();
-    this.panel.show(d.controls, this.isPlaying, d.speed);
-    this.panel.setLink(this.appHref(config, key));
+    this.controlBar.show(d.controls, this.playback.playing, d.speed);
+    this.controlBar.setLink(this.appHref(config, key));
     this.requestFrame();
     if (changed && this.generated !== null) {
-      const detail = lazyDetail(this.generated, key);
+      const detail = contourChangeDetail(this.generated, key);
       this.dispatchEvent(
         new CustomEvent<ContourChangeDetail>("contour-change", { bubbles: true, composed: true, detail }),
       );
@@ -310,29 +270,16 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   }
 
   private regenerate(config: WidgetConfig, key: string): void {
-    const old = this.scene?.contour;
-    const phase = old && old.period > 0 ? this.t / old.period : 0;
     this.generated = generate(config.params, config.seed);
     this.scene = prepareScene(this.generated);
     this.key = key;
     // Same phase of the lap, as in the app: the point keeps its place when the loop changes.
-    this.t = wrapTime(phase * this.scene.contour.period, this.scene.contour.period);
+    this.playback.rebase(this.scene.contour);
     this.fit();
   }
 
   private appHref(config: WidgetConfig, key: string): string | null {
-    if (!config.display.appLink) return null;
-    const given = config.display.appUrl;
-    const chosen = given === null ? null : webAddress(given, document.baseURI);
-    // A module loaded from blob:, data: or a re-bundle has no app next to it: then no link.
-    const url = chosen ?? webAddress(APP_FROM_MODULE, import.meta.url);
-    if (given !== null && chosen === null) {
-      const instead = url === null ? "hiding the Open in app link" : "using the app next to the widget";
-      this.warnOnce(`attribute app-url=${JSON.stringify(given)} is not a web address; ${instead}`);
-    }
-    if (url === null) return null;
-    url.search = key;
-    return url.href;
+    return appHref(config.display, key, (message) => this.log.warn(message));
   }
 
   private resize(): void {
@@ -340,8 +287,8 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     const width = this.clientWidth,
       height = this.clientHeight,
       dpr = window.devicePixelRatio || 1;
-    const vp = this.viewport;
-    if (vp.width === width && vp.height === height && vp.dpr === dpr) return;
+    const was = this.viewport;
+    if (was.width === width && was.height === height && was.dpr === dpr) return;
     this.viewport = { width, height, dpr };
     this.painter.resize(this.viewport);
     this.fit();
@@ -359,11 +306,10 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   private setPlaying(playing: boolean): void {
     // Even when nothing changes now: pause() before the first update means "do not autoplay".
     this.playDecided = true;
-    if (playing === this.isPlaying) return;
-    this.isPlaying = playing;
-    this.lastTime = null;
+    if (playing === this.playback.playing) return;
+    this.playback.setPlaying(playing);
     const d = this.config?.display;
-    if (d) this.panel.show(d.controls, playing, d.speed);
+    if (d) this.controlBar.show(d.controls, playing, d.speed);
     this.requestFrame();
   }
 
@@ -388,7 +334,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   private stopFrames(): void {
     if (this.raf !== 0) cancelAnimationFrame(this.raf);
     this.raf = 0;
-    this.lastTime = null;
+    this.playback.resetClock(); // back on screen, it resumes where it was, without a jump
   }
 
   private readonly frame = (now: number): void => {
@@ -396,82 +342,25 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     this.guard(() => {
       const scene = this.scene;
       if (scene === null || this.painter === null) return;
-      const speed = this.config?.display.speed ?? 1;
-      if (this.isPlaying) {
-        // After a pause or an off-screen spell, resume from where it was, not with a jump.
-        const dt = this.lastTime === null ? 0 : Math.min(0.1, (now - this.lastTime) / 1000);
-        this.t = advanceTime(scene.contour, this.t, dt, speed, this.config?.display.pacing ?? "time");
-        this.lastTime = now;
-      } else {
-        this.lastTime = null;
-      }
-      this.painter.draw({ scene, view: this.view, t: this.t, options: this.display, theme: themeFor(this.dark) });
+      const t = this.playback.tick(now);
+      this.painter.draw({ scene, view: this.view, t, options: this.display, theme: themeFor(this.dark) });
       this.frames++;
-      if (this.isPlaying) this.requestFrame();
+      if (this.playback.playing) this.requestFrame();
     });
   };
-
-  /** True the first time `text` is seen (within the last MAX_WARNED distinct ones). */
-  private firstTime(text: string): boolean {
-    if (this.warned.has(text)) return false;
-    if (this.warned.size >= MAX_WARNED) this.warned.clear();
-    this.warned.add(text);
-    return true;
-  }
-
-  private warnOnce(message: string): void {
-    if (this.firstTime(message)) console.warn(`${WARN} ${message}`);
-  }
 
   private guard(run: () => void): void {
     try {
       run();
     } catch (error) {
       this.stopFrames();
-      const text = `${WARN} ${error instanceof Error ? error.message : String(error)}`;
-      if (this.firstTime(text)) console.error(text);
+      this.log.error(error instanceof Error ? error.message : String(error));
     }
   }
 
-  // ---- reflecting properties: element.n = 7 is <quintic-loop n="7"> ----
-
-  private static readonly propertyNames: string[] = [];
-
-  static {
-    const asText = (value: unknown) => String(value);
-    // Not truthiness: el.autoplay = "off" must mean off. Text goes by the attribute's own rules;
-    // text that is neither stays as given, so the attribute reader warns about it.
-    const toSwitch = (name: string, on: string, off: string | null) => (value: unknown) => {
-      const parsed = typeof value === "boolean" ? value : parseSwitch(String(value), name);
-      return parsed === null ? String(value) : parsed ? on : off;
-    };
-    const reflect = (
-      property: string,
-      attribute: string,
-      get: (c: WidgetConfig) => unknown,
-      toAttribute: (value: unknown) => string | null,
-    ) => {
-      QuinticLoopElement.propertyNames.push(property);
-      Object.defineProperty(QuinticLoopElement.prototype, property, {
-        configurable: true,
-        enumerable: true,
-        get(this: QuinticLoopElement) {
-          return get(this.read().config);
-        },
-        set(this: QuinticLoopElement, value: unknown) {
-          const text = value === null || value === undefined ? null : toAttribute(value);
-          if (text === null) this.removeAttribute(attribute);
-          else this.setAttribute(attribute, text);
-        },
-      });
-    };
-    reflect("seed", "seed", (c) => c.seed, asText);
-    for (const spec of PARAM_SPECS) reflect(spec.key, attributeName(spec), (c) => c.params[spec.name], asText);
-    reflect("autoplay", "autoplay", (c) => c.display.autoplay, toSwitch("autoplay", "on", "off"));
-    reflect("speed", "speed", (c) => c.display.speed, asText);
-    reflect("pacing", "pacing", (c) => c.display.pacing, asText);
-    reflect("controls", "controls", (c) => c.display.controls, toSwitch("controls", "", null));
-    reflect("theme", "theme", (c) => c.display.theme, asText);
-    reflect("mode", "mode", (c) => c.display.mode, asText);
-  }
+  // Installed on the prototype; the names are kept for upgradeProperties.
+  private static readonly propertyNames = installReflectedProperties<QuinticLoopElement>(
+    QuinticLoopElement.prototype,
+    (element) => element.read().config,
+  );
 }

@@ -1,0 +1,22 @@
+// The `contour-change` event's detail: what an embedder needs to save or share the loop shown.
+
+import { toJSON, type Generated } from "../core/index.ts";
+
+export interface ContourChangeDetail {
+  /** The share query of the contour now shown (seed first, then non-default keys). */
+  readonly query: string;
+  /** core's toJSON of it: the same text the app's Export JSON saves. Built on first read. */
+  readonly json: string;
+}
+
+/** The JSON is built only if someone reads it: most pages never do, and a big loop's is large. */
+export function contourChangeDetail(generated: Generated, query: string): ContourChangeDetail {
+  let json: string | null = null;
+  return {
+    query,
+    get json() {
+      json ??= toJSON(generated);
+      return json;
+    },
+  };
+}
