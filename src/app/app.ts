@@ -1,53 +1,39 @@
-// The app: owns the state, regenerates on change, runs the animation loop and routes the
-// panel, keyboard, pointer, URL and exports to it. Drawing is src/render's job.
+// The app: wires the document store, the view settings and the playback to the picture, the
+// panel, the keys, the pointer, the URL and the exports. Changes arrive through the stores; this
+// class reacts to them and draws. Drawing itself is src/render's job.
 
+import { generate, randomSeedWord, type Box, type Generated, type ParamName } from "../core/index.ts";
 import {
-  ORDERED_PAIRS,
-  PARAM_SPEC,
-  embedSnippets,
-  generate,
-  randomSeedWord,
-  toQuery,
-  type Generated,
-  type ParamName,
-} from "../core/index.ts";
-import {
-  ContourPainter,
+  Playback,
   advanceTime,
-  fitView,
   prepareScene,
-  themeFor,
-  wrapTime,
   type Insets,
+  type Pacing,
   type Scene,
-  type Theme,
-  type View,
   type Viewport,
 } from "../render/index.ts";
 import { exportCSV, exportJSON, exportPNG, exportSVG } from "./exports.ts";
 import { buildHelp } from "./help.ts";
-import { bindPointer } from "./interaction.ts";
 import { bindKeys } from "./keyboard.ts";
+import { stageInsets } from "./layout.ts";
 import { Toast, hideNotice, showNotice } from "./notice.ts";
 import { PANEL_WIDTH, Panel, type PanelHost } from "./panel.ts";
-import { PlotsPanel } from "./plotsPanel.ts";
-import { initialState, type AppState } from "./state.ts";
-import { UrlWriter, shareUrl, type UrlState } from "./url.ts";
+import { PanZoomTool } from "./pointer/panZoom.ts";
+import { bindPointer } from "./pointer/tools.ts";
+import { copyEmbed, copyLink } from "./share.ts";
+import { Stage, type StageElements } from "./stage.ts";
+import { initialViewSettings, type ViewSettings } from "./state.ts";
+import { DocumentStore, makeDocument, sameDocument, type Change } from "./store/index.ts";
+import { Settings } from "./store/settings.ts";
+import { UrlWriter, type UrlState } from "./url.ts";
 
-export interface AppElements {
-  /** Stacked canvases: the curve (opaque), the marks, the moving parts (on top, takes input). */
-  stage: HTMLCanvasElement;
-  marks: HTMLCanvasElement;
-  moving: HTMLCanvasElement;
+export interface AppElements extends StageElements {
   readout: HTMLElement;
   notice: HTMLElement;
   toast: HTMLElement;
   help: HTMLElement;
   helpButton: HTMLElement;
-  plots: HTMLElement;
-  plotCanvas: HTMLCanvasElement;
   unshifted: HTMLInputElement;
-  coefficients: HTMLElement;
   guiHost: HTMLElement;
 }
 
@@ -60,24 +46,30 @@ export interface AppSnapshot {
   canvas: { width: number; height: number; cssWidth: number; cssHeight: number; dpr: number };
 }
 
+/** A change of these parameters moves the loop, so an automatic view refits; r only adds points. */
+function movesTheLoop(change: Change): boolean {
+  const { document: next, previous } = change;
+  if (next.seed !== previous.seed || next.viaPoints !== previous.viaPoints) return true;
+  return (Object.keys(next.params) as ParamName[]).some(
+    (name) => name !== "randPointCount" && next.params[name] !== previous.params[name],
+  );
+}
+
 export class App implements PanelHost {
-  readonly state: AppState;
+  readonly store: DocumentStore;
+  readonly settings = new Settings<ViewSettings>(initialViewSettings());
+  private readonly playback: Playback;
   private generated!: Generated;
   private scene!: Scene;
-  private view: View = { cx: 0, cy: 0, scale: 1 };
-  private viewAuto = true;
-  private theme: Theme;
-  private readonly painter: ContourPainter;
-  private readonly plots: PlotsPanel;
+  private readonly stage: Stage;
   /** Built just after the first frame is on screen: its layout would delay that frame. */
   private panel: Panel | null = null;
   private readonly url = new UrlWriter();
   private readonly toast: Toast;
   private raf = 0;
-  private lastTime: number | null = null;
   private regeneratePending = false;
   private lastReadout = -Infinity;
-  private frames = 0;
+  private readonly disposers: (() => void)[] = [];
 
   constructor(
     private readonly el: AppElements,
@@ -85,54 +77,43 @@ export class App implements PanelHost {
     reducedMotion: boolean,
     dark: boolean,
   ) {
-    this.state = initialState(start.params, start.seed, reducedMotion);
-    this.theme = themeFor(dark);
-    const context = (canvas: HTMLCanvasElement, alpha: boolean) => {
-      const ctx = canvas.getContext("2d", { alpha });
-      if (!ctx) throw new Error("this browser gives no 2D canvas context");
-      return ctx;
-    };
-    this.painter = new ContourPainter({
-      curve: context(el.stage, false),
-      marks: context(el.marks, true),
-      moving: context(el.moving, true),
-    });
+    this.store = new DocumentStore(makeDocument(start.params, start.seed));
+    this.playback = new Playback(!reducedMotion);
+    this.stage = new Stage(el, dark, { box: () => this.framedBox(), insets: (vp) => this.insets(vp) }, () =>
+      this.requestDraw(),
+    );
     this.toast = new Toast(el.toast);
-    this.plots = new PlotsPanel(el.plots, el.plotCanvas, el.coefficients, () => this.requestDraw());
-    el.unshifted.addEventListener("change", () => {
-      this.state.unshifted = el.unshifted.checked;
-      this.requestDraw();
-    });
+    el.unshifted.addEventListener("change", () => this.settings.update({ unshifted: el.unshifted.checked }));
     buildHelp(el.help, () => this.toggleHelp(false));
     el.helpButton.addEventListener("click", () => this.toggleHelp());
 
     this.regenerate();
+    this.url.schedule(this.store.document);
     if (start.freshSeed) this.url.flush(); // a first visit gets its seed into the URL at once
     if (start.problems.length > 0) showNotice(el.notice, "This link had values that were corrected:", start.problems);
 
-    bindKeys({
-      togglePlay: () => this.togglePlay(),
-      newSeed: () => this.newSeed(),
-      step: (direction, big) => this.step(direction, big),
-      fit: () => this.fit(),
-      toggleHelp: () => this.toggleHelp(),
-      escape: () => {
-        this.toggleHelp(false);
-        hideNotice(el.notice);
-      },
-    });
-    bindPointer(el.moving, {
-      getView: () => this.view,
-      getViewport: () => this.painter.getViewport(),
-      setView: (view) => {
-        this.view = view;
-        this.viewAuto = false;
-        this.requestDraw();
-      },
-      reset: () => this.fit(),
-    });
-    window.addEventListener("resize", () => this.resize());
-    this.resize();
+    this.disposers.push(
+      this.store.subscribe((change) => this.documentChanged(change)),
+      this.settings.subscribe((next, previous) => this.settingsChanged(next, previous)),
+      bindKeys({
+        togglePlay: () => this.togglePlay(),
+        newSeed: () => this.newSeed(),
+        step: (direction, big) => this.step(direction, big),
+        fit: () => this.fit(),
+        toggleHelp: () => this.toggleHelp(),
+        undo: () => this.undo(),
+        redo: () => this.redo(),
+        escape: () => {
+          this.toggleHelp(false);
+          hideNotice(el.notice);
+        },
+      }),
+      bindPointer(el.moving, [new PanZoomTool(this.stage)]),
+    );
+    const onResize = () => this.stage.resize();
+    window.addEventListener("resize", onResize);
+    this.disposers.push(() => window.removeEventListener("resize", onResize));
+    this.stage.resize();
     // The first frame now rather than at the next animation frame. The plots wait for that
     // animation frame (it runs before the first paint, so they appear together); its redraw of
     // the canvas is cheap (cached layers) and it starts the loop.
@@ -147,83 +128,93 @@ export class App implements PanelHost {
     this.panel = new Panel(this.el.guiHost, this);
     this.panel.setPeriod(this.scene.contour.period);
     // Fitted to where the panel was expected; refit to where it is (the same view, normally).
-    if (this.viewAuto) this.fitNow();
+    this.stage.refit();
     this.requestDraw();
   }
 
   setTheme(dark: boolean): void {
-    this.theme = themeFor(dark);
+    this.stage.setTheme(dark);
+  }
+
+  // ---- reactions to the stores ----
+
+  private documentChanged(change: Change): void {
+    if (sameDocument(change.document, change.previous)) return;
+    if (movesTheLoop(change)) this.stage.followLoop();
+    this.url.schedule(change.document);
+    this.regeneratePending = true;
+    this.requestDraw();
+  }
+
+  private settingsChanged(next: Readonly<ViewSettings>, previous: Readonly<ViewSettings>): void {
+    if (next.framing !== previous.framing) this.stage.followLoop();
+    if (next.showPlots !== previous.showPlots) this.stage.plots.setVisible(next.showPlots);
+    if (this.el.unshifted.checked !== next.unshifted) this.el.unshifted.checked = next.unshifted;
+    this.stage.refit();
     this.requestDraw();
   }
 
   // ---- PanelHost ----
 
-  setParam(name: ParamName, value: number, finished: boolean): string | null {
-    const params = this.state.params;
-    if (params[name] === value) return null;
-    const crossed = ORDERED_PAIRS.filter(
-      ([lo, hi]) => (lo === name ? value : params[lo]) > (hi === name ? value : params[hi]),
-    );
-    // Typing "1200" passes through "1": moving the partner bound then would lose its value for
-    // good. Keep the previous contour until the typing ends and the order can be enforced.
-    if (!finished && crossed.length > 0) return null;
-    params[name] = value;
-    let moved: string | null = null;
-    for (const [lo, hi] of crossed) {
-      // Keep the pair ordered by moving the partner, never the value just typed.
-      const other = name === lo ? hi : lo;
-      params[other] = value;
-      moved = `${PARAM_SPEC[other].seedName} moved to ${value} so that ${PARAM_SPEC[lo].seedName} ≤ ${PARAM_SPEC[hi].seedName}`;
-    }
-    if (name !== "randPointCount") this.viewAuto = true;
-    this.scheduleRegenerate();
-    return moved;
+  get playing(): boolean {
+    return this.playback.playing;
   }
 
-  setSeed(seed: string): void {
-    if (seed === this.state.seed) return;
-    this.state.seed = seed;
-    this.viewAuto = true;
-    this.panel?.refreshParams();
-    this.scheduleRegenerate();
+  get speed(): number {
+    return this.playback.speed;
+  }
+
+  get pacing(): Pacing {
+    return this.playback.pacing;
+  }
+
+  get t(): number {
+    return this.playback.t;
+  }
+
+  setSpeed(speed: number): void {
+    this.playback.speed = speed;
+  }
+
+  setPacing(pacing: Pacing): void {
+    this.playback.pacing = pacing;
   }
 
   newSeed(): void {
-    this.setSeed(randomSeedWord(Math.random));
+    this.store.dispatch({ type: "setSeed", seed: randomSeedWord(Math.random) });
+  }
+
+  undo(): void {
+    if (!this.store.undo()) this.message("Nothing to undo");
+  }
+
+  redo(): void {
+    if (!this.store.redo()) this.message("Nothing to redo");
   }
 
   togglePlay(): void {
-    this.state.playing = !this.state.playing;
+    this.playback.toggle();
     this.panel?.syncPlaying();
     this.requestDraw();
   }
 
   scrub(t: number): void {
-    if (this.state.playing) this.togglePlay(); // scrubbing means looking: hold the point still
-    this.state.t = wrapTime(t, this.scene.contour.period);
-    this.requestDraw();
-  }
-
-  displayChanged(refit: boolean): void {
-    if (refit) this.viewAuto = true;
-    this.plots.setVisible(this.state.showPlots);
-    if (this.viewAuto) this.fitNow();
+    if (this.playback.playing) this.togglePlay(); // scrubbing means looking: hold the point still
+    this.playback.seek(t);
     this.requestDraw();
   }
 
   fit(): void {
-    this.viewAuto = true;
-    this.fitNow();
-    this.requestDraw();
+    this.stage.reset();
   }
 
   exportPNG(): void {
     this.drawNow(); // the file shows this very moment
-    exportPNG(this.painter.canvases(), this.generated.seed).catch((error: Error) => this.message(error.message));
+    exportPNG(this.stage.painter.canvases(), this.generated.seed).catch((error: Error) => this.message(error.message));
   }
 
   exportSVG(): void {
-    this.guard(() => exportSVG(this.generated, this.state));
+    this.guard(() => exportSVG(this.generated, this.settings.current));
   }
 
   exportJSON(): void {
@@ -231,27 +222,17 @@ export class App implements PanelHost {
   }
 
   exportCSV(): void {
-    this.guard(() => exportCSV(this.generated, this.state));
+    this.guard(() => exportCSV(this.generated, this.settings.current));
   }
 
   copyLink(): void {
-    this.url.schedule(this.state.params, this.state.seed);
+    this.url.schedule(this.store.document);
     this.url.flush();
-    const link = shareUrl(this.state.params, this.state.seed);
-    const fallback = () => this.message(`Copy this link: ${link}`);
-    if (!navigator.clipboard) return fallback();
-    navigator.clipboard.writeText(link).then(() => this.message("Link copied"), fallback);
+    copyLink(this.store.document, (text) => this.message(text));
   }
 
-  /** Copies both ways to embed the current loop: the widget's script tag and an iframe. */
   embed(): void {
-    const { script, iframe } = embedSnippets(toQuery(this.state.params, this.state.seed), location.href);
-    const text = `${script}\n\n${iframe}\n`;
-    const fallback = () => this.message(`Copy these snippets: ${text}`);
-    if (!navigator.clipboard) return fallback();
-    navigator.clipboard
-      .writeText(text)
-      .then(() => this.message("Embed snippets copied: a script tag and an iframe"), fallback);
+    copyEmbed(this.store.document, (text) => this.message(text));
   }
 
   message(text: string): void {
@@ -269,9 +250,9 @@ export class App implements PanelHost {
   }
 
   private step(direction: -1 | 1, big: boolean): void {
-    if (this.state.playing) this.togglePlay();
+    if (this.playback.playing) this.togglePlay();
     const T = this.scene.contour.stepSize;
-    this.state.t = wrapTime(this.state.t + direction * (big ? T : T / 20), this.scene.contour.period);
+    this.playback.seek(this.playback.t + direction * (big ? T : T / 20));
     this.panel?.updateTime();
     this.requestDraw();
   }
@@ -280,65 +261,33 @@ export class App implements PanelHost {
     this.el.help.hidden = !show;
   }
 
-  private scheduleRegenerate(): void {
-    this.regeneratePending = true;
-    this.requestDraw();
-  }
-
   private regenerate(): void {
-    const old = this.scene?.contour;
-    const phase = old && old.period > 0 ? this.state.t / old.period : 0;
-    this.generated = generate(this.state.params, this.state.seed);
+    const { params, seed } = this.store.document;
+    this.generated = generate(params, seed);
     this.scene = prepareScene(this.generated);
-    const { period } = this.scene.contour;
     // Same phase of the lap: the point keeps its place when the loop changes under it.
-    this.state.t = wrapTime(phase * period, period);
-    this.panel?.setPeriod(period);
-    this.plots.setScene(this.scene);
-    if (this.viewAuto) this.fitNow();
-    this.url.schedule(this.state.params, this.state.seed);
+    this.playback.rebase(this.scene.contour);
+    this.panel?.setPeriod(this.scene.contour.period);
+    this.stage.setScene(this.scene);
     this.lastReadout = -Infinity;
   }
 
-  private resize(): void {
-    const canvas = this.el.stage;
-    const viewport: Viewport = {
-      width: canvas.clientWidth,
-      height: canvas.clientHeight,
-      dpr: window.devicePixelRatio || 1,
-    };
-    this.painter.resize(viewport);
-    if (this.viewAuto) this.fitNow();
-    this.requestDraw();
+  /** The world box the view fits: the loop's own, or the box its via points are drawn from. */
+  private framedBox(): Box {
+    const p = this.store.document.params;
+    if (this.settings.current.framing === "viaBox") return { minX: p.minX, maxX: p.maxX, minY: p.minY, maxY: p.maxY };
+    return this.scene.contour.bounds;
   }
 
-  /** Room the panels take at the canvas edges, when the screen is wide enough to spare it. */
   private insets(viewport: Viewport): Insets {
-    const insets = { top: 48, right: 0, bottom: 0, left: 0 };
     // Before the panel exists: where it is going to be (fixed at the top right, PANEL_WIDTH wide).
-    const gui = this.panel?.gui.domElement.getBoundingClientRect() ?? {
+    const panel = this.panel?.gui.domElement.getBoundingClientRect() ?? {
       width: PANEL_WIDTH,
       left: viewport.width - PANEL_WIDTH,
+      right: viewport.width,
     };
-    if (gui.width > 0 && gui.left > viewport.width / 2) insets.right = viewport.width - gui.left + 8;
-    if (this.state.showPlots && !this.el.plots.hidden) {
-      const plots = this.el.plots.getBoundingClientRect();
-      if (plots.width > 0) insets.left = plots.right + 8;
-    }
-    if (viewport.width - insets.left - insets.right < 0.45 * viewport.width) {
-      insets.left = insets.right = 0;
-    }
-    return insets;
-  }
-
-  private fitNow(): void {
-    const viewport = this.painter.getViewport();
-    const p = this.state.params;
-    const box =
-      this.state.framing === "viaBox"
-        ? { minX: p.minX, maxX: p.maxX, minY: p.minY, maxY: p.maxY }
-        : this.scene.contour.bounds;
-    this.view = fitView(box, viewport, 0.05, this.insets(viewport));
+    const showPlots = this.settings.current.showPlots && !this.el.plots.hidden;
+    return stageInsets(viewport, panel, showPlots ? this.el.plots.getBoundingClientRect() : null);
   }
 
   requestDraw(): void {
@@ -351,49 +300,45 @@ export class App implements PanelHost {
       this.regeneratePending = false;
       this.regenerate();
     }
-    if (this.state.playing) {
-      const dt = this.lastTime === null ? 0 : Math.min(0.1, (now - this.lastTime) / 1000);
-      this.state.t = advanceTime(this.scene.contour, this.state.t, dt, this.state.speed, this.state.pacing);
-      this.lastTime = now;
-    } else {
-      this.lastTime = null;
-    }
+    this.playback.tick(now);
     this.drawNow();
     if (now - this.lastReadout > 100) {
       this.lastReadout = now;
       this.updateReadout();
       this.panel?.updateTime();
     }
-    if (this.state.playing) this.requestDraw();
+    if (this.playback.playing) this.requestDraw();
   };
 
   private drawNow(plots = true): void {
-    this.painter.draw({
-      scene: this.scene,
-      view: this.view,
-      t: this.state.t,
-      options: this.state.display,
-      theme: this.theme,
-    });
-    if (plots) this.plots.draw(this.scene, this.state.t, this.state.unshifted, this.theme);
-    if (this.frames++ === 0) performance.mark("quintic:first-frame");
+    const { display, unshifted } = this.settings.current;
+    this.stage.draw(this.scene, this.playback.t, display, unshifted, plots);
   }
 
   private updateReadout(): void {
     const c = this.scene.contour;
     const digits = (v: number) => (Math.abs(v) >= 1e6 ? v.toExponential(3) : v.toFixed(2));
-    this.el.readout.textContent = `seed ${this.state.seed} · n = ${c.viaPointCount} · t = ${digits(this.state.t)} of ${digits(c.period)} · L = ${digits(c.length)}`;
+    const { seed } = this.store.document;
+    this.el.readout.textContent = `seed ${seed} · n = ${c.viaPointCount} · t = ${digits(this.playback.t)} of ${digits(c.period)} · L = ${digits(c.length)}`;
+  }
+
+  /** Stops listening to the page (tests, and a future embedding of the app). */
+  dispose(): void {
+    cancelAnimationFrame(this.raf);
+    this.raf = 0;
+    for (const dispose of this.disposers.splice(0)) dispose();
+    this.panel?.dispose();
   }
 
   // ---- for tests and the benchmark ----
 
   snapshot(): AppSnapshot {
-    const vp = this.painter.getViewport();
+    const vp = this.stage.getViewport();
     return {
-      t: this.state.t,
-      playing: this.state.playing,
-      frames: this.frames,
-      seed: this.state.seed,
+      t: this.playback.t,
+      playing: this.playback.playing,
+      frames: this.stage.frames,
+      seed: this.store.document.seed,
       period: this.scene.contour.period,
       canvas: {
         width: this.el.stage.width,
@@ -405,11 +350,11 @@ export class App implements PanelHost {
     };
   }
 
-  /** Display options and playback, for the benchmark. */
-  configure(patch: Partial<AppState["display"]> & { playing?: boolean }): void {
+  /** Display options and playback, for the benchmark: through the same paths as the panel. */
+  configure(patch: Partial<ViewSettings["display"]> & { playing?: boolean }): void {
     const { playing, ...display } = patch;
-    Object.assign(this.state.display, display);
-    if (playing !== undefined && playing !== this.state.playing) this.togglePlay();
+    this.settings.update({ display: Object.freeze({ ...this.settings.current.display, ...display }) });
+    if (playing !== undefined && playing !== this.playback.playing) this.togglePlay();
     this.requestDraw();
   }
 
@@ -419,14 +364,15 @@ export class App implements PanelHost {
    */
   benchmark(count: number, cold: boolean): number[] {
     const times: number[] = [];
-    const plotCtx = this.plots.painter.ctx;
+    const { painter, plots } = this.stage;
+    const plotCtx = plots.painter.ctx;
     for (let k = 0; k < count; k++) {
       // One 60 Hz frame's advance at speed 1.
-      this.state.t = advanceTime(this.scene.contour, this.state.t, 1 / 60, 1, "time");
-      if (cold) this.painter.invalidate();
+      this.playback.seek(advanceTime(this.scene.contour, this.playback.t, 1 / 60, 1, "time"));
+      if (cold) painter.invalidate();
       const started = performance.now();
       this.drawNow();
-      this.painter.flush();
+      painter.flush();
       plotCtx.getImageData(0, 0, 1, 1);
       times.push(performance.now() - started);
     }

@@ -3,7 +3,7 @@
 import { evenlySpacedPoints, toCSV, toJSON, toSVG, type Generated } from "../core/index.ts";
 import { compositePNG, type LayerCanvas } from "../render/index.ts";
 import { fileBase, saveBlob, saveText } from "./download.ts";
-import type { AppState } from "./state.ts";
+import type { ViewSettings } from "./state.ts";
 
 /** SPEC-sized files for huge loops: the path stays within this of the curve, in world units. */
 export function svgTolerance(generated: Generated): number {
@@ -18,11 +18,11 @@ export async function exportPNG(layers: readonly LayerCanvas[], seed: string): P
   saveBlob(`${fileBase(seed)}.png`, await compositePNG(layers));
 }
 
-export function exportSVG(generated: Generated, state: AppState): void {
+export function exportSVG(generated: Generated, settings: Pick<ViewSettings, "display">): void {
   const svg = toSVG(generated.contour, {
     tolerance: svgTolerance(generated),
-    showViaPoints: state.display.viaPoints,
-    randomPoints: state.display.randomPoints ? generated.randomPoints : undefined,
+    showViaPoints: settings.display.viaPoints,
+    randomPoints: settings.display.randomPoints ? generated.randomPoints : undefined,
   });
   saveText(`${fileBase(generated.seed)}.svg`, svg, "image/svg+xml");
 }
@@ -31,9 +31,9 @@ export function exportJSON(generated: Generated): void {
   saveText(`${fileBase(generated.seed)}.json`, toJSON(generated), "application/json");
 }
 
-export function exportCSV(generated: Generated, state: AppState): void {
-  const even = state.csvKind === "even";
-  const points = even ? evenlySpacedPoints(generated.contour, state.csvCount) : generated.randomPoints;
-  const suffix = even ? `even-${state.csvCount}` : "random";
+export function exportCSV(generated: Generated, settings: Pick<ViewSettings, "csvKind" | "csvCount">): void {
+  const even = settings.csvKind === "even";
+  const points = even ? evenlySpacedPoints(generated.contour, settings.csvCount) : generated.randomPoints;
+  const suffix = even ? `even-${settings.csvCount}` : "random";
   saveText(`${fileBase(generated.seed)}-${suffix}.csv`, toCSV(points), "text/csv");
 }

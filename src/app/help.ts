@@ -1,12 +1,16 @@
 // The keyboard help overlay, built once from the shortcut table.
 
-import { SHORTCUTS } from "./keyboard.ts";
+import { POINTER_HELP, SHORTCUTS } from "./keyboard.ts";
 
 export function buildHelp(root: HTMLElement, onClose: () => void): void {
   const title = document.createElement("h2");
   title.textContent = "Keyboard and mouse";
   const list = document.createElement("dl");
-  for (const [key, what] of SHORTCUTS) {
+  const rows: (readonly [string, string])[] = [
+    ...SHORTCUTS.map((s) => [s.label, s.description] as const),
+    ...POINTER_HELP,
+  ];
+  for (const [key, what] of rows) {
     const dt = document.createElement("dt");
     dt.textContent = key;
     const dd = document.createElement("dd");

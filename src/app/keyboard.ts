@@ -1,4 +1,6 @@
-// Keyboard shortcuts. Keys typed into a text field belong to the field, not to us.
+// Keyboard shortcuts, from one table: the help lists it and the handler matches against it, so a
+// key cannot work without being documented or be documented without working. Keys belong to the
+// focused control when it needs them (see focusNeedsKey); Escape always works.
 
 export interface KeyActions {
   togglePlay(): void;
@@ -7,65 +9,127 @@ export interface KeyActions {
   fit(): void;
   toggleHelp(): void;
   escape(): void;
+  undo(): void;
+  redo(): void;
 }
 
-export const SHORTCUTS: readonly [string, string][] = [
-  ["Space", "play / pause"],
-  ["N", "new seed"],
-  ["← / →", "step t back / forward (Shift: a whole segment)"],
-  ["F", "fit the view"],
-  ["?", "this help"],
-  ["Esc", "close help and notices"],
+export interface KeyBinding {
+  /** KeyboardEvent.key; letters match either case. */
+  readonly key: string;
+  /** Ctrl, or ⌘ on a Mac. */
+  readonly mod?: boolean;
+  /** Must Shift be held (true) or not (false)? Absent: either, e.g. "?" needs Shift on most layouts. */
+  readonly shift?: boolean;
+}
+
+export interface Shortcut {
+  /** How the help spells the keys. */
+  readonly label: string;
+  readonly description: string;
+  readonly bindings: readonly KeyBinding[];
+  readonly run: (actions: KeyActions, event: KeyState) => void;
+  /** Works while a text field has focus. */
+  readonly whileTyping?: boolean;
+}
+
+export const SHORTCUTS: readonly Shortcut[] = [
+  { label: "Space", description: "play / pause", bindings: [{ key: " " }], run: (a) => a.togglePlay() },
+  { label: "N", description: "new seed", bindings: [{ key: "n" }], run: (a) => a.newSeed() },
+  {
+    label: "← / →",
+    description: "step t back / forward (Shift: a whole segment)",
+    bindings: [{ key: "ArrowLeft" }, { key: "ArrowRight" }],
+    run: (a, e) => a.step(e.key === "ArrowLeft" ? -1 : 1, e.shiftKey),
+  },
+  { label: "F", description: "fit the view", bindings: [{ key: "f" }], run: (a) => a.fit() },
+  {
+    label: "Ctrl+Z (⌘Z)",
+    description: "undo a change of the loop",
+    bindings: [{ key: "z", mod: true, shift: false }],
+    run: (a) => a.undo(),
+  },
+  {
+    label: "Ctrl+Shift+Z, Ctrl+Y (⇧⌘Z)",
+    description: "redo",
+    bindings: [
+      { key: "z", mod: true, shift: true },
+      { key: "y", mod: true, shift: false },
+    ],
+    run: (a) => a.redo(),
+  },
+  { label: "?", description: "this help", bindings: [{ key: "?" }, { key: "h" }], run: (a) => a.toggleHelp() },
+  {
+    label: "Esc",
+    description: "close help and notices",
+    bindings: [{ key: "Escape" }],
+    run: (a) => a.escape(),
+    whileTyping: true,
+  },
+];
+
+/** Pointer gestures, listed in the help after the keys. */
+export const POINTER_HELP: readonly (readonly [string, string])[] = [
   ["Wheel, pinch", "zoom"],
   ["Drag", "pan"],
   ["Double-click", "reset the view"],
 ];
 
-function isTyping(target: EventTarget | null): boolean {
-  if (!(target instanceof HTMLElement)) return false;
-  return (
-    target.isContentEditable ||
-    target.tagName === "INPUT" ||
-    target.tagName === "TEXTAREA" ||
-    target.tagName === "SELECT"
-  );
+function sameKey(a: string, b: string): boolean {
+  return a.length === 1 && b.length === 1 ? a.toLowerCase() === b.toLowerCase() : a === b;
 }
 
-export function bindKeys(actions: KeyActions): void {
-  window.addEventListener("keydown", (event) => {
-    if (event.ctrlKey || event.metaKey || event.altKey) return;
-    if (event.key === "Escape") {
-      actions.escape();
-      return;
+export interface KeyState {
+  readonly key: string;
+  readonly ctrlKey: boolean;
+  readonly metaKey: boolean;
+  readonly altKey: boolean;
+  readonly shiftKey: boolean;
+}
+
+/** The shortcut an event means, or null. */
+export function matchShortcut(event: KeyState, shortcuts: readonly Shortcut[] = SHORTCUTS): Shortcut | null {
+  if (event.altKey) return null;
+  const mod = event.ctrlKey || event.metaKey;
+  for (const shortcut of shortcuts) {
+    for (const b of shortcut.bindings) {
+      if (!sameKey(b.key, event.key) || (b.mod ?? false) !== mod) continue;
+      if (b.shift !== undefined && b.shift !== event.shiftKey) continue;
+      return shortcut;
     }
-    if (isTyping(event.target)) return;
-    // A focused button would also "click" on space: the shortcut wins.
-    switch (event.key) {
-      case " ":
-        actions.togglePlay();
-        break;
-      case "n":
-      case "N":
-        actions.newSeed();
-        break;
-      case "ArrowLeft":
-        actions.step(-1, event.shiftKey);
-        break;
-      case "ArrowRight":
-        actions.step(1, event.shiftKey);
-        break;
-      case "f":
-      case "F":
-        actions.fit();
-        break;
-      case "?":
-      case "h":
-      case "H":
-        actions.toggleHelp();
-        break;
-      default:
-        return;
-    }
-    event.preventDefault();
-  });
+  }
+  return null;
+}
+
+const NON_TEXT_INPUTS = new Set(["button", "checkbox", "color", "file", "image", "radio", "range", "reset", "submit"]);
+
+/**
+ * Whether the focused element needs this key itself: a text field needs every key (its own
+ * Ctrl+Z included); a button, checkbox or slider needs plain keys (Space presses a button) but
+ * not Ctrl/⌘ ones, so undo works right after clicking a panel button.
+ */
+function focusNeedsKey(target: EventTarget | null, event: KeyState): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  const tag = target.tagName;
+  const textEntry =
+    target.isContentEditable ||
+    tag === "TEXTAREA" ||
+    tag === "SELECT" ||
+    (tag === "INPUT" && !NON_TEXT_INPUTS.has((target as HTMLInputElement).type));
+  if (textEntry) return true;
+  if (event.ctrlKey || event.metaKey) return false;
+  return target.closest("button, summary, a[href], input, select, [role=button], [role=slider]") !== null;
+}
+
+/** Listens for the shortcuts on `target`; returns the function that stops listening. */
+export function bindKeys(actions: KeyActions, target: Window | HTMLElement = window): () => void {
+  const onKey = (event: Event) => {
+    const e = event as KeyboardEvent;
+    const shortcut = matchShortcut(e);
+    if (shortcut === null || (!shortcut.whileTyping && focusNeedsKey(e.target, e))) return;
+    e.preventDefault();
+    shortcut.run(actions, e);
+  };
+  // Capture: lil-gui stops keys from leaving its panel, and Ctrl+Z must work there too.
+  target.addEventListener("keydown", onKey, true);
+  return () => target.removeEventListener("keydown", onKey, true);
 }

@@ -1,29 +1,36 @@
-// The lil-gui panel. It edits AppState through the host and never generates anything itself.
-// Number fields have no lil-gui min/max on purpose: lil-gui would clamp silently, while
-// correctParam corrects with a sentence the user sees.
+// The lil-gui panel. lil-gui binds to plain field objects that belong to the panel; a change
+// goes out as a command to the document store, a patch to the view settings or a call to the
+// playback, and the fields are refreshed from those when they change. Number fields have no
+// lil-gui min/max on purpose: lil-gui would clamp silently, while the store corrects with a
+// sentence the user sees.
 
 import GUI, { type Controller, type NumberController } from "lil-gui";
-import { LIMITS, PARAM_SPECS, correctParam, describeRange, type ContourParams, type ParamName } from "../core/index.ts";
+import { LIMITS, PARAM_SPECS, describeRange, type ContourParams } from "../core/index.ts";
 import { isDecimalNumber } from "../core/internal.ts";
-import { SPEED_RANGE } from "../render/index.ts";
+import { SPEED_RANGE, type DisplayOptions, type Pacing } from "../render/index.ts";
 import { SVG_HINT } from "./exports.ts";
-import type { AppState } from "./state.ts";
+import type { ViewSettings } from "./state.ts";
+import type { DocumentStore } from "./store/index.ts";
+import type { Settings } from "./store/settings.ts";
 
 /** The panel's width in CSS pixels. */
 export const PANEL_WIDTH = 300;
 
 export interface PanelHost {
-  readonly state: AppState;
-  /**
-   * Applies a corrected value; returns a sentence when another parameter had to move. Not
-   * `finished` (mid-typing): a value out of order with its partner bound is not applied at all.
-   */
-  setParam(name: ParamName, value: number, finished: boolean): string | null;
-  setSeed(seed: string): void;
-  newSeed(): void;
+  readonly store: DocumentStore;
+  readonly settings: Settings<ViewSettings>;
+  /** Playback as the panel shows it. */
+  readonly playing: boolean;
+  readonly speed: number;
+  readonly pacing: Pacing;
+  readonly t: number;
   togglePlay(): void;
   scrub(t: number): void;
-  displayChanged(refit: boolean): void;
+  setSpeed(speed: number): void;
+  setPacing(pacing: Pacing): void;
+  newSeed(): void;
+  undo(): void;
+  redo(): void;
   fit(): void;
   exportPNG(): void;
   exportSVG(): void;
@@ -41,26 +48,50 @@ function hint(folder: GUI, text: string): void {
   folder.$children.append(p);
 }
 
+type DisplayFlag = { [K in keyof DisplayOptions]: DisplayOptions[K] extends boolean ? K : never }[keyof DisplayOptions];
+
+const DISPLAY_FLAGS: readonly [DisplayFlag, string][] = [
+  ["viaPoints", "via points"],
+  ["viaNumbers", "via point numbers"],
+  ["viaBox", "via-point box"],
+  ["colourSegments", "colour segments"],
+  ["randomPoints", "random points"],
+  ["naivePoints", "naive sample in t"],
+  ["tracer", "tracing point"],
+  ["velocity", "velocity arrow"],
+  ["acceleration", "acceleration arrow"],
+];
+
 export class Panel {
   readonly gui: GUI;
-  private readonly paramControllers: Controller[] = [];
-  private readonly seedField: { seed: string };
-  private readonly seedController: Controller;
+  private readonly controllers: Controller[] = [];
+  private readonly params: ContourParams;
+  private readonly seed: { seed: string };
+  private readonly playback: { speed: number; pacing: Pacing; t: number };
+  private readonly display: DisplayOptions;
+  private readonly view: ViewSettings;
   private readonly playController: Controller;
   private readonly tController: Controller;
-  private readonly buttons: Record<string, () => void>;
-  private readonly fields: ContourParams;
+  private readonly undoController: Controller;
+  private readonly redoController: Controller;
+  private readonly unsubscribe: (() => void)[];
 
   constructor(
     container: HTMLElement,
     private readonly host: PanelHost,
   ) {
-    const state = host.state;
-    this.fields = { ...state.params };
+    const { store, settings } = host;
+    this.params = { ...store.document.params };
+    this.seed = { seed: store.document.seed };
+    this.playback = { speed: host.speed, pacing: host.pacing, t: host.t };
+    this.display = { ...settings.current.display };
+    this.view = { ...settings.current };
     // lil-gui's stylesheet comes bundled (main.ts), not injected: the app then runs under a strict CSP.
     this.gui = new GUI({ container, title: "Quintic Loops", width: PANEL_WIDTH, injectStyles: false });
-    this.buttons = {
+    const buttons = {
       newSeed: () => host.newSeed(),
+      undo: () => host.undo(),
+      redo: () => host.redo(),
       play: () => host.togglePlay(),
       fit: () => host.fit(),
       png: () => host.exportPNG(),
@@ -73,123 +104,142 @@ export class Panel {
 
     const contour = this.gui.addFolder("Contour (seed document's constants)");
     for (const spec of PARAM_SPECS) {
-      // Bound to a copy: lil-gui writes what was typed, the state gets only corrected values.
-      const c = contour.add(this.fields, spec.name).name(spec.seedName);
+      const c = contour.add(this.params, spec.name).name(spec.seedName);
       c.domElement.title = `${spec.description} (URL key ${spec.key}; ${describeRange(spec)}, default ${spec.default})`;
       // Arrow keys and drags move whole numbers; "false": do not snap typed values silently.
       if (spec.integer) (c as NumberController).step(1, false);
-      // Typing: apply the nearest valid value at once, keep the sentence for when typing ends.
-      c.onChange((value: number) => this.applyParam(spec.name, value, false));
-      c.onFinishChange((value: number) => this.applyParam(spec.name, value, true));
+      // Typing applies the nearest valid value at once; its sentence waits for the typing to end.
+      c.onChange((value: number) =>
+        store.dispatch({ type: "setParam", name: spec.name, value, finished: false }, false),
+      );
+      c.onFinishChange((value: number) =>
+        this.say(store.dispatch({ type: "setParam", name: spec.name, value, finished: true })),
+      );
       const input = (c as unknown as { $input?: HTMLInputElement }).$input;
       input?.addEventListener("change", () => {
         if (!isDecimalNumber(input.value)) {
+          const kept = store.document.params[spec.name];
           host.message(
-            `${spec.seedName}: ${JSON.stringify(input.value.slice(0, 20))} is not a number; keeping ${state.params[spec.name]}`,
+            `${spec.seedName}: ${JSON.stringify(input.value.slice(0, 20))} is not a number; keeping ${kept}`,
           );
           c.updateDisplay();
         }
       });
-      this.paramControllers.push(c);
+      this.controllers.push(c);
     }
 
     const seed = this.gui.addFolder("Seed");
-    this.seedField = { seed: state.seed };
-    this.seedController = seed
-      .add(this.seedField, "seed")
+    const seedController = seed
+      .add(this.seed, "seed")
       .name("seed")
-      .onFinishChange((value: string) => {
-        // Untrimmed, as a share link and the widget take it: " x" is the loop of ?seed=%20x.
-        const chars = [...value];
-        if (chars.length < LIMITS.minSeedLength) {
-          host.message(`The seed cannot be empty; keeping ${JSON.stringify(state.seed)}`);
-          this.seedField.seed = state.seed;
-          this.seedController.updateDisplay();
-          return;
-        }
-        if (chars.length > LIMITS.maxSeedLength)
-          host.message(
-            `The seed is limited to ${LIMITS.maxSeedLength} characters; using the first ${LIMITS.maxSeedLength}`,
-          );
-        host.setSeed(chars.slice(0, LIMITS.maxSeedLength).join(""));
-      });
-    this.seedController.domElement.title = `any text of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters`;
-    seed.add(this.buttons, "newSeed").name("New seed (N)");
-    seed.add(this.buttons, "link").name("Copy link");
-    seed.add(this.buttons, "embed").name("Embed");
+      .onFinishChange((value: string) => this.say(store.dispatch({ type: "setSeed", seed: value })));
+    seedController.domElement.title = `any text of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters`;
+    this.controllers.push(seedController);
+    seed.add(buttons, "newSeed").name("New seed (N)");
+    this.undoController = seed.add(buttons, "undo").name("Undo (Ctrl+Z)");
+    this.redoController = seed.add(buttons, "redo").name("Redo (Ctrl+Shift+Z)");
+    seed.add(buttons, "link").name("Copy link");
+    seed.add(buttons, "embed").name("Embed");
 
     const anim = this.gui.addFolder("Animation");
-    this.playController = anim.add(this.buttons, "play").name(state.playing ? "Pause (space)" : "Play (space)");
-    anim.add(state, "speed", SPEED_RANGE.min, SPEED_RANGE.max, 0.05).name("speed (laps / 12 s)");
+    this.playController = anim.add(buttons, "play");
+    const speed = anim.add(this.playback, "speed", SPEED_RANGE.min, SPEED_RANGE.max, 0.05);
+    speed.name("speed (laps / 12 s)").onChange((v: number) => host.setSpeed(v));
     this.tController = anim
-      .add(state, "t", 0, 1, 0.001)
+      .add(this.playback, "t", 0, 1, 0.001)
       .name("t")
       .decimals(2)
       .onChange((v: number) => host.scrub(v));
+    const pacings = { "by t (real, uneven speed)": "time", "by arc length (constant speed)": "length" };
     anim
-      .add(state, "pacing", { "by t (real, uneven speed)": "time", "by arc length (constant speed)": "length" })
-      .name("pacing");
+      .add(this.playback, "pacing", pacings)
+      .name("pacing")
+      .onChange((v: Pacing) => host.setPacing(v));
 
     const display = this.gui.addFolder("Display").close();
-    const d = state.display;
-    const redraw = () => host.displayChanged(false);
-    display
-      .add(d, "mode", { "whole curve + fading trail": "trail", "pen: draw behind the point": "pen" })
-      .name("drawing")
-      .onChange(redraw);
-    display
-      .add(state, "framing", { "whole contour": "contour", "via-point box": "viaBox" })
-      .name("frame")
-      .onChange(() => host.displayChanged(true));
-    display.add(this.buttons, "fit").name("Fit view (F)");
-    display.add(d, "viaPoints").name("via points").onChange(redraw);
-    display.add(d, "viaNumbers").name("via point numbers").onChange(redraw);
-    display.add(d, "viaBox").name("via-point box").onChange(redraw);
-    display.add(d, "colourSegments").name("colour segments").onChange(redraw);
-    display.add(d, "randomPoints").name("random points").onChange(redraw);
-    display.add(d, "naivePoints").name("naive sample in t").onChange(redraw);
-    display.add(d, "tracer").name("tracing point").onChange(redraw);
-    display.add(d, "velocity").name("velocity arrow").onChange(redraw);
-    display.add(d, "acceleration").name("acceleration arrow").onChange(redraw);
-    display.add(d, "lineWidth", 0.5, 6, 0.25).name("line width").onChange(redraw);
-    display.add(state, "showPlots").name("plots and coefficients").onChange(redraw);
+    const setDisplay = (patch: Partial<DisplayOptions>) =>
+      settings.update({ display: Object.freeze({ ...settings.current.display, ...patch }) });
+    const modes = { "whole curve + fading trail": "trail", "pen: draw behind the point": "pen" };
+    this.controllers.push(
+      display
+        .add(this.display, "mode", modes)
+        .name("drawing")
+        .onChange((mode: DisplayOptions["mode"]) => setDisplay({ mode })),
+      display
+        .add(this.view, "framing", { "whole contour": "contour", "via-point box": "viaBox" })
+        .name("frame")
+        .onChange((framing: ViewSettings["framing"]) => settings.update({ framing })),
+    );
+    display.add(buttons, "fit").name("Fit view (F)");
+    for (const [flag, label] of DISPLAY_FLAGS) {
+      this.controllers.push(
+        display
+          .add(this.display, flag)
+          .name(label)
+          .onChange((on: boolean) => setDisplay({ [flag]: on })),
+      );
+    }
+    this.controllers.push(
+      display
+        .add(this.display, "lineWidth", 0.5, 6, 0.25)
+        .name("line width")
+        .onChange((lineWidth: number) => setDisplay({ lineWidth })),
+      display
+        .add(this.view, "showPlots")
+        .name("plots and coefficients")
+        .onChange((showPlots: boolean) => settings.update({ showPlots })),
+    );
     hint(
       display,
       "Red: random points uniform in arc length (the seed's method). Amber: the same numbers spent uniformly in t, bunched where the point moves slowly.",
     );
 
     const exp = this.gui.addFolder("Export");
-    exp.add(this.buttons, "png").name("Export PNG");
-    exp.add(this.buttons, "svg").name("Export SVG");
-    exp.add(this.buttons, "json").name("Export JSON");
-    exp.add(this.buttons, "csv").name("Export CSV");
-    exp.add(state, "csvKind", { "random points": "random", "evenly spaced points": "even" }).name("CSV points");
-    exp.add(state, "csvCount", 1, 100_000, 1).name("evenly spaced m");
+    exp.add(buttons, "png").name("Export PNG");
+    exp.add(buttons, "svg").name("Export SVG");
+    exp.add(buttons, "json").name("Export JSON");
+    exp.add(buttons, "csv").name("Export CSV");
+    this.controllers.push(
+      exp
+        .add(this.view, "csvKind", { "random points": "random", "evenly spaced points": "even" })
+        .name("CSV points")
+        .onChange((csvKind: ViewSettings["csvKind"]) => settings.update({ csvKind })),
+      exp
+        .add(this.view, "csvCount", 1, 100_000, 1)
+        .name("evenly spaced m")
+        .onChange((csvCount: number) => settings.update({ csvCount })),
+    );
     hint(
       exp,
       `PNG: the canvas at device resolution. ${SVG_HINT}. JSON: the whole state, identical for the same link. CSV: x, y, t, s.`,
     );
 
+    // Mid-typing changes are the panel's own echo: refreshing then would rewrite the field being typed in.
+    this.unsubscribe = [
+      store.subscribe((change) => {
+        if (change.finished) this.refresh();
+      }),
+      settings.subscribe(() => this.refresh()),
+    ];
     this.setPeriod(1);
+    this.syncPlaying();
+    this.refresh();
   }
 
-  private applyParam(name: ParamName, value: unknown, finished: boolean): void {
-    const spec = PARAM_SPECS.find((s) => s.name === name)!;
-    const corrected = correctParam(name, value);
-    const moved = this.host.setParam(name, corrected.value, finished);
-    if (finished || moved) {
-      // The field shows the value in use, and the user learns why it differs.
-      this.refreshParams();
-      if (corrected.problem && finished) this.host.message(`${spec.seedName}: ${corrected.problem}`);
-      if (moved) this.host.message(moved);
-    }
+  private say(notes: readonly string[]): void {
+    for (const note of notes) this.host.message(note);
   }
 
-  refreshParams(): void {
-    Object.assign(this.fields, this.host.state.params);
-    for (const c of this.paramControllers) c.updateDisplay();
-    this.seedField.seed = this.host.state.seed;
-    this.seedController.updateDisplay();
+  /** The fields show the values in use. */
+  refresh(): void {
+    const { store, settings } = this.host;
+    Object.assign(this.params, store.document.params);
+    this.seed.seed = store.document.seed;
+    Object.assign(this.display, settings.current.display);
+    Object.assign(this.view, settings.current);
+    for (const c of this.controllers) c.updateDisplay();
+    this.undoController.enable(store.canUndo);
+    this.redoController.enable(store.canRedo);
   }
 
   setPeriod(period: number): void {
@@ -197,14 +247,20 @@ export class Panel {
       .min(0)
       .max(period)
       .step(period / 10_000);
-    this.tController.updateDisplay();
+    this.updateTime();
   }
 
   updateTime(): void {
+    this.playback.t = this.host.t;
     this.tController.updateDisplay();
   }
 
   syncPlaying(): void {
-    this.playController.name(this.host.state.playing ? "Pause (space)" : "Play (space)");
+    this.playController.name(this.host.playing ? "Pause (space)" : "Play (space)");
+  }
+
+  dispose(): void {
+    for (const stop of this.unsubscribe) stop();
+    this.gui.destroy();
   }
 }

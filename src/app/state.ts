@@ -1,21 +1,13 @@
-// Everything the app remembers. The generator's part (params, seed) is what the URL holds;
-// the rest is view and playback preference, not shared.
+// What the app remembers besides the shared document (store/): view preferences, which are not
+// shared and not undone. Playback (t, speed, pacing, playing) is render's Playback.
 
-import { DEFAULT_PARAMS, type ContourParams } from "../core/index.ts";
-import { DEFAULT_DISPLAY, SPEED_RANGE, type DisplayOptions, type Pacing } from "../render/index.ts";
+import { DEFAULT_DISPLAY, type DisplayOptions } from "../render/index.ts";
 
 export type Framing = "contour" | "viaBox";
 export type CsvKind = "random" | "even";
 
-export interface AppState {
-  params: ContourParams;
-  seed: string;
-  playing: boolean;
-  /** Laps per LAP_SECONDS. */
-  speed: number;
-  pacing: Pacing;
-  t: number;
-  display: DisplayOptions;
+export interface ViewSettings {
+  display: Readonly<DisplayOptions>;
   framing: Framing;
   showPlots: boolean;
   unshifted: boolean;
@@ -23,15 +15,9 @@ export interface AppState {
   csvCount: number;
 }
 
-export function initialState(params: ContourParams, seed: string, reducedMotion: boolean): AppState {
+export function initialViewSettings(): ViewSettings {
   return {
-    params: { ...DEFAULT_PARAMS, ...params },
-    seed,
-    playing: !reducedMotion,
-    speed: SPEED_RANGE.default,
-    pacing: "time",
-    t: 0,
-    display: { ...DEFAULT_DISPLAY },
+    display: Object.freeze({ ...DEFAULT_DISPLAY }),
     framing: "contour",
     showPlots: true,
     unshifted: false,

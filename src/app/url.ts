@@ -23,8 +23,8 @@ export class UrlWriter {
 
   constructor(private readonly delayMs = 250) {}
 
-  schedule(params: ContourParams, seed: string): void {
-    this.pending = toQuery(params, seed);
+  schedule(doc: { readonly params: ContourParams; readonly seed: string }): void {
+    this.pending = toQuery(doc.params, doc.seed);
     if (this.timer !== null) clearTimeout(this.timer);
     this.timer = setTimeout(() => this.flush(), this.delayMs);
   }
