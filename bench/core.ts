@@ -5,10 +5,14 @@ import { mkdirSync, writeFileSync } from "node:fs";
 import seedrandom from "seedrandom";
 import {
   buildContour,
+  contourStats,
   drawViaPoints,
   generate,
+  replaceViaPoints,
   samplePointsAtFractions,
   samplePointsAtTimeFractions,
+  sampleTrajectory,
+  toTrajectoryCSV,
   type Contour,
 } from "../src/core/index.ts";
 import { arcLengthPieceCount } from "../src/core/internal.ts";
@@ -99,6 +103,58 @@ function buildFigures(viaPointCount: number, stepSize: number, seeds: number) {
   return { viaPointCount, stepSize, msPerContour: ms / seeds, piecesPerSegment: pieces / (seeds * viaPointCount) };
 }
 
+// --- trajectory table, stats, table export ------------------------------------------------
+/** sampleTrajectory's ns per row (all twelve columns) against one naive pointAt, 10^6 rows. */
+function trajectoryFigures(contour: Contour) {
+  const count = 1_000_000;
+  const u = fractions(count, "bench");
+  const out = new Float64Array(2 * count);
+  const naive = time(() => samplePointsAtTimeFractions(contour, u, out), 3, 300);
+  const byTime = time(() => sampleTrajectory(contour, { count, by: "time" }), 3, 300);
+  const byLength = time(() => sampleTrajectory(contour, { count, by: "length" }), 3, 300);
+  const ns = (ms: number) => (ms * 1e6) / count;
+  return {
+    naiveNsPerPoint: ns(naive),
+    byTimeNsPerRow: ns(byTime),
+    byLengthNsPerRow: ns(byLength),
+    byTimeRatio: byTime / naive,
+    byLengthRatio: byLength / naive,
+  };
+}
+
+function statsFigures(viaPointCount: number) {
+  const contour = generate({ viaPointCount }, "stats").contour;
+  let crossings: number | null = 0;
+  const ms = time(() => (crossings = contourStats(contour).selfIntersections), viaPointCount > 1000 ? 1 : 5, 300);
+  return { viaPointCount, ms, selfIntersections: crossings };
+}
+
+function tableExportFigures() {
+  const { contour } = generate({}, "export");
+  let bytes = 0;
+  const ms = time(() => (bytes = toTrajectoryCSV(contour, { count: 1_000_000, by: "time" }).length), 1, 0);
+  return { rows: 1_000_000, ms, megabytes: bytes / 1e6 };
+}
+
+// --- one via point moved: incremental rebuild against a full build ------------------------
+/** A drag step: via point 0 (the wrap's segment too) moved, copying, and building in place. */
+function rebuildFigures(viaPointCount: number) {
+  const { contour } = generate({ viaPointCount }, "rebuild");
+  const via = contour.viaPoints;
+  const T = contour.stepSize;
+  let step = 0;
+  const moved = () => ({ index: 0, point: { ...via[0], x: via[0].x + (++step % 7) } });
+  const full = time(() => {
+    const points = via.slice();
+    points[0] = moved().point;
+    buildContour(points, T);
+  });
+  const copying = time(() => replaceViaPoints(contour, [moved()]));
+  let current = buildContour(via, T);
+  const inPlace = time(() => (current = replaceViaPoints(current, [moved()], { reuse: true })), 20, 300);
+  return { viaPointCount, fullMs: full, copyingMs: copying, inPlaceMs: inPlace, speedup: full / inPlace };
+}
+
 const results = {
   machine: { node: process.version, platform: process.platform, arch: process.arch },
   sampling: [5, 100, 10_000].map((n) => ({
@@ -112,6 +168,13 @@ const results = {
     stepSize: T,
     worstRelativeError: worstInverseError(generate({ stepSize: T }, "accuracy").contour),
   })),
+  trajectory: [5, 100, 10_000].map((n) => ({
+    viaPointCount: n,
+    ...trajectoryFigures(generate({ viaPointCount: n }, "sampling").contour),
+  })),
+  stats: [5, 100, 10_000].map(statsFigures),
+  trajectoryCSV: tableExportFigures(),
+  rebuild: [10, 10_000].map(rebuildFigures),
 };
 
 const f = (v: number, d = 2) => v.toFixed(d);
@@ -157,6 +220,40 @@ console.log("Worst |lengthAt(tAtLength(s)) − s| / L over 10^5 samples");
 console.table(
   results.accuracy.map((r) => ({ T: r.stepSize, "worst error / L": r.worstRelativeError.toExponential(2) })),
 );
+
+console.log("One via point moved: full build vs replaceViaPoints (target at n = 10 000: ≥ 50× and < 1 ms)");
+console.table(
+  results.rebuild.map((r) => ({
+    n: r.viaPointCount,
+    "full build ms": f(r.fullMs, 3),
+    "rebuild ms (copying)": f(r.copyingMs, 3),
+    "rebuild ms (reuse)": f(r.inPlaceMs, 3),
+    "full / reuse": f(r.speedup, 0),
+  })),
+);
+console.log("sampleTrajectory, all twelve columns, vs one evaluation at a random t (10^6 rows; target ≤ 3×)");
+console.table(
+  results.trajectory.map((r) => ({
+    n: r.viaPointCount,
+    "naive ns/pt": f(r.naiveNsPerPoint),
+    "by time ns/row": f(r.byTimeNsPerRow),
+    "by length ns/row": f(r.byLengthNsPerRow),
+    "ratio (time)": f(r.byTimeRatio),
+    "ratio (length)": f(r.byLengthRatio),
+  })),
+);
+console.log("contourStats: extremes and self-intersections (defaults, T = 10; target ≤ 5 ms at n = 100)");
+console.table(
+  results.stats.map((r) => ({
+    n: r.viaPointCount,
+    ms: f(r.ms),
+    "self-intersections": r.selfIntersections ?? "> 100 000",
+  })),
+);
+console.log("toTrajectoryCSV, 10^6 rows by time (target < 1 s)");
+console.table([
+  { rows: results.trajectoryCSV.rows, ms: f(results.trajectoryCSV.ms, 0), MB: f(results.trajectoryCSV.megabytes, 1) },
+]);
 
 mkdirSync(new URL("./results/", import.meta.url), { recursive: true });
 writeFileSync(new URL("./results/core.json", import.meta.url), `${JSON.stringify(results, null, 2)}\n`);

@@ -10,7 +10,7 @@ import { buildPieces } from "./arcLengthPieces.ts";
 import { INVERSE_DEGREE, INVERSE_STRIDE } from "./inverseSeptic.ts";
 import { horner } from "./polynomial.ts";
 import { quintic, SEGMENT_STRIDE, type Segments } from "./segments.ts";
-import { integrateAdaptively, SpeedIntegrand } from "./speed.ts";
+import { arcScale, integrateAdaptively, SpeedIntegrand } from "./speed.ts";
 import { wrapModulo } from "./wrap.ts";
 
 /**
@@ -46,47 +46,142 @@ export interface SegmentTime {
   w: number;
 }
 
-export function buildArcLengthTable(segments: Segments): ArcLengthTable {
+/** A table and what a rebuild needs to patch it: the pieces' first pass and where the sums stood. */
+export interface BuiltTable {
+  readonly table: ArcLengthTable;
+  readonly firstPart: Int32Array;
+  readonly partValue: Float64Array;
+  /** The compensated sum's (sum, carry) at each segment's first piece (2n). */
+  readonly sumState: Float64Array;
+}
+
+export function buildArcLengthTable(segments: Segments): BuiltTable {
   const pieces = buildPieces(segments);
   const { count, firstPiece, inverse, length: pieceLength } = pieces;
+  const n = segments.count;
   const records = new Float64Array((count + 1) * RECORD);
+  for (let i = 0; i < n; i++) {
+    const from = firstPiece[i];
+    writeRecords(records, from, pieceLength, inverse, from, firstPiece[i + 1] - from, i);
+  }
+  records[count * RECORD] = Infinity;
+  const sumState = new Float64Array(2 * n);
+  const length = sumStarts(records, pieceLength, firstPiece, n, 0, sumState);
+  return {
+    table: {
+      length,
+      firstPiece,
+      pieceLength,
+      records,
+      grid: buildGrid(count, length),
+      inverseTolerance: pieces.inverseTolerance,
+      toleranceRange: pieces.toleranceRange,
+    },
+    firstPart: pieces.firstPart,
+    partValue: pieces.partValue,
+    sumState,
+  };
+}
 
+/**
+ * Writes all but the start of `count` records from piece `at` on, for segment `segment`, from
+ * the lengths and inverses of pieces `from` … (their own arrays: a table's or a PieceBuffer's).
+ */
+export function writeRecords(
+  records: Float64Array,
+  at: number,
+  length: Float64Array,
+  inverse: Float64Array,
+  from: number,
+  count: number,
+  segment: number,
+): void {
+  for (let j = 0; j < count; j++) {
+    const o = (at + j) * RECORD;
+    const x = length[from + j];
+    records[o + 1] = x > 0 ? 1 / x : 0;
+    records[o + 2] = segment * SEGMENT_STRIDE;
+    records.set(inverse.subarray((from + j) * INVERSE_STRIDE, (from + j + 1) * INVERSE_STRIDE), o + 3);
+  }
+}
+
+// The starts of the last table summed, contiguous, for buildGrid: scanning them strided in the
+// records costs more than the sum itself at 10^5 pieces. The core runs one build at a time.
+let starts = new Float64Array(1024);
+/** Whose starts `starts` holds, when its owner claimed them (a drag rebuilds from the last one). */
+let startsOwner: object | null = null;
+
+/** Records that `starts` now holds the starts of `owner`'s table (just summed). */
+export function claimStarts(owner: object): void {
+  startsOwner = owner;
+}
+
+/**
+ * The records' starts from segment `from` on, as compensated (Neumaier) prefix sums of the piece
+ * lengths in order, resuming from sumState[2·from…] and recording the state at each segment's
+ * first piece there. Leaves every start in `starts` (those before `from` copied from records).
+ * With records null it only records the states (for a table built elsewhere). `owner`: the
+ * table these records were patched from, whose starts before `from` may still be in `starts`.
+ * @returns L
+ */
+export function sumStarts(
+  records: Float64Array | null,
+  pieceLength: Float64Array,
+  firstPiece: Int32Array,
+  n: number,
+  from: number,
+  sumState: Float64Array,
+  owner: object | null = null,
+): number {
+  const count = firstPiece[n];
+  if (starts.length < count) {
+    const bigger = new Float64Array(Math.max(count, 2 * starts.length));
+    bigger.set(starts);
+    starts = bigger;
+  }
+  const first = firstPiece[from];
+  // The pieces before `from` are the owner's, unchanged: their starts may be there already.
+  const known = owner !== null && owner === startsOwner;
+  startsOwner = null;
+  if (records !== null && !known) for (let k = 0; k < first; k++) starts[k] = records[k * RECORD];
   // Neumaier's compensated sum keeps L accurate over 10^5 pieces.
-  let sum = 0;
-  let carry = 0;
-  for (let i = 0; i < segments.count; i++) {
+  let sum = sumState[2 * from];
+  let carry = sumState[2 * from + 1];
+  for (let i = from; i < n; i++) {
+    sumState[2 * i] = sum;
+    sumState[2 * i + 1] = carry;
     for (let k = firstPiece[i]; k < firstPiece[i + 1]; k++) {
-      const o = k * RECORD;
-      records[o] = sum + carry;
+      const start = sum + carry;
+      if (records !== null) records[k * RECORD] = start;
+      starts[k] = start;
       const x = pieceLength[k];
       const t = sum + x;
       carry += Math.abs(sum) >= Math.abs(x) ? sum - t + x : x - t + sum;
       sum = t;
-      records[o + 1] = x > 0 ? 1 / x : 0;
-      records[o + 2] = i * SEGMENT_STRIDE;
-      records.set(inverse.subarray(k * INVERSE_STRIDE, (k + 1) * INVERSE_STRIDE), o + 3);
     }
   }
-  const length = sum + carry;
-  records[count * RECORD] = Infinity;
+  return sum + carry;
+}
 
-  const cells = Math.max(1, count);
-  const grid = new Int32Array(cells);
+/**
+ * The look-up grid over the starts sumStarts left, for `count` pieces and a lap of `length`:
+ * into `grid` (max(1, count) cells) when given, else a new array.
+ */
+export function buildGrid(
+  count: number,
+  length: number,
+  grid: Int32Array = new Int32Array(Math.max(1, count)),
+): Int32Array {
+  const cells = grid.length;
   const scale = length > 0 ? cells / length : 0;
+  const s0 = starts;
+  const last = count - 1;
   for (let c = 0, k = 0; c < cells; c++) {
     const s = c / scale;
-    while (k < count - 1 && records[(k + 1) * RECORD] <= s) k++;
+    while (k < last && s0[k + 1] <= s) k++;
     grid[c] = k * RECORD;
   }
-  return {
-    length,
-    firstPiece,
-    pieceLength,
-    records,
-    grid,
-    inverseTolerance: pieces.inverseTolerance,
-    toleranceRange: pieces.toleranceRange,
-  };
+  return grid;
 }
 
 /** The grid's cells per unit of length; 0 for a lap of length 0. */
@@ -122,8 +217,9 @@ export function lengthAt(table: ArcLengthTable, coef: Float64Array, segment: num
   const o = lo * RECORD;
   const a = records[o + 3];
   if (!(w > a) || pieceLength[lo] === 0) return records[o];
-  integrand.load(coef, segment);
-  return records[o] + integrateAdaptively(integrand, a, w, 0);
+  const scale = arcScale(coef, segment);
+  integrand.load(coef, segment, scale);
+  return records[o] + integrateAdaptively(integrand, a, w, 0) / scale;
 }
 
 /** Writes the (segment, w) at arc length s, any real taken modulo L; (0, 0) when L = 0. */

@@ -31,10 +31,14 @@ import {
   type End,
 } from "./inverseSeptic.ts";
 import { coordinatePolynomial, SEGMENT_STRIDE, type Segments } from "./segments.ts";
-import { MAX_DEPTH, QUADRATURE_TOLERANCE, SpeedIntegrand } from "./speed.ts";
+import { arcScale, MAX_DEPTH, QUADRATURE_TOLERANCE, SpeedIntegrand } from "./speed.ts";
 
 /** Error of the inverse at σ = ¼, ½, ¾ of a piece, in s, relative to L (SPEC.md promises 1e-9). */
 const INVERSE_TOLERANCE = 1e-10;
+// A lap shorter than about 1e-298 (via points typed as subnormals) would get a tolerance that
+// underflows to 0, which no piece can meet: every piece would halve to MAX_DEPTH. Lengths that
+// small are multiples of 5e-324 anyway, so no error below the smallest normal double can show.
+const MIN_INVERSE_TOLERANCE = 2.2250738585072014e-308; // 2^-1022, the smallest normal double
 
 /** The pieces of a lap, in segment order. */
 export interface Pieces {
@@ -49,10 +53,25 @@ export interface Pieces {
   readonly inverseTolerance: number;
   /** lo, hi per segment: its pieces are the same for every tolerance in [lo, hi). */
   readonly toleranceRange: Float64Array;
+  /** First-pass parts of segment i are firstPart[i] … firstPart[i + 1] − 1 (n + 1 entries). */
+  readonly firstPart: Int32Array;
+  /** The first-pass Kronrod value of each part, in order: their sum sets the tolerance. */
+  readonly partValue: Float64Array;
+}
+
+/** One segment's first pass: where it is cut, and the Kronrod value and error of each part. */
+export interface FirstPass {
+  readonly stops: number[];
+  /** The integrand's scale (speed.ts's arcScale): values and errors are in its units. */
+  readonly scale: number;
+  readonly values: number[];
+  readonly errors: number[];
+  /** The parts' lengths in the contour's own units (values / scale): what the tolerance sums. */
+  readonly lengths: number[];
 }
 
 /** Growable columns of the piece table while it is being built. */
-class PieceBuffer {
+export class PieceBuffer {
   count = 0;
   length = new Float64Array(64);
   inverse = new Float64Array(64 * INVERSE_STRIDE);
@@ -74,9 +93,9 @@ class PieceBuffer {
 }
 
 /** Speed minima and maxima inside (0, 1): the roots of S'(w) / 2 = x' x'' + y' y''. */
-function speedCriticalPoints(segments: Segments, i: number): number[] {
-  const dx = derivative(coordinatePolynomial(segments, i, 0));
-  const dy = derivative(coordinatePolynomial(segments, i, 1));
+function speedCriticalPoints(segments: Segments, i: number, scale: number): number[] {
+  const dx = derivative(coordinatePolynomial(segments, i, 0)).map((c) => c * scale);
+  const dy = derivative(coordinatePolynomial(segments, i, 1)).map((c) => c * scale);
   return rootsInInterval(add(multiply(dx, derivative(dx)), multiply(dy, derivative(dy))), 0, 1);
 }
 
@@ -99,6 +118,8 @@ class Refiner {
     private readonly f: SpeedIntegrand,
     private readonly pieces: PieceBuffer,
     private readonly tolerance: number,
+    /** From the integrand's units back to the contour's (1 / its scale). */
+    private readonly unscale: number,
   ) {}
 
   /** x > tolerance, recording the comparison. */
@@ -131,7 +152,7 @@ class Refiner {
       this.split(a, b, m, depth);
       return;
     }
-    const k = pieces.push(value);
+    const k = pieces.push(value * this.unscale);
     const o = k * INVERSE_STRIDE;
     inverseInterpolant(a, b, value, pieces.inverse, o);
     if (!deeper || !(value > 0)) return;
@@ -170,6 +191,65 @@ class Refiner {
   }
 }
 
+/** Cuts segment i at its speed's critical points, one Kronrod rule a part (f is loaded with it). */
+export function firstPass(segments: Segments, i: number, f: SpeedIntegrand): FirstPass {
+  const scale = arcScale(segments.coef, i);
+  const stops = isStill(segments, i) ? [] : [0, ...speedCriticalPoints(segments, i, scale), 1];
+  f.load(segments.coef, i, scale);
+  const values: number[] = [];
+  const errors: number[] = [];
+  const lengths: number[] = [];
+  for (let k = 0; k + 1 < stops.length; k++) {
+    f.integrate(stops[k], stops[k + 1]);
+    values.push(f.value);
+    errors.push(f.error);
+    lengths.push(f.value / scale);
+  }
+  return { stops, scale, values, errors, lengths };
+}
+
+/**
+ * The inverse's tolerance from every part's first-pass value, summed plainly in order (segment
+ * by segment, part by part): the order is part of the bits, so a rebuild sums the same way.
+ */
+export function inverseToleranceOf(partValue: Float64Array): number {
+  let total = 0;
+  for (let k = 0; k < partValue.length; k++) total += partValue[k];
+  return Math.max(INVERSE_TOLERANCE * total, MIN_INVERSE_TOLERANCE);
+}
+
+/**
+ * Appends segment i's pieces, held to `tolerance`, to `pieces`, and writes the tolerances that
+ * decide alike, [lo, hi), at range[2i], range[2i + 1].
+ */
+export function refineSegment(
+  segments: Segments,
+  i: number,
+  pass: FirstPass,
+  tolerance: number,
+  f: SpeedIntegrand,
+  pieces: PieceBuffer,
+  range: Float64Array,
+): void {
+  const { stops, scale, values, errors } = pass;
+  // In the integrand's units throughout (a power of two: every comparison comes out the same).
+  const refiner = new Refiner(f, pieces, tolerance * scale, 1 / scale);
+  if (stops.length === 0) {
+    const k = pieces.push(0);
+    unitSeptic(0, 0, 0, 0, 0, 0, 0, 0, pieces.inverse, k * INVERSE_STRIDE);
+  } else {
+    f.load(segments.coef, i, scale);
+    let a = endAt(f, stops[0]);
+    for (let k = 0; k + 1 < stops.length; k++) {
+      const b = endAt(f, stops[k + 1]);
+      refiner.refine(a, b, values[k], errors[k], 0);
+      a = b;
+    }
+  }
+  range[2 * i] = refiner.lo / scale;
+  range[2 * i + 1] = refiner.hi / scale;
+}
+
 export function buildPieces(segments: Segments): Pieces {
   const n = segments.count;
   const f = new SpeedIntegrand();
@@ -179,42 +259,20 @@ export function buildPieces(segments: Segments): Pieces {
 
   // First pass: cut each segment at its speed's critical points, one Kronrod rule per part.
   // Their sum estimates L, which sets the inverse's tolerance.
-  const stopsOf: number[][] = [];
-  const partsOf: { value: number; error: number }[][] = [];
-  let total = 0;
+  const passes: FirstPass[] = [];
+  const firstPart = new Int32Array(n + 1);
   for (let i = 0; i < n; i++) {
-    const stops = isStill(segments, i) ? [] : [0, ...speedCriticalPoints(segments, i), 1];
-    f.load(segments.coef, i);
-    const parts = [];
-    for (let k = 0; k + 1 < stops.length; k++) {
-      f.integrate(stops[k], stops[k + 1]);
-      parts.push({ value: f.value, error: f.error });
-      total += f.value;
-    }
-    stopsOf.push(stops);
-    partsOf.push(parts);
+    const pass = firstPass(segments, i, f);
+    passes.push(pass);
+    firstPart[i + 1] = firstPart[i] + pass.lengths.length;
   }
-  const tolerance = INVERSE_TOLERANCE * total;
+  const partValue = new Float64Array(firstPart[n]);
+  passes.forEach((pass, i) => partValue.set(pass.lengths, firstPart[i]));
+  const tolerance = inverseToleranceOf(partValue);
 
   for (let i = 0; i < n; i++) {
     firstPiece[i] = pieces.count;
-    const stops = stopsOf[i];
-    const parts = partsOf[i];
-    const refiner = new Refiner(f, pieces, tolerance);
-    if (stops.length === 0) {
-      const k = pieces.push(0);
-      unitSeptic(0, 0, 0, 0, 0, 0, 0, 0, pieces.inverse, k * INVERSE_STRIDE);
-    } else {
-      f.load(segments.coef, i);
-      let a = endAt(f, stops[0]);
-      for (let k = 0; k + 1 < stops.length; k++) {
-        const b = endAt(f, stops[k + 1]);
-        refiner.refine(a, b, parts[k].value, parts[k].error, 0);
-        a = b;
-      }
-    }
-    toleranceRange[2 * i] = refiner.lo;
-    toleranceRange[2 * i + 1] = refiner.hi;
+    refineSegment(segments, i, passes[i], tolerance, f, pieces, toleranceRange);
   }
   firstPiece[n] = pieces.count;
   return {
@@ -224,5 +282,7 @@ export function buildPieces(segments: Segments): Pieces {
     inverse: pieces.inverse,
     inverseTolerance: tolerance,
     toleranceRange,
+    firstPart,
+    partValue,
   };
 }

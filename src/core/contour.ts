@@ -11,6 +11,7 @@ import {
   type ContourData,
 } from "./contourData.ts";
 import type { Box } from "./bounds.ts";
+import { curvatureAtTime, writeJerkAt } from "./derivatives.ts";
 import {
   lengthAtTime,
   timeAtLength,
@@ -83,6 +84,20 @@ export interface Contour {
    * @returns the acceleration d²P/dt² at time t
    */
   accelerationAt(t: number): Vec2;
+  /**
+   * @param t - global time, any finite number (taken modulo n·T)
+   * @returns the jerk d³P/dt³ at time t (at a via point, the next segment's: jerk jumps there)
+   */
+  jerkAt(t: number): Vec2;
+  /**
+   * Signed curvature (x'y'' − y'x'') / |P'|³: positive where the contour turns left (y up), the
+   * reciprocal of the radius of the osculating circle. It does not depend on T or on how fast
+   * the lap is run.
+   * @param t - global time, any finite number (taken modulo n·T)
+   * @returns the curvature at time t, or null where the speed is 0 (a stall: no tangent, so no
+   *   curvature; SPEC's trajectory table leaves that cell empty)
+   */
+  curvatureAt(t: number): number | null;
   /**
    * @param t - global time, any finite number (taken modulo n·T)
    * @returns the arc length from t = 0 to t, in [0, L]
@@ -166,9 +181,9 @@ class QuinticContour implements Contour {
   // Derived on demand from the via points (exact arithmetic is slow), so not part of the data.
   private coefficientCache: (SegmentCoefficients | undefined)[] = [];
 
-  constructor(data: ContourData) {
+  constructor(data: ContourData, viaPoints?: readonly ViaPoint[]) {
     Object.defineProperty(this, CONTOUR_DATA, { value: data });
-    this.viaPoints = unpackViaPoints(data.viaPoints);
+    this.viaPoints = viaPoints ?? unpackViaPoints(data.viaPoints);
     this.viaPointCount = data.count;
     this.stepSize = data.stepSize;
     this.period = data.count * data.stepSize;
@@ -221,6 +236,16 @@ class QuinticContour implements Contour {
     return { x: xy[0], y: xy[1] };
   }
 
+  jerkAt(t: number): Vec2 {
+    writeJerkAt(this.data(), checkReal("t", t), xy, 0);
+    return { x: xy[0], y: xy[1] };
+  }
+
+  curvatureAt(t: number): number | null {
+    const k = curvatureAtTime(this.data(), checkReal("t", t));
+    return Number.isNaN(k) ? null : k;
+  }
+
   lengthAt(t: number): number {
     return lengthAtTime(this.data(), checkReal("t", t));
   }
@@ -239,9 +264,12 @@ class QuinticContour implements Contour {
   }
 }
 
-/** The facade over data that is already complete and checked. */
-export function contourOf(data: ContourData): Contour {
-  return new QuinticContour(data);
+/**
+ * The facade over data that is already complete and checked; `viaPoints`, when given, are its
+ * via points as frozen objects already (a rebuild passes the unchanged ones on).
+ */
+export function contourOf(data: ContourData, viaPoints?: readonly ViaPoint[]): Contour {
+  return new QuinticContour(data, viaPoints);
 }
 
 /**

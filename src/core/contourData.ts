@@ -7,8 +7,8 @@
 // symbol's name carries the layout's version, so a copy with another layout is refused, not
 // misread.
 
-import { buildArcLengthTable, type ArcLengthTable } from "./arcLength.ts";
-import { curveBounds, type Box } from "./bounds.ts";
+import { buildArcLengthTable, claimStarts, type ArcLengthTable } from "./arcLength.ts";
+import { segmentBoxes, unionOfBoxes, type Box } from "./bounds.ts";
 import { show } from "./params.ts";
 import { buildSegments, SEGMENT_STRIDE, VIA_STRIDE, type Segments, type ViaPoint } from "./segments.ts";
 
@@ -33,17 +33,47 @@ export interface ContourData extends Segments {
 
 export const CONTOUR_DATA: unique symbol = Symbol.for("quintic-loops/contour-data/v1");
 
+/**
+ * What rebuilding a few segments needs beyond the data (rebuild.ts): each segment's first-pass
+ * values, box and place in the compensated sum. Kept beside the data, not in it, so that the
+ * layout that crosses threads stays as it is; a contour that arrived without it gets it anew.
+ */
+export interface RebuildCache {
+  /** First-pass parts of segment i are firstPart[i] … firstPart[i + 1] − 1. */
+  readonly firstPart: Int32Array;
+  readonly partValue: Float64Array;
+  /** minX, minY, maxX, maxY of each segment. */
+  readonly boxes: Float64Array;
+  /** The compensated sum's (sum, carry) at each segment's first piece. */
+  readonly sumState: Float64Array;
+}
+
+const rebuildCaches = new WeakMap<ContourData, RebuildCache>();
+
+export function rebuildCacheOf(data: ContourData): RebuildCache | undefined {
+  return rebuildCaches.get(data);
+}
+
+export function keepRebuildCache(data: ContourData, cache: RebuildCache): ContourData {
+  rebuildCaches.set(data, cache);
+  return data;
+}
+
 /** Computes everything about the contour through the packed via points (already checked). */
 export function buildContourData(viaPoints: Float64Array, stepSize: number): ContourData {
   const segments = buildSegments(viaPoints, stepSize);
-  return freezeData({
+  const boxes = segmentBoxes(segments, new Float64Array(4 * segments.count));
+  const { table, firstPart, partValue, sumState } = buildArcLengthTable(segments);
+  const data = freezeData({
     count: segments.count,
     stepSize,
     viaPoints,
     coef: segments.coef,
-    bounds: curveBounds(segments),
-    arcLength: buildArcLengthTable(segments),
+    bounds: unionOfBoxes(boxes),
+    arcLength: table,
   });
+  claimStarts(data);
+  return keepRebuildCache(data, { firstPart, partValue, boxes, sumState });
 }
 
 /** Freezes the object and its records (typed arrays cannot be frozen; they are left as they are). */
@@ -107,7 +137,7 @@ export function checkContour(contour: unknown): ContourData {
   }
   if (d.count > 0 && d.coef.length === 0) {
     throw new TypeError(
-      "contour's arrays were transferred to another thread (contourTransfer): rehydrate them there with contourFromData",
+      "contour's arrays were transferred to another thread (contourTransfer): rehydrate them there with contourFromData; or they went to the contour that replaced it (replaceViaPoints or withViaPoints with reuse): use that one",
     );
   }
   if (d.coef.length !== d.count * SEGMENT_STRIDE) {

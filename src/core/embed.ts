@@ -4,6 +4,7 @@
 
 import { PARAM_SPECS, show } from "./params.ts";
 import { parseQuery, toQuery } from "./query.ts";
+import { VIA_KEY, writeVia } from "./viaQuery.ts";
 
 /** Markup to paste into another page: the element with its module, or an iframe. */
 export interface EmbedSnippets {
@@ -36,7 +37,9 @@ export function embedSnippets(query: string, baseUrl: string): EmbedSnippets {
     const value = parsed.params[spec.name];
     if (value !== spec.default) attributes.push(`${spec.key}="${escapeAttribute(String(value))}"`);
   }
-  const canonical = parsed.seed === null ? "" : toQuery(parsed.params, parsed.seed);
+  // An edited loop's via points go along, or the page would show the seed's draw instead.
+  if (parsed.viaPoints !== null) attributes.push(`${VIA_KEY}="${escapeAttribute(writeVia(parsed.viaPoints))}"`);
+  const canonical = parsed.seed === null ? "" : toQuery(parsed.params, parsed.seed, parsed.viaPoints);
   const module = new URL("widget/quintic-loop.js", baseUrl).href;
   const frame = new URL("embed.html", baseUrl);
   frame.search = canonical;

@@ -20,7 +20,7 @@ export interface Polyline {
 const MAX_DEPTH = 40;
 
 /** Bound on |d²/dw² of the quintic at c[o…]| over [m − r, m + r]. */
-function secondDerivativeBound(c: Float64Array, o: number, m: number, r: number): number {
+export function secondDerivativeBound(c: Float64Array, o: number, m: number, r: number): number {
   const c2 = c[o + 2],
     c3 = c[o + 3],
     c4 = c[o + 4],
@@ -30,6 +30,35 @@ function secondDerivativeBound(c: Float64Array, o: number, m: number, r: number)
   const d4 = 24 * c4 + m * 120 * c5;
   const d5 = 120 * c5;
   return Math.abs(d2) + r * (Math.abs(d3) + r * (Math.abs(d4) / 2 + r * (Math.abs(d5) / 6)));
+}
+
+/**
+ * Segment i's points for w in (0, 1], in order: its start is the previous segment's end (or the
+ * loop's first point), so the points of a segment depend on that segment alone and a caller can
+ * rebuild the polyline of an edited loop segment by segment.
+ */
+export function emitSegment(
+  coef: Float64Array,
+  i: number,
+  T: number,
+  tolerance: number,
+  push: (x: number, y: number, t: number) => void,
+): void {
+  const o = i * SEGMENT_STRIDE;
+  const limit = 8 * tolerance;
+  const emitUpTo = (a: number, b: number, depth: number): void => {
+    const h = b - a;
+    const m = 0.5 * (a + b);
+    const bx = secondDerivativeBound(coef, o, m, 0.5 * h);
+    const by = secondDerivativeBound(coef, o + 6, m, 0.5 * h);
+    if (h * h * Math.sqrt(bx * bx + by * by) <= limit || depth >= MAX_DEPTH) {
+      push(quintic(coef, o, b), quintic(coef, o + 6, b), (i + b) * T);
+      return;
+    }
+    emitUpTo(a, m, depth + 1);
+    emitUpTo(m, b, depth + 1);
+  };
+  emitUpTo(0, 1, 0);
 }
 
 /**
@@ -77,23 +106,9 @@ export function flattenContour(contour: Contour, tolerance: number, maxPoints = 
     ts[count] = t;
     count++;
   };
-  const limit = 8 * tolerance;
   for (let i = 0; i < n; i++) {
-    const o = i * SEGMENT_STRIDE;
-    const emitUpTo = (a: number, b: number, depth: number): void => {
-      const h = b - a;
-      const m = 0.5 * (a + b);
-      const bx = secondDerivativeBound(coef, o, m, 0.5 * h);
-      const by = secondDerivativeBound(coef, o + 6, m, 0.5 * h);
-      if (h * h * Math.sqrt(bx * bx + by * by) <= limit || depth >= MAX_DEPTH) {
-        push(quintic(coef, o, b), quintic(coef, o + 6, b), (i + b) * T);
-        return;
-      }
-      emitUpTo(a, m, depth + 1);
-      emitUpTo(m, b, depth + 1);
-    };
-    if (i === 0) push(quintic(coef, o, 0), quintic(coef, o + 6, 0), 0);
-    emitUpTo(0, 1, 0);
+    if (i === 0) push(quintic(coef, 0, 0), quintic(coef, 6, 0), 0);
+    emitSegment(coef, i, T, tolerance, push);
   }
   return { xy: xy.subarray(0, 2 * count), t: ts.subarray(0, count), count };
 }

@@ -9,6 +9,8 @@ import type { Segments } from "./segments.ts";
 export { wrapModulo } from "./wrap.ts";
 export { isDecimalNumber, orderPairs, truncateSeed } from "./query.ts";
 export { escapeAttribute } from "./embed.ts";
+export { emitSegment } from "./flatten.ts";
+export { readViaInto, writeVia } from "./viaQuery.ts";
 
 /** The contour's normalised polynomials (count, stepSize, coef), read-only by convention. */
 export function contourSegments(contour: Contour): Segments {

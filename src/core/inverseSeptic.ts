@@ -30,6 +30,9 @@ export function endAt(f: SpeedIntegrand, w: number): End {
   return { w, v: f.v, v1: f.v1, v2: f.v2 };
 }
 
+/** Below this, a power of a piece's length or speed has lost digits to underflow (2^-960 ≈ 1e-289). */
+const TINY = 1e-289;
+
 /** Whether the speed varies little enough on [a, b] for the septic to follow w(s). */
 export function isSmooth(a: End, b: End): boolean {
   return Math.min(a.v, b.v) * SPEED_RATIO >= Math.max(a.v, b.v);
@@ -82,6 +85,28 @@ export function inverseInterpolant(a: End, b: End, ell: number, out: Float64Arra
   const e3 = e2 * ell;
   const va3 = a.v * a.v * a.v;
   const vb3 = b.v * b.v * b.v;
+  if (!(e3 > TINY && va3 * a.v * a.v > TINY && vb3 * b.v * b.v > TINY)) {
+    // So short or so slow a piece (via points set by hand: a segment that barely moves, or a
+    // coordinate at 1e-68 where the other stalls) that ℓ³ or v⁵ underflows, and the terms below
+    // would be 0 / 0: the same terms as ratios, which do not. Seed-drawn contours never get here.
+    const ra = ell / a.v;
+    const rb = ell / b.v;
+    const pa = a.v1 / a.v;
+    const pb = b.v1 / b.v;
+    unitSeptic(
+      a.w,
+      ra,
+      -ra * ra * pa,
+      ra * ra * ra * (3 * pa * pa - a.v2 / a.v),
+      b.w,
+      rb,
+      -rb * rb * pb,
+      rb * rb * rb * (3 * pb * pb - b.v2 / b.v),
+      out,
+      o,
+    );
+    return;
+  }
   unitSeptic(
     a.w,
     ell / a.v,

@@ -47,6 +47,10 @@ export const LIMITS = {
   maxThreshold: 100_000,
   /** Largest |value| of a via point's position, velocity or acceleration in buildContour. */
   maxViaMagnitude: 1e9,
+  /** Largest |value| in via points set by hand (SPEC.md's `via` key, generate's viaPoints). */
+  maxViaValue: 1_000_000,
+  /** Most via points a share link carries (SPEC.md: a URL holds 1–1 000 tuples). */
+  maxLinkViaPoints: 1_000,
   minSeedLength: 1,
   maxSeedLength: 64,
 } as const;

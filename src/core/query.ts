@@ -2,7 +2,9 @@
 // that differs from its default. Reading never throws: whatever arrives, it returns a valid
 // state and says, in words, what it corrected or ignored.
 
+import { isDecimal } from "./decimal.ts";
 import { FORMAT_VERSION } from "./generate.ts";
+import { checkHandViaPoints } from "./handViaPoints.ts";
 import {
   DEFAULT_PARAMS,
   LIMITS,
@@ -17,6 +19,8 @@ import {
   type ContourParams,
   type ParamSpec,
 } from "./params.ts";
+import type { ViaPoint } from "./segments.ts";
+import { VIA_KEY, readViaInto, writeVia } from "./viaQuery.ts";
 
 /** The share link's key of the seed. */
 export const SEED_KEY = "seed";
@@ -30,36 +34,54 @@ export interface ParsedQuery {
   /** null when the query holds no usable seed: the caller draws a fresh one. */
   seed: string | null;
   formatVersion: number;
+  /**
+   * The via points set by hand (SPEC.md's `via`; params.viaPointCount is then their count), or
+   * null when the query has none or they were ignored: the contour is the seed's draw.
+   */
+  viaPoints: ViaPoint[] | null;
   /** One sentence for each key corrected or ignored. */
   problems: string[];
 }
 
 /**
  * The share link's query: the seed first, then the parameters that differ from the defaults,
- * in SPEC.md's order.
+ * in SPEC.md's order, then the via points when they were set by hand (SPEC.md's `via`, last:
+ * n is then their count, and each number the shortest decimal that reads back to the same
+ * double, −0 written "-0").
  *
  * @param params - any subset of the parameters
  * @param seed - 1 to 64 characters
+ * @param viaPoints - optional: 1 to 1 000 via points set by hand (a link holds no more), each
+ *   value finite and within ±1e6; null or absent: the seed's draw
  * @returns the query, without "?"
+ * @throws TypeError or RangeError naming the parameter, the value and the allowed range
  * @example
  * toQuery({ viaPointCount: 7 }, "misty-heron-42"); // "seed=misty-heron-42&n=7"
+ * toQuery({}, "s", [{ x: 0, y: 0, vx: 1, vy: 0, ax: 0, ay: 0.5 }]); // "seed=s&n=1&via=0,0,1,0,0,0.5"
  */
-export function toQuery(params: Partial<ContourParams>, seed: string): string {
+export function toQuery(params: Partial<ContourParams>, seed: string, viaPoints?: readonly ViaPoint[] | null): string {
   const p = resolveParams(params);
   checkSeed(seed);
+  const edited = viaPoints !== undefined && viaPoints !== null;
+  if (edited) {
+    const max = LIMITS.maxLinkViaPoints;
+    const why = ` for a share link (SPEC.md: a link holds at most ${max}; a JSON export holds up to ${LIMITS.maxViaPoints})`;
+    checkHandViaPoints(viaPoints, "viaPoints", max, why);
+    p.viaPointCount = viaPoints.length;
+  }
   const out = new URLSearchParams();
   out.set(SEED_KEY, seed);
   for (const spec of PARAM_SPECS) {
     if (p[spec.name] !== DEFAULT_PARAMS[spec.name]) out.set(spec.key, String(p[spec.name]));
   }
-  return out.toString();
+  // Written by hand, not through URLSearchParams: SPEC lets `,` and `;` stay unescaped, and its
+  // digits, ".", "-" and "e" need no escaping either (no "+": |v| ≤ 1e6 never takes "e+").
+  return edited ? `${out.toString()}&${VIA_KEY}=${writeVia(viaPoints)}` : out.toString();
 }
-
-const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
 
 /** Plain decimal notation, as the URL reader accepts it (no hex, no "Infinity", no blanks). */
 export function isDecimalNumber(text: string): boolean {
-  return NUMBER.test(text.trim());
+  return isDecimal(text.trim());
 }
 
 /** Parse one parameter's text, or explain why it is replaced. */
@@ -69,7 +91,7 @@ function readNumber(spec: ParamSpec, text: string): { value: number; problem?: s
   const allowed = `allowed: ${describeRange(spec)}`;
   const trimmed = text.trim();
   if (trimmed === "") return { value: fallback, problem: `${key} is empty; using ${fallback} (${allowed})` };
-  if (!NUMBER.test(trimmed))
+  if (!isDecimal(trimmed))
     return { value: fallback, problem: `${key}=${show(text)} is not a number; using ${fallback} (${allowed})` };
   const raw = Number(trimmed);
   const value = nearestAllowed(spec, raw);
@@ -125,6 +147,8 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
   }
 
   const seen = new Map<string, number>();
+  let viaText: string | null = null;
+  let countKey: number | null = null;
   for (const [key, value] of search) {
     const times = (seen.get(key) ?? 0) + 1;
     seen.set(key, times);
@@ -149,6 +173,10 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
       }
       continue;
     }
+    if (key === VIA_KEY) {
+      viaText = value;
+      continue;
+    }
     const spec = PARAM_SPECS.find((s) => s.key === key);
     if (spec === undefined) {
       problems.push(`unknown key ${show(key)} ignored`);
@@ -156,16 +184,18 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
     }
     const read = readNumber(spec, value);
     params[spec.name] = read.value;
+    if (spec.name === "viaPointCount") countKey = read.value;
     if (read.problem !== undefined) problems.push(read.problem);
   }
 
   orderPairs(params, problems);
+  const viaPoints = viaText === null ? null : readViaInto(viaText, params, countKey, problems);
 
   if (problems.length > MAX_PROBLEMS) {
     const more = problems.length - (MAX_PROBLEMS - 1);
     problems.splice(MAX_PROBLEMS - 1, problems.length, `and ${more} more problems`);
   }
-  return { params, seed, formatVersion: FORMAT_VERSION, problems };
+  return { params, seed, formatVersion: FORMAT_VERSION, viaPoints, problems };
 }
 
 /**

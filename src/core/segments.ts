@@ -30,15 +30,19 @@ export const VIA_STRIDE = 6;
 export function buildSegments(via: Float64Array, T: number): Segments {
   const n = via.length / VIA_STRIDE;
   const coef = new Float64Array(n * SEGMENT_STRIDE);
-  const T2 = T * T;
-  for (let i = 0; i < n; i++) {
-    const p = i * VIA_STRIDE;
-    const q = ((i + 1) % n) * VIA_STRIDE;
-    const o = i * SEGMENT_STRIDE;
-    unitQuintic(via[p], via[p + 2] * T, via[p + 4] * T2, via[q], via[q + 2] * T, via[q + 4] * T2, coef, o);
-    unitQuintic(via[p + 1], via[p + 3] * T, via[p + 5] * T2, via[q + 1], via[q + 3] * T, via[q + 5] * T2, coef, o + 6);
-  }
+  for (let i = 0; i < n; i++) writeSegment(via, T, i, coef);
   return { count: n, stepSize: T, coef };
+}
+
+/** Segment i's 12 normalised coefficients into coef, from via points i and i + 1 (mod n). */
+export function writeSegment(via: Float64Array, T: number, i: number, coef: Float64Array): void {
+  const n = via.length / VIA_STRIDE;
+  const T2 = T * T;
+  const p = i * VIA_STRIDE;
+  const q = ((i + 1) % n) * VIA_STRIDE;
+  const o = i * SEGMENT_STRIDE;
+  unitQuintic(via[p], via[p + 2] * T, via[p + 4] * T2, via[q], via[q + 2] * T, via[q + 4] * T2, coef, o);
+  unitQuintic(via[p + 1], via[p + 3] * T, via[p + 5] * T2, via[q + 1], via[q + 3] * T, via[q + 5] * T2, coef, o + 6);
 }
 
 /** Value of the quintic at c[o…o+5]. */

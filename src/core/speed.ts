@@ -18,6 +18,33 @@ export const QUADRATURE_TOLERANCE = 1e-10;
 /** Halvings of [0, 1] before w runs out of bits (52): no refinement goes deeper. */
 export const MAX_DEPTH = 52;
 
+const TWO_32 = 4294967296;
+const TINY = 1 / (TWO_32 * TWO_32);
+/** 2^960: a scale above it would leave 1 / scale below the normal doubles. */
+const MAX_SCALE = (() => {
+  let s = 1;
+  for (let k = 0; k < 30; k++) s *= TWO_32;
+  return s;
+})();
+
+/**
+ * The power of two that brings segment i's slope coefficients, when all are below 2^-64, up
+ * to about 2^-32 (1 otherwise). A segment that barely moves (via points typed in by hand, such
+ * as 1e-70) has speeds whose squares and fifth powers underflow: the inverse's terms then turn
+ * to NaN and the refinement would halve without end. Scaled by a power of two, the same
+ * computation is exact to the bit in other units. Seed-drawn contours (whole numbers, T ≥ 0.001)
+ * never come near 2^-64, so their output does not change.
+ */
+export function arcScale(c: Float64Array, i: number): number {
+  const o = i * SEGMENT_STRIDE;
+  let m = 0;
+  for (let k = 1; k < 6; k++) m = Math.max(m, Math.abs(c[o + k]), Math.abs(c[o + 6 + k]));
+  if (!(m > 0 && m < TINY)) return 1;
+  let scale = 1;
+  while (m * scale < 1 / TWO_32 && scale < MAX_SCALE) scale *= TWO_32;
+  return scale;
+}
+
 /**
  * The speed of one segment and its integral. Reads the segment's coefficients into fields once,
  * so that the quadrature's inner loop touches no arrays and allocates nothing; one instance is
@@ -48,18 +75,22 @@ export class SpeedIntegrand {
   v1 = 0;
   v2 = 0;
 
-  load(c: Float64Array, i: number): void {
+  /**
+   * Loads segment i of c, its slope coefficients times `scale` (a power of two, arcScale's):
+   * then every value, error, noise and derivative is `scale` times the segment's own.
+   */
+  load(c: Float64Array, i: number, scale = 1): void {
     const o = i * SEGMENT_STRIDE;
-    this.x1 = c[o + 1];
-    this.x2 = c[o + 2];
-    this.x3 = c[o + 3];
-    this.x4 = c[o + 4];
-    this.x5 = c[o + 5];
-    this.y1 = c[o + 7];
-    this.y2 = c[o + 8];
-    this.y3 = c[o + 9];
-    this.y4 = c[o + 10];
-    this.y5 = c[o + 11];
+    this.x1 = c[o + 1] * scale;
+    this.x2 = c[o + 2] * scale;
+    this.x3 = c[o + 3] * scale;
+    this.x4 = c[o + 4] * scale;
+    this.x5 = c[o + 5] * scale;
+    this.y1 = c[o + 7] * scale;
+    this.y2 = c[o + 8] * scale;
+    this.y3 = c[o + 9] * scale;
+    this.y4 = c[o + 10] * scale;
+    this.y5 = c[o + 11] * scale;
     this.m0 = 1 * (Math.abs(this.x1) + Math.abs(this.y1));
     this.m1 = 2 * (Math.abs(this.x2) + Math.abs(this.y2));
     this.m2 = 3 * (Math.abs(this.x3) + Math.abs(this.y3));

@@ -22,6 +22,8 @@ export interface GeneratedData {
   readonly formatVersion: number;
   readonly params: ContourParams;
   readonly seed: string;
+  /** Generated.edited: the via points were set by hand (absent: false). */
+  readonly edited?: boolean;
   readonly contour: ContourData;
   /** 4 numbers a random point: x, y, t, s. */
   readonly randomPoints: Float64Array;
@@ -94,7 +96,8 @@ export function generatedTransfer(result: Generated): Transfer<GeneratedData> {
   });
   const params = {} as ContourParams;
   for (const spec of PARAM_SPECS) params[spec.name] = r.params[spec.name];
-  const data = { formatVersion: r.formatVersion, params, seed: r.seed, contour, randomPoints };
+  const edited = r.edited === true;
+  const data = { formatVersion: r.formatVersion, params, seed: r.seed, edited, contour, randomPoints };
   return { data, transfer: [...contourBuffers(contour), randomPoints.buffer] };
 }
 
@@ -146,6 +149,9 @@ export function generatedFromData(data: GeneratedData): Generated {
   if (problem !== null)
     throw typeof seed === "string" ? new RangeError(`data.${problem}`) : new TypeError(`data.${problem}`);
   const params = Object.freeze(checkParams(data.params));
+  const edited = data.edited ?? false;
+  if (typeof edited !== "boolean")
+    throw new TypeError(`data.edited must be true, false or absent, got ${show(edited)}`);
   const contourData = checkContourData(data.contour, "data.contour");
   if (params.viaPointCount !== contourData.count) {
     throw new RangeError(
@@ -179,6 +185,7 @@ export function generatedFromData(data: GeneratedData): Generated {
     params,
     seed: seed as string,
     viaPoints: contour.viaPoints,
+    edited,
     contour,
     randomPoints: Object.freeze(randomPoints),
   });

@@ -81,3 +81,29 @@ export function exactCoefficients(
   );
   return [P0, V0, div(A0, int(2)), c3, c4, c5];
 }
+
+/** The value of c0 + c1 u + … (exact coefficients) and of its derivatives, order 0 … 3, at u. */
+export function polynomialDerivative(c: readonly Rational[], u: Rational, order: number): Rational {
+  // d^order/du^order of Σ c_k u^k = Σ_{k ≥ order} k!/(k − order)! c_k u^(k − order), by Horner.
+  let value = rational(0n);
+  for (let k = c.length - 1; k >= order; k--) {
+    let falling = 1n;
+    for (let j = 0; j < order; j++) falling *= BigInt(k - j);
+    value = add(mul(value, u), mul(c[k], rational(falling)));
+  }
+  return value;
+}
+
+export const neg = (a: Rational) => rational(-a.n, a.d);
+
+/** The double nearest to a rational, near enough for comparisons (about 1e-17 relative). */
+export function toNumber(a: Rational): number {
+  if (a.n === 0n) return 0;
+  const negative = a.n < 0n;
+  const n = negative ? -a.n : a.n;
+  // Scale so that the quotient has about 64 significant bits, then divide exactly.
+  const shift = BigInt(Math.max(0, 64 - (n.toString(2).length - a.d.toString(2).length)));
+  const q = (n << shift) / a.d;
+  const value = Number(q) / 2 ** Number(shift);
+  return negative ? -value : value;
+}

@@ -1,10 +1,17 @@
 import { checkContour } from "../contourData.ts";
 import type { Generated } from "../generate.ts";
+import { LIMITS } from "../params.ts";
 import { toQuery } from "../query.ts";
 
 /**
  * The whole generated state as a JSON document: what a share URL means, spelled out. The same
  * seed and parameters give the same text, to the byte, in every engine and release of format 1.
+ * fromJSON reads it back.
+ *
+ * A contour edited by hand (result.edited) adds `"edited": true` after `query`, and its `query`
+ * carries `via`; with more than 1 000 via points no link can hold it (SPEC.md), so `query` is
+ * null and the file alone keeps the edit, in `viaPoints`. Without edits the document is exactly
+ * what format 1 always wrote.
  *
  * @param result - the result of generate (or generatedFromData)
  * @returns the document, indented, ending in a newline
@@ -27,13 +34,16 @@ export function toJSON(result: Generated): string {
     throw new TypeError("toJSON expects the result of generate(params, seed)");
   }
   const { contour } = result;
+  const edited = result.edited === true;
+  const linkable = !edited || result.viaPoints.length <= LIMITS.maxLinkViaPoints;
   const segments = [];
   for (let i = 0; i < contour.viaPointCount; i++) segments.push(contour.segmentCoefficients(i));
   const document = {
     format: "quintic-loops",
     formatVersion: result.formatVersion,
     seed: result.seed,
-    query: toQuery(result.params, result.seed),
+    query: linkable ? toQuery(result.params, result.seed, edited ? result.viaPoints : null) : null,
+    ...(edited ? { edited } : {}),
     params: result.params,
     viaPoints: result.viaPoints,
     segments,

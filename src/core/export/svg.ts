@@ -4,10 +4,15 @@ import { checkContour } from "../contourData.ts";
 import { show } from "../params.ts";
 import type { ContourPoint } from "../sampling.ts";
 import { roundedNumber } from "./format.ts";
+import { PHYSICAL_OPTIONS, toPlotterSVG, type PaperSize } from "./plotterSvg.ts";
+import { checkColor, DECIMALS, ROUNDING } from "./svgParts.ts";
 
-/** How toSVG draws. */
+/**
+ * How toSVG draws. With `size`, the document is for a pen plotter (toPlotterSVG's options): sized
+ * in mm, one closed path in an Inkscape layer; the other physical options need `size`.
+ */
 export interface SVGOptions {
-  /** Largest distance between the drawn path and the true curve, in world units. */
+  /** Largest distance between the drawn path and the true curve: world units, or mm with `size`. */
   tolerance?: number;
   showViaPoints?: boolean;
   randomPoints?: readonly ContourPoint[];
@@ -15,35 +20,44 @@ export interface SVGOptions {
   background?: string;
   /** Width of the picture in CSS pixels; the height follows the contour's aspect. */
   width?: number;
-}
-
-const DECIMALS = 3;
-/** Coordinates are rounded to 0.001: at most this far from where they were. */
-const ROUNDING = 0.5e-3 * Math.SQRT2;
-const COLOR = /^(#[0-9a-fA-F]{3,8}|[a-zA-Z]{1,20}|(rgb|hsl)a?\([0-9.,%\s]{1,40}\))$/;
-
-function checkColor(name: string, value: string | undefined, fallback: string): string {
-  if (value === undefined) return fallback;
-  if (typeof value !== "string" || !COLOR.test(value)) {
-    throw new TypeError(`${name} must be a CSS colour such as "#1d4ed8" or "black", got ${show(value)}`);
-  }
-  return value;
+  /** The page: "A3", "A4", "A5", "Letter", "Legal" or { width, height, unit: "mm" | "in" }. */
+  size?: PaperSize;
+  /** "portrait" (the default for named sizes) or "landscape". */
+  orientation?: "portrait" | "landscape";
+  /** Space left blank at each edge of the page, in mm (default 10). */
+  margin?: number;
+  /** Scale and centre the loop into the page inside the margin (the default, unless `scale`). */
+  fit?: boolean;
+  /** World units per mm instead of fitting: the box's top-left corner at the margin's. */
+  scale?: number;
+  /** Pen width in mm (default 0.3). */
+  strokeWidth?: number;
+  /** Arc length where the path starts (the pen goes down there), taken modulo L; default 0. */
+  seam?: number;
+  /** The Inkscape layer's label (default "Quintic loop"). */
+  layer?: string;
 }
 
 /**
  * The contour as a standalone SVG document, y pointing up as in the seed's figures.
  *
  * @param contour - the contour
- * @param options - tolerance (world units, default 0.05), via and random points, colours, width
+ * @param options - tolerance (world units, default 0.05), via and random points, colours, width;
+ *   or, with size, plotter output (see SVGOptions)
  * @returns the document, ending in a newline
  * @example
  * const { contour, randomPoints } = generate({}, "misty-heron-42");
  * const svg = toSVG(contour, { showViaPoints: true, randomPoints, width: 400 });
+ * const plot = toSVG(contour, { size: "A4", orientation: "landscape", margin: 15, seam: 100 });
  */
 export function toSVG(contour: Contour, options: SVGOptions = {}): string {
   checkContour(contour);
   if (options === null || typeof options !== "object")
     throw new TypeError(`options must be an object, got ${show(options)}`);
+  if (options.size !== undefined) return toPlotterSVG(contour, options);
+  for (const name of PHYSICAL_OPTIONS) {
+    if (options[name] !== undefined) throw new TypeError(`${name} needs size (plotter output), got size undefined`);
+  }
   const tolerance = options.tolerance ?? 0.05;
   if (typeof tolerance !== "number")
     throw new TypeError(`tolerance must be a number of world units, got ${show(tolerance)}`);

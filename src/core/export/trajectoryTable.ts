@@ -1,0 +1,172 @@
+// SPEC.md's trajectory table as CSV and as JSON, written a block of rows at a time: a block is
+// sampled into small columns, its numbers written as ASCII bytes (writeShortest: String(v)'s
+// digits without a string per number), and the bytes decoded into one string per block. So a
+// table of 10^7 rows streams through a few MB, and the whole-string forms are those blocks
+// joined. An empty curvature (speed 0) is an empty CSV cell and a JSON null.
+
+import type { Contour } from "../contour.ts";
+import { checkContour, type ContourData } from "../contourData.ts";
+import type { Generated } from "../generate.ts";
+import {
+  allocateColumns,
+  checkTrajectoryOptions,
+  TRAJECTORY_COLUMNS,
+  TrajectorySampler,
+  type CheckedTrajectoryOptions,
+  type TrajectoryOptions,
+} from "../trajectory.ts";
+import { MAX_NUMBER_BYTES, writeShortest } from "./shortestDecimal.ts";
+
+/** Rows a block: its columns and bytes stay in cache, and a string is one block's text. */
+const BLOCK_ROWS = 4096;
+const COLUMN_COUNT = TRAJECTORY_COLUMNS.length;
+
+const COMMA = 44;
+const NEWLINE = 10;
+
+/** The CSV's header line (SPEC.md's columns, in order). */
+export const TRAJECTORY_CSV_HEADER = TRAJECTORY_COLUMNS.join(",");
+
+type Style = "csv" | "json";
+
+function* blocks(data: ContourData, options: CheckedTrajectoryOptions, style: Style): Generator<string> {
+  const columns = allocateColumns(Math.min(BLOCK_ROWS, options.count));
+  const list = TRAJECTORY_COLUMNS.map((name) => columns[name]);
+  const curvature = columns.curvature;
+  const sampler = new TrajectorySampler(data, options);
+  // Per row: the numbers, their commas, "    [", "],\n".
+  const bytes = new Uint8Array(columns.t.length * (COLUMN_COUNT * (MAX_NUMBER_BYTES + 1) + 8));
+  const decoder = new TextDecoder();
+  const json = style === "json";
+  while (sampler.row < options.count) {
+    const first = sampler.row;
+    const rows = Math.min(columns.t.length, options.count - first);
+    sampler.fill(columns, rows);
+    let pos = 0;
+    for (let j = 0; j < rows; j++) {
+      if (json) {
+        bytes[pos++] = 32;
+        bytes[pos++] = 32;
+        bytes[pos++] = 32;
+        bytes[pos++] = 32;
+        bytes[pos++] = 91; // [
+      }
+      for (let c = 0; c < COLUMN_COUNT - 1; c++) {
+        pos = writeShortest(list[c][j], bytes, pos);
+        bytes[pos++] = COMMA;
+      }
+      const k = curvature[j];
+      if (k === k) pos = writeShortest(k, bytes, pos);
+      else if (json) {
+        bytes[pos++] = 110; // null
+        bytes[pos++] = 117;
+        bytes[pos++] = 108;
+        bytes[pos++] = 108;
+      }
+      if (json) {
+        bytes[pos++] = 93; // ]
+        if (first + j + 1 < options.count) bytes[pos++] = COMMA;
+      }
+      bytes[pos++] = NEWLINE;
+    }
+    yield decoder.decode(bytes.subarray(0, pos));
+  }
+}
+
+function* csvChunks(data: ContourData, options: CheckedTrajectoryOptions): Generator<string> {
+  yield `${TRAJECTORY_CSV_HEADER}\n`;
+  yield* blocks(data, options, "csv");
+}
+
+function* jsonChunks(result: Generated, options: CheckedTrajectoryOptions): Generator<string> {
+  const head = [
+    "{",
+    `  "formatVersion": ${JSON.stringify(result.formatVersion)},`,
+    `  "seed": ${JSON.stringify(result.seed)},`,
+    `  "params": ${JSON.stringify(result.params)},`,
+    `  "columns": ${JSON.stringify(TRAJECTORY_COLUMNS)},`,
+    `  "rows": [`,
+  ];
+  yield `${head.join("\n")}\n`;
+  yield* blocks(checkContour(result.contour), options, "json");
+  yield "  ]\n}\n";
+}
+
+function checkGenerated(result: unknown): Generated {
+  const r = result as Generated | null;
+  if (r === null || typeof r !== "object" || typeof r.seed !== "string" || typeof r.params !== "object") {
+    throw new TypeError("result must be the result of generate(params, seed)");
+  }
+  try {
+    checkContour(r.contour);
+  } catch {
+    throw new TypeError("result must be the result of generate(params, seed)");
+  }
+  return r;
+}
+
+/**
+ * The trajectory table (SPEC.md) as CSV, a piece at a time: the header line, then one string
+ * for each block of rows. For tables too long for one string (engines cap a string near 2^29
+ * characters, about 2·10^6 rows here): `new Blob([...chunks])` in a browser, a stream in Node.
+ * The arguments are checked at the call, not at the first chunk.
+ *
+ * @param contour - the contour
+ * @param options - count, by and duration, as sampleTrajectory takes them
+ * @returns the chunks in order; joined, they are toTrajectoryCSV's text
+ * @throws TypeError or RangeError naming the option, the value and the allowed range
+ * @example
+ * const file = new Blob([...trajectoryCSVChunks(contour, { count: 5e6, by: "time" })], { type: "text/csv" });
+ */
+export function trajectoryCSVChunks(contour: Contour, options: TrajectoryOptions): IterableIterator<string> {
+  const data = checkContour(contour);
+  return csvChunks(data, checkTrajectoryOptions(data, options));
+}
+
+/**
+ * The trajectory table (SPEC.md) as CSV: the header `t,s,x,y,vx,vy,ax,ay,jx,jy,speed,curvature`,
+ * one line a row, each number the shortest decimal that reads back to the same double, the
+ * curvature cell empty where the speed is 0.
+ *
+ * @param contour - the contour
+ * @param options - count (1 to 10 000 000 rows), by ("time" or "length"), duration (a lap's time,
+ *   default n·T)
+ * @returns the text, ending in a newline
+ * @throws TypeError or RangeError naming the option, the value and the allowed range
+ * @example
+ * const csv = toTrajectoryCSV(contour, { count: 1000, by: "length" }); // evenly spaced by arc length
+ */
+export function toTrajectoryCSV(contour: Contour, options: TrajectoryOptions): string {
+  return [...trajectoryCSVChunks(contour, options)].join("");
+}
+
+/**
+ * The trajectory table as JSON, a piece at a time (see trajectoryCSVChunks).
+ *
+ * @param result - the result of generate (its contour, seed, params and format version)
+ * @param options - count, by and duration, as sampleTrajectory takes them
+ * @returns the chunks in order; joined, they are toTrajectoryJSON's text
+ * @throws TypeError or RangeError naming the option, the value and the allowed range
+ */
+export function trajectoryJSONChunks(result: Generated, options: TrajectoryOptions): IterableIterator<string> {
+  const checked = checkGenerated(result);
+  return jsonChunks(checked, checkTrajectoryOptions(checkContour(checked.contour), options));
+}
+
+/**
+ * The trajectory table (SPEC.md) as JSON: `{ "formatVersion", "seed", "params", "columns",
+ * "rows" }`, one array of twelve numbers a row in the columns' order, null for an empty curvature
+ * (speed 0). Numbers as in the CSV, so both read back to the same doubles.
+ *
+ * @param result - the result of generate (its contour, seed, params and format version)
+ * @param options - count (1 to 10 000 000 rows), by ("time" or "length"), duration (a lap's time,
+ *   default n·T)
+ * @returns the document, one row a line, ending in a newline
+ * @throws TypeError or RangeError naming the option, the value and the allowed range
+ * @example
+ * const doc = JSON.parse(toTrajectoryJSON(generate({}, "misty-heron-42"), { count: 100, by: "time" }));
+ * doc.rows[0][doc.columns.indexOf("speed")]; // |v| at t = 0
+ */
+export function toTrajectoryJSON(result: Generated, options: TrajectoryOptions): string {
+  return [...trajectoryJSONChunks(result, options)].join("");
+}

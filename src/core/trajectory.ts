@@ -1,0 +1,360 @@
+// SPEC.md's trajectory table: one lap sampled by time or by length, twelve columns, each its own
+// Float64Array. Rows are filled in order by a resumable sampler, so that the exports can stream
+// a table of 10^7 rows through a small buffer while sampleTrajectory fills whole columns.
+//
+// Every value is the facade's own: the row at t is pointAt(t), velocityAt(t) … bit for bit (the
+// same locateTime and Horner forms), then multiplied by the lap duration's powers of q, so the
+// time-scaling identities hold exactly. s by time is the one column that is not a plain
+// evaluation: lengthAt per row would integrate from each piece's start again (O(rows²) within a
+// piece at 10^6 rows), so s is integrated row to row instead, with the rows' own derivatives:
+// the quintic Hermite rule ∫ = h(f0+f1)/2 + h²(f0'−f1')/10 + h³(f0''+f1'')/120 on the speed f = |P'|,
+// whose f, f', f'' come from P', P'', P''' that the row computes anyway. It is accepted where it
+// agrees with the cubic Hermite rule h(f0+f1)/2 + h²(f0'−f1')/12 to 1e-11 of itself (the cubic's
+// error estimates it, and the quintic's is smaller by h²·f⁽⁶⁾/f⁽⁴⁾), and where the step is at most
+// an eighth of the arc-length piece (so the estimate is in its asymptotic regime); elsewhere,
+// as near a stall or with few rows, the adaptive Gauss–Kronrod rule of lengthAt integrates the
+// step. The sum restarts at each piece's start s, so s keeps lengthAt's 1e-10 accuracy.
+
+import { RECORD } from "./arcLength.ts";
+import type { Contour } from "./contour.ts";
+import { checkContour, type ContourData } from "./contourData.ts";
+import { show } from "./params.ts";
+import { SEGMENT_STRIDE } from "./segments.ts";
+import { integrateAdaptively, SpeedIntegrand } from "./speed.ts";
+
+/** SPEC.md's trajectory columns, in order. */
+export const TRAJECTORY_COLUMNS = [
+  "t",
+  "s",
+  "x",
+  "y",
+  "vx",
+  "vy",
+  "ax",
+  "ay",
+  "jx",
+  "jy",
+  "speed",
+  "curvature",
+] as const;
+
+/** One of SPEC.md's trajectory columns. */
+export type TrajectoryColumn = (typeof TRAJECTORY_COLUMNS)[number];
+
+/** How to sample a trajectory table. */
+export interface TrajectoryOptions {
+  /** m, the rows: 1 to 10 000 000. */
+  count: number;
+  /** Rows at t_k = k·n·T/m ("time") or at s_k = k·L/m ("length"), k = 0 … m − 1. */
+  by: "time" | "length";
+  /** D, the time one lap takes: n·T·1e-9 to n·T·1e9; default n·T, no rescaling. */
+  duration?: number;
+}
+
+/**
+ * SPEC.md's trajectory table as columns: row k of every column is one sample. Time, velocities,
+ * accelerations and jerks are in the lap duration's time (τ = t·(D/(n·T)); with q = n·T/D,
+ * v·q, a·q², j·q³); x, y, s and curvature do not depend on it.
+ */
+export interface Trajectory {
+  /** m, the rows. */
+  readonly count: number;
+  readonly by: "time" | "length";
+  /** D, the lap's duration in the table's time. */
+  readonly duration: number;
+  /** Time of each row, in [0, D). */
+  readonly t: Float64Array;
+  /** Arc length from t = 0, in [0, L). */
+  readonly s: Float64Array;
+  readonly x: Float64Array;
+  readonly y: Float64Array;
+  readonly vx: Float64Array;
+  readonly vy: Float64Array;
+  readonly ax: Float64Array;
+  readonly ay: Float64Array;
+  /** Jerk, the third derivative (at a via point, the next segment's). */
+  readonly jx: Float64Array;
+  readonly jy: Float64Array;
+  /** |v|. */
+  readonly speed: Float64Array;
+  /** Signed curvature (positive turning left, y up); NaN where the speed is 0 (SPEC: an empty cell). */
+  readonly curvature: Float64Array;
+}
+
+/** The twelve columns, as the sampler fills them. */
+export type TrajectoryColumns = Record<TrajectoryColumn, Float64Array>;
+
+export const MAX_TRAJECTORY_ROWS = 10_000_000;
+/** How far a lap's duration may stray from n·T, as a factor either way. */
+const DURATION_RATIO_LIMIT = 1e9;
+
+export interface CheckedTrajectoryOptions {
+  readonly count: number;
+  readonly by: "time" | "length";
+  readonly duration: number;
+}
+
+/** Checks the options against the contour (whose n·T is the default duration). */
+export function checkTrajectoryOptions(data: ContourData, options: unknown): CheckedTrajectoryOptions {
+  if (options === null || typeof options !== "object") {
+    throw new TypeError(`options must be an object { count, by, duration? }, got ${show(options)}`);
+  }
+  const { count, by, duration } = options as Record<string, unknown>;
+  const rows = `a whole number from 1 to ${MAX_TRAJECTORY_ROWS}`;
+  if (typeof count !== "number") throw new TypeError(`count must be ${rows}, got ${show(count)}`);
+  if (!Number.isInteger(count) || count < 1 || count > MAX_TRAJECTORY_ROWS) {
+    throw new RangeError(`count must be ${rows}, got ${count}`);
+  }
+  if (by !== "time" && by !== "length") throw new TypeError(`by must be "time" or "length", got ${show(by)}`);
+  const period = data.count * data.stepSize;
+  if (duration !== undefined) {
+    // Within 10^9 of n·T either way, so that q³ (jerks) and every column stay finite.
+    const lo = period / DURATION_RATIO_LIMIT;
+    const hi = period * DURATION_RATIO_LIMIT;
+    const what = `a number of time units per lap from ${lo} to ${hi} (n·T = ${period}, times 1e-9 to 1e9)`;
+    if (typeof duration !== "number") throw new TypeError(`duration must be ${what}, got ${show(duration)}`);
+    if (!(duration >= lo && duration <= hi)) throw new RangeError(`duration must be ${what}, got ${duration}`);
+  }
+  return { count, by, duration: duration ?? period };
+}
+
+/** Allocates the twelve columns for `rows` rows. */
+export function allocateColumns(rows: number): TrajectoryColumns {
+  const columns = {} as TrajectoryColumns;
+  for (const name of TRAJECTORY_COLUMNS) columns[name] = new Float64Array(rows);
+  return columns;
+}
+
+/**
+ * Fills a trajectory's rows in order, a batch at a time, keeping s's running integral between
+ * batches. Rows come segment by segment (by time and by length alike), so the segment's
+ * polynomials are held in locals, with the products of their derivatives' constants made once:
+ * the same doubles, evaluated in the same order, as segments.ts's Horner forms.
+ */
+export class TrajectorySampler {
+  /** The next row to fill. */
+  row = 0;
+  private readonly f = new SpeedIntegrand();
+  private readonly timeScale: number;
+  private readonly q1: number;
+  private readonly q2: number;
+  private readonly q3: number;
+  // The running integral of s (by time): its segment and piece, the piece's w-width, the sum so
+  // far in the piece, and the last node's w, speed and its slopes.
+  private segment = -1;
+  private piece = -1;
+  private pieceEnd = 0;
+  private sum = 0;
+  private carry = 0;
+  private w0 = 0;
+  private f0 = 0;
+  private d0 = 0;
+  private e0 = 0;
+
+  constructor(
+    private readonly data: ContourData,
+    readonly options: CheckedTrajectoryOptions,
+  ) {
+    const period = data.count * data.stepSize;
+    const q = period / options.duration;
+    this.timeScale = options.duration / period;
+    this.q1 = q;
+    this.q2 = q * q;
+    this.q3 = this.q2 * q;
+  }
+
+  /** Rows row … row + rows − 1 into columns[·][0 … rows − 1]. */
+  fill(columns: TrajectoryColumns, rows: number): void {
+    const { data, timeScale, q1, q2, q3 } = this;
+    const { t: ct, s: cs, x: cx, y: cy, vx: cvx, vy: cvy, ax: cax, ay: cay, jx: cjx, jy: cjy } = columns;
+    const cspeed = columns.speed;
+    const ck = columns.curvature;
+    const c = data.coef;
+    const T = data.stepSize;
+    const n = data.count;
+    const period = n * T;
+    const m = this.options.count;
+    const byTime = this.options.by === "time";
+    const step = period / m;
+    const { records, grid, firstPiece, pieceLength, length: L } = data.arcLength;
+    const cells = grid.length;
+    const gridScale = L > 0 ? cells / L : 0;
+    // As velocityAt, accelerationAt and jerkAt scale, so that q = 1 gives their bits.
+    const k1 = 1 / T;
+    const k2 = 1 / (T * T);
+    const k3 = 1 / (T * T * T);
+    // The running integral's state, in locals for the loop.
+    let { piece, pieceEnd, sum, carry, w0, f0, d0, e0 } = this;
+    let pieceStart = piece >= 0 ? records[piece * RECORD] : 0;
+    // The current segment's coefficients, and their derivatives' (2c2, 3c3, …, made once).
+    let current = -1;
+    let x0 = 0,
+      x1 = 0,
+      x2 = 0,
+      x3 = 0,
+      x4 = 0,
+      x5 = 0,
+      y0 = 0,
+      y1 = 0,
+      y2 = 0,
+      y3 = 0,
+      y4 = 0,
+      y5 = 0;
+    let x2d = 0,
+      x3d = 0,
+      x4d = 0,
+      y2d = 0,
+      y3d = 0,
+      y4d = 0,
+      x3e = 0,
+      x4e = 0,
+      y3e = 0,
+      y4e = 0,
+      x4j = 0,
+      y4j = 0;
+    for (let j = 0; j < rows; j++) {
+      const k = this.row + j;
+      let t: number;
+      let s = 0;
+      let segment = 0;
+      let w = 0;
+      if (byTime) {
+        // locateTime, for t already in [0, n·T).
+        t = k * step;
+        segment = Math.floor(t / T);
+        if (segment >= n) segment = n - 1;
+        w = (t - segment * T) / T;
+        w = w < 0 ? 0 : w > 1 ? 1 : w;
+      } else {
+        // locate and timeAtLength, for s already in [0, L).
+        s = (k * L) / m;
+        if (L > 0) {
+          let cell = Math.floor(s * gridScale);
+          if (cell >= cells) cell = cells - 1;
+          let r = grid[cell];
+          while (records[r + RECORD] <= s) r += RECORD;
+          const x = (s - records[r]) * records[r + 1];
+          w = records[r + 10];
+          for (let q = r + 9; q >= r + 3; q--) w = w * x + records[q];
+          w = w < 0 ? 0 : w > 1 ? 1 : w;
+          segment = records[r + 2] / SEGMENT_STRIDE;
+        }
+        const u = segment * T + w * T;
+        t = u < period ? u : period * (1 - Number.EPSILON);
+      }
+      if (segment !== current) {
+        current = segment;
+        const o = segment * SEGMENT_STRIDE;
+        [x0, x1, x2, x3, x4, x5] = [c[o], c[o + 1], c[o + 2], c[o + 3], c[o + 4], c[o + 5]];
+        [y0, y1, y2, y3, y4, y5] = [c[o + 6], c[o + 7], c[o + 8], c[o + 9], c[o + 10], c[o + 11]];
+        [x2d, x3d, x4d, y2d, y3d, y4d] = [2 * x2, 3 * x3, 4 * x4, 2 * y2, 3 * y3, 4 * y4];
+        [x3e, x4e, y3e, y4e, x4j, y4j] = [6 * x3, 12 * x4, 6 * y3, 12 * y4, 24 * x4, 24 * y4];
+        if (byTime && segment !== this.segment) {
+          this.segment = segment;
+          this.f.load(c, segment);
+          piece = -1;
+        }
+      }
+      const dx = x1 + w * (x2d + w * (x3d + w * (x4d + w * 5 * x5)));
+      const dy = y1 + w * (y2d + w * (y3d + w * (y4d + w * 5 * y5)));
+      const ddx = x2d + w * (x3e + w * (x4e + w * 20 * x5));
+      const ddy = y2d + w * (y3e + w * (y4e + w * 20 * y5));
+      const dddx = x3e + w * (x4j + w * 60 * x5);
+      const dddy = y3e + w * (y4j + w * 60 * y5);
+      if (byTime) {
+        // s: the piece holding w (as lengthAt picks it), then the step from the last node.
+        const last = firstPiece[segment + 1] - 1;
+        let next = piece < 0 ? firstPiece[segment] : piece;
+        while (next < last && records[(next + 1) * RECORD + 3] <= w) next++;
+        if (next !== piece) {
+          piece = next;
+          const o = piece * RECORD;
+          pieceStart = records[o];
+          w0 = records[o + 3];
+          pieceEnd = (piece < last ? records[o + RECORD + 3] : 1) - w0;
+          sum = 0;
+          carry = 0;
+          // The speed's value and slopes at the piece's start.
+          const a = w0;
+          const ax1 = x1 + a * (x2d + a * (x3d + a * (x4d + a * 5 * x5)));
+          const ay1 = y1 + a * (y2d + a * (y3d + a * (y4d + a * 5 * y5)));
+          const ax2 = x2d + a * (x3e + a * (x4e + a * 20 * x5));
+          const ay2 = y2d + a * (y3e + a * (y4e + a * 20 * y5));
+          f0 = Math.sqrt(ax1 * ax1 + ay1 * ay1);
+          d0 = (ax1 * ax2 + ay1 * ay2) / f0;
+          const ax3 = x3e + a * (x4j + a * 60 * x5);
+          const ay3 = y3e + a * (y4j + a * 60 * y5);
+          e0 = (ax2 * ax2 + ay2 * ay2 + ax1 * ax3 + ay1 * ay3 - d0 * d0) / f0;
+        }
+        if (w > w0 && pieceLength[piece] !== 0) {
+          const f = Math.sqrt(dx * dx + dy * dy);
+          const inverse = 1 / f;
+          const d = (dx * ddx + dy * ddy) * inverse;
+          const e = (ddx * ddx + ddy * ddy + dx * dddx + dy * dddy - d * d) * inverse;
+          const h = w - w0;
+          const trapezoid = 0.5 * h * (f0 + f);
+          const slopes = h * h * (d0 - d);
+          const cubic = trapezoid + slopes / 12;
+          const quintic = trapezoid + slopes / 10 + (h * h * h * (e0 + e)) / 120;
+          const x =
+            h <= 0.125 * pieceEnd && Math.abs(quintic - cubic) <= 1e-11 * quintic
+              ? quintic
+              : integrateAdaptively(this.f, w0, w, 0);
+          // Neumaier's compensated sum: 10^7 steps would otherwise lose digits.
+          const total = sum + x;
+          carry += Math.abs(sum) >= Math.abs(x) ? sum - total + x : x - total + sum;
+          sum = total;
+          w0 = w;
+          f0 = f;
+          d0 = d;
+          e0 = e;
+        }
+        s = pieceStart + (sum + carry);
+      }
+      const vx = dx * k1 * q1;
+      const vy = dy * k1 * q1;
+      const speed = Math.sqrt(vx * vx + vy * vy);
+      ct[j] = t * timeScale;
+      cs[j] = s;
+      cx[j] = x0 + w * (x1 + w * (x2 + w * (x3 + w * (x4 + w * x5))));
+      cy[j] = y0 + w * (y1 + w * (y2 + w * (y3 + w * (y4 + w * y5))));
+      cvx[j] = vx;
+      cvy[j] = vy;
+      cax[j] = ddx * k2 * q2;
+      cay[j] = ddy * k2 * q2;
+      cjx[j] = dddx * k3 * q3;
+      cjy[j] = dddy * k3 * q3;
+      cspeed[j] = speed;
+      if (speed > 0) {
+        const s2 = dx * dx + dy * dy;
+        const cube = s2 * Math.sqrt(s2);
+        ck[j] = cube > 1e-290 ? (dx * ddy - dy * ddx) / cube : NaN; // derivatives.ts's curvatureOf
+      } else ck[j] = NaN;
+    }
+    this.row += rows;
+    Object.assign(this, { piece, pieceEnd, sum, carry, w0, f0, d0, e0 });
+  }
+}
+
+/**
+ * SPEC.md's trajectory table of one lap: m rows at t_k = k·n·T/m (by time) or at s_k = k·L/m (by
+ * length), the lap's end not repeated, as twelve Float64Arrays. Each row's x, y, v, a and j are
+ * those of pointAt, velocityAt, accelerationAt and jerkAt to the bit (times q, q², q³ with a
+ * duration); s by time is within 1e-10 of lengthAt.
+ *
+ * @param contour - the contour
+ * @param options - count (1 to 10 000 000 rows), by ("time" or "length"), duration (time a lap
+ *   takes, > 0; default n·T)
+ * @returns the columns, with the options they were sampled with
+ * @throws TypeError or RangeError naming the option, the value and the allowed range
+ * @example
+ * const table = sampleTrajectory(contour, { count: 1000, by: "time", duration: 60 });
+ * table.speed[10]; // |v| at t = 10·60/1000 s, with the lap run in a minute
+ */
+export function sampleTrajectory(contour: Contour, options: TrajectoryOptions): Trajectory {
+  const data = checkContour(contour);
+  const checked = checkTrajectoryOptions(data, options);
+  const columns = allocateColumns(checked.count);
+  new TrajectorySampler(data, checked).fill(columns, checked.count);
+  return Object.freeze({ count: checked.count, by: checked.by, duration: checked.duration, ...columns });
+}
