@@ -21,11 +21,19 @@ const WARM_FRAMES = 60;
 const COLD_FRAMES = 3;
 const FIRST_FRAME_RUNS = 5;
 const FIRST_FRAME_TARGET = 300;
+/** Edit mode: a frame of a via-point drag (store step, incremental rebuild, redraw). */
+const DRAG_CASES = [
+  { n: 5, targetMs: 8 },
+  { n: 100, targetMs: 8 },
+  { n: 10_000, targetMs: null },
+];
+const DRAG_FRAMES = 60;
 
 interface Hooks {
   snapshot(): { frames: number };
   benchmark(count: number, cold: boolean): number[];
   configure(patch: Record<string, unknown>): void;
+  dragBenchmark(count: number, index: number): number[];
 }
 
 function stats(times: number[]): { median: number; p95: number; max: number } {
@@ -93,6 +101,36 @@ async function main(): Promise<void> {
       await context.close();
     }
 
+    const dragRows = [];
+    for (const { n, targetMs } of DRAG_CASES) {
+      const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: DPR });
+      const page = await context.newPage();
+      await page.goto(`${served.url}?seed=${SEED}&n=${n}`);
+      await page.waitForFunction(
+        () => ((window as unknown as { quinticLoops?: Hooks }).quinticLoops?.snapshot().frames ?? 0) > 0,
+        undefined,
+        { timeout: 120_000 },
+      );
+      const times = await page.evaluate(
+        ({ frames, index }) => {
+          const hooks = (window as unknown as { quinticLoops: Hooks }).quinticLoops;
+          hooks.configure({ playing: false, mode: "trail" });
+          hooks.dragBenchmark(5, index); // warm-up
+          return hooks.dragBenchmark(frames, index);
+        },
+        { frames: DRAG_FRAMES, index: Math.floor(n / 2) },
+      );
+      const drag = stats(times);
+      dragRows.push({
+        viaPoints: n,
+        targetMs,
+        dragFrameMs: { median: round(drag.median), p95: round(drag.p95), max: round(drag.max) },
+        meetsTarget: targetMs === null ? null : drag.median <= targetMs,
+      });
+      progress(`drag, n = ${n}: ${JSON.stringify(dragRows[dragRows.length - 1])}`);
+      await context.close();
+    }
+
     const firstFrames: number[] = [];
     for (let k = 0; k < FIRST_FRAME_RUNS; k++) {
       const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: DPR });
@@ -112,6 +150,8 @@ async function main(): Promise<void> {
       frame:
         "full redraw: canvas (contour, fading trail, via points, random points, tracing point, velocity and acceleration arrows) and plots, flushed to pixels",
       rows,
+      drag: "a frame of a via-point drag in edit mode: the store step, the incremental rebuild of the touched segments, random points, scene and a full redraw, flushed to pixels",
+      dragRows,
       firstFrameMs: {
         median: round(first.median),
         max: round(first.max),
@@ -126,6 +166,13 @@ async function main(): Promise<void> {
     for (const r of rows) {
       console.log(
         `${String(r.viaPoints).padStart(10)} | ${r.frameMs.median.toFixed(2).padStart(9)} ms | ${r.frameMs.p95.toFixed(2).padStart(6)} ms | ${r.penFrameMs.p95.toFixed(2).padStart(4)} ms | ${r.uncachedFrameMs.median.toFixed(2).padStart(12)} ms | ${String(r.targetMs).padStart(3)} ms | ${r.meetsTarget ? "yes" : "NO"}`,
+      );
+    }
+    console.log("\nvia points | drag frame median | p95     | target");
+    console.log("-----------|-------------------|---------|-------");
+    for (const r of dragRows) {
+      console.log(
+        `${String(r.viaPoints).padStart(10)} | ${r.dragFrameMs.median.toFixed(2).padStart(14)} ms | ${r.dragFrameMs.p95.toFixed(2).padStart(4)} ms | ${r.targetMs === null ? "interactive" : `${r.targetMs} ms ${r.meetsTarget ? "yes" : "NO"}`}`,
       );
     }
     console.log(

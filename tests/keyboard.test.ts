@@ -25,6 +25,9 @@ function actionOf(event: KeyState): string | null {
     escape: record("escape"),
     undo: record("undo"),
     redo: record("redo"),
+    toggleEdit: record("toggleEdit"),
+    deletePoint: record("deletePoint"),
+    rerandomisePoint: record("rerandomisePoint"),
   };
   shortcut.run(actions, event);
   return called.join();
@@ -40,6 +43,10 @@ describe("the shortcut table", () => {
     expect(actionOf(key("f"))).toBe("fit");
     expect(actionOf(key("?", { shiftKey: true }))).toBe("toggleHelp");
     expect(actionOf(key("Escape"))).toBe("escape");
+    expect(actionOf(key("e"))).toBe("toggleEdit");
+    expect(actionOf(key("Delete"))).toBe("deletePoint");
+    expect(actionOf(key("Backspace"))).toBe("deletePoint");
+    expect(actionOf(key("r"))).toBe("rerandomisePoint");
   });
 
   it("has Ctrl and ⌘ shortcuts for undo and redo", () => {
@@ -48,6 +55,7 @@ describe("the shortcut table", () => {
     expect(actionOf(key("Z", { ctrlKey: true, shiftKey: true }))).toBe("redo");
     expect(actionOf(key("z", { metaKey: true, shiftKey: true }))).toBe("redo");
     expect(actionOf(key("y", { ctrlKey: true }))).toBe("redo");
+    expect(actionOf(key("y", { metaKey: true }))).toBeNull(); // ⌘Y: Safari's history
   });
 
   it("leaves other combinations to the browser", () => {
@@ -56,6 +64,7 @@ describe("the shortcut table", () => {
     expect(actionOf(key("f", { metaKey: true }))).toBeNull(); // ⌘F: find
     expect(actionOf(key("n", { altKey: true }))).toBeNull();
     expect(actionOf(key("q"))).toBeNull();
+    expect(actionOf(key("r", { ctrlKey: true }))).toBeNull(); // Ctrl+R: reload
   });
 
   it("documents every shortcut, and no key means two things", () => {

@@ -8,28 +8,28 @@ const start = () => makeDocument({}, "alpha");
 
 describe("applyCommand: the min/max ordering rule", () => {
   it("moves the partner bound, never the value just typed, once typing ends", () => {
-    const { document, notes } = applyCommand(start(), { type: "setParam", name: "maxX", value: -5, finished: true });
+    const { document, notes } = applyCommand(start(), { type: "setParam", name: "maxX", value: -5 }, true);
     expect(document.params.maxX).toBe(-5);
     expect(document.params.minX).toBe(-5);
     expect(notes).toEqual(["MIN_X_POS moved to -5 so that MIN_X_POS ≤ MAX_X_POS"]);
   });
 
   it("moves maxY up when minY passes it", () => {
-    const { document, notes } = applyCommand(start(), { type: "setParam", name: "minY", value: 900, finished: true });
+    const { document, notes } = applyCommand(start(), { type: "setParam", name: "minY", value: 900 }, true);
     expect([document.params.minY, document.params.maxY]).toEqual([900, 900]);
     expect(notes[0]).toContain("MAX_Y_POS moved to 900");
   });
 
   it("applies nothing mid-typing while a pair is crossed (typing 1200 passes through 1)", () => {
     const doc = makeDocument({ minX: 7 }, "alpha");
-    const mid = applyCommand(doc, { type: "setParam", name: "maxX", value: 1, finished: false });
+    const mid = applyCommand(doc, { type: "setParam", name: "maxX", value: 1 }, false);
     expect(mid.document).toBe(doc);
-    const done = applyCommand(mid.document, { type: "setParam", name: "maxX", value: 1200, finished: false });
+    const done = applyCommand(mid.document, { type: "setParam", name: "maxX", value: 1200 }, false);
     expect(done.document.params).toMatchObject({ minX: 7, maxX: 1200 });
   });
 
   it("leaves an ordered pair alone", () => {
-    const { document, notes } = applyCommand(start(), { type: "setParam", name: "minX", value: 800, finished: true });
+    const { document, notes } = applyCommand(start(), { type: "setParam", name: "minX", value: 800 }, true);
     expect(document.params).toMatchObject({ minX: 800, maxX: 800 });
     expect(notes).toEqual([]);
   });
@@ -37,12 +37,7 @@ describe("applyCommand: the min/max ordering rule", () => {
 
 describe("applyCommand: corrections", () => {
   it("corrects a value out of range to the nearest allowed, with a sentence naming it", () => {
-    const { document, notes } = applyCommand(start(), {
-      type: "setParam",
-      name: "viaPointCount",
-      value: 0,
-      finished: true,
-    });
+    const { document, notes } = applyCommand(start(), { type: "setParam", name: "viaPointCount", value: 0 });
     expect(document.params.viaPointCount).toBe(1);
     expect(notes).toHaveLength(1);
     expect(notes[0]).toMatch(/^VIA_POINT_COUNT: /);
@@ -50,7 +45,7 @@ describe("applyCommand: corrections", () => {
 
   it("never lets NaN or a string into the document", () => {
     for (const value of [Number.NaN, "abc", Infinity, null, undefined, {}]) {
-      const { document, notes } = applyCommand(start(), { type: "setParam", name: "stepSize", value, finished: true });
+      const { document, notes } = applyCommand(start(), { type: "setParam", name: "stepSize", value });
       expect(Number.isFinite(document.params.stepSize)).toBe(true);
       expect(document.params.stepSize).toBeGreaterThanOrEqual(LIMITS.minStepSize);
       expect(notes.length).toBeGreaterThan(0);
@@ -59,12 +54,12 @@ describe("applyCommand: corrections", () => {
 
   it("returns the same snapshot when nothing changes", () => {
     const doc = start();
-    expect(applyCommand(doc, { type: "setParam", name: "viaPointCount", value: 5, finished: true }).document).toBe(doc);
+    expect(applyCommand(doc, { type: "setParam", name: "viaPointCount", value: 5 }, true).document).toBe(doc);
     expect(applyCommand(doc, { type: "setSeed", seed: "alpha" }).document).toBe(doc);
   });
 
   it("freezes snapshots", () => {
-    const doc = applyCommand(start(), { type: "setParam", name: "viaPointCount", value: 9, finished: true }).document;
+    const doc = applyCommand(start(), { type: "setParam", name: "viaPointCount", value: 9 }, true).document;
     expect(Object.isFrozen(doc)).toBe(true);
     expect(Object.isFrozen(doc.params)).toBe(true);
   });
@@ -105,7 +100,7 @@ describe("applyCommand: seeds", () => {
 
 describe("DocumentStore", () => {
   const setN = (store: DocumentStore, value: number, finished = true) =>
-    store.dispatch({ type: "setParam", name: "viaPointCount", value, finished }, finished);
+    store.dispatch({ type: "setParam", name: "viaPointCount", value }, finished);
 
   it("makes one history entry per finished change, however many steps it took", () => {
     const store = new DocumentStore(start());
@@ -193,6 +188,60 @@ describe("DocumentStore", () => {
     while (store.undo()) undone++;
     expect(undone).toBe(3);
     expect(store.document.params.viaPointCount).toBe(7);
+  });
+});
+
+describe("edit commands", () => {
+  const via = (x: number) => ({ x, y: 2, vx: 3, vy: 4, ax: 5, ay: 6 });
+
+  it("the first edit turns the seed's draw into hand-set via points, changing only that one", () => {
+    const doc = start();
+    const { document } = applyCommand(doc, { type: "setViaPoint", index: 2, point: via(7) });
+    expect(document.viaPoints).toHaveLength(5);
+    expect(document.viaPoints![2]).toEqual(via(7));
+    const drawn = applyCommand(doc, { type: "resetToSeed" }).document;
+    expect(drawn).toBe(doc);
+    const back = applyCommand(document, { type: "resetToSeed" }).document;
+    expect(back.viaPoints).toBeNull();
+  });
+
+  it("inserts and deletes, keeping n equal to the count, never below one", () => {
+    let doc = makeDocument({}, "alpha", [via(1)]);
+    doc = applyCommand(doc, { type: "insertViaPoint", index: 1, point: via(9) }).document;
+    expect(doc.viaPoints!.map((p) => p.x)).toEqual([1, 9]);
+    expect(doc.params.viaPointCount).toBe(2);
+    doc = applyCommand(doc, { type: "deleteViaPoint", index: 0 }).document;
+    expect(doc.viaPoints!.map((p) => p.x)).toEqual([9]);
+    const last = applyCommand(doc, { type: "deleteViaPoint", index: 0 });
+    expect(last.document).toBe(doc);
+    expect(last.notes).toEqual(["a loop keeps at least one via point"]);
+  });
+
+  it("clamps values beyond SPEC's 1e6 and refuses a missing index, with sentences", () => {
+    const doc = makeDocument({}, "alpha", [via(1), via(2)]);
+    const clamped = applyCommand(doc, { type: "setViaPoint", index: 0, point: { ...via(1), vx: -3e6 } });
+    expect(clamped.document.viaPoints![0].vx).toBe(-1_000_000);
+    expect(clamped.notes[0]).toContain("out of range");
+    const missing = applyCommand(doc, { type: "setViaPoint", index: 5, point: via(1) });
+    expect(missing.document).toBe(doc);
+    expect(missing.notes[0]).toContain("does not exist");
+  });
+
+  it("keeps hand edits through other parameter changes, and drops them for a new n", () => {
+    const doc = makeDocument({}, "alpha", [via(1), via(2)]);
+    const T = applyCommand(doc, { type: "setParam", name: "stepSize", value: 3 }).document;
+    expect(T.viaPoints).toBe(doc.viaPoints);
+    const n = applyCommand(doc, { type: "setParam", name: "viaPointCount", value: 4 });
+    expect(n.document.viaPoints).toBeNull();
+    expect(n.document.params.viaPointCount).toBe(4);
+    expect(n.notes[0]).toContain("hand edits are dropped");
+  });
+
+  it("typing r away and back over hand edits leaves no undo step", () => {
+    const store = new DocumentStore(makeDocument({}, "alpha", [via(1), via(2)]));
+    store.dispatch({ type: "setParam", name: "randPointCount", value: 50 }, false);
+    store.dispatch({ type: "setParam", name: "randPointCount", value: 2 }, true);
+    expect(store.canUndo).toBe(false);
   });
 });
 

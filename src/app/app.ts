@@ -2,16 +2,10 @@
 // panel, the keys, the pointer, the URL and the exports. Changes arrive through the stores; this
 // class reacts to them and draws. Drawing itself is src/render's job.
 
-import { generate, randomSeedWord, type Box, type Generated, type ParamName } from "../core/index.ts";
-import {
-  Playback,
-  advanceTime,
-  prepareScene,
-  type Insets,
-  type Pacing,
-  type Scene,
-  type Viewport,
-} from "../render/index.ts";
+import { randomSeedWord, type Box, type Generated, type ParamName } from "../core/index.ts";
+import { Playback, type Insets, type Scene, type Viewport } from "../render/index.ts";
+import type { EditMode } from "./edit/editMode.ts";
+import { Editing } from "./edit/editing.ts";
 import { exportCSV, exportJSON, exportPNG, exportSVG } from "./exports.ts";
 import { buildHelp } from "./help.ts";
 import { bindKeys } from "./keyboard.ts";
@@ -20,7 +14,10 @@ import { Toast, hideNotice, showNotice } from "./notice.ts";
 import { PANEL_WIDTH, Panel, type PanelHost } from "./panel.ts";
 import { PanZoomTool } from "./pointer/panZoom.ts";
 import { bindPointer } from "./pointer/tools.ts";
-import { copyEmbed, copyLink } from "./share.ts";
+import { LoopSource } from "./loopSource.ts";
+import { bindDrop, pickFile, readExport } from "./openFile.ts";
+import { Probe } from "./probe.ts";
+import { copyEmbed, copyLink, unlinkableReason } from "./share.ts";
 import { Stage, type StageElements } from "./stage.ts";
 import { initialViewSettings, type ViewSettings } from "./state.ts";
 import { DocumentStore, makeDocument, sameDocument, type Change } from "./store/index.ts";
@@ -35,32 +32,31 @@ export interface AppElements extends StageElements {
   helpButton: HTMLElement;
   unshifted: HTMLInputElement;
   guiHost: HTMLElement;
+  viaTable: HTMLElement;
 }
 
-export interface AppSnapshot {
-  t: number;
-  playing: boolean;
-  frames: number;
-  seed: string;
-  period: number;
-  canvas: { width: number; height: number; cssWidth: number; cssHeight: number; dpr: number };
-}
-
-/** A change of these parameters moves the loop, so an automatic view refits; r only adds points. */
+/**
+ * Whether an automatic view should refit: a new seed or parameter gives another loop; r only
+ * adds points, and a hand edit is made in the view the user is looking at.
+ */
 function movesTheLoop(change: Change): boolean {
   const { document: next, previous } = change;
-  if (next.seed !== previous.seed || next.viaPoints !== previous.viaPoints) return true;
-  return (Object.keys(next.params) as ParamName[]).some(
-    (name) => name !== "randPointCount" && next.params[name] !== previous.params[name],
+  if (next.seed !== previous.seed) return true;
+  const edit = next.viaPoints !== null && next.viaPoints !== previous.viaPoints;
+  return (
+    (Object.keys(next.params) as ParamName[]).some(
+      (name) =>
+        name !== "randPointCount" && !(edit && name === "viaPointCount") && next.params[name] !== previous.params[name],
+    ) ||
+    (next.viaPoints === null && previous.viaPoints !== null)
   );
 }
 
 export class App implements PanelHost {
   readonly store: DocumentStore;
   readonly settings = new Settings<ViewSettings>(initialViewSettings());
-  private readonly playback: Playback;
-  private generated!: Generated;
-  private scene!: Scene;
+  readonly playback: Playback;
+  private readonly loop: LoopSource;
   private readonly stage: Stage;
   /** Built just after the first frame is on screen: its layout would delay that frame. */
   private panel: Panel | null = null;
@@ -69,7 +65,12 @@ export class App implements PanelHost {
   private raf = 0;
   private regeneratePending = false;
   private lastReadout = -Infinity;
+  private readonly editing: Editing;
+  readonly edit: EditMode;
+  /** The document could not be a link last time it changed (said once until it can again). */
+  private unlinkable = false;
   private readonly disposers: (() => void)[] = [];
+  private disposed = false;
 
   constructor(
     private readonly el: AppElements,
@@ -77,18 +78,37 @@ export class App implements PanelHost {
     reducedMotion: boolean,
     dark: boolean,
   ) {
-    this.store = new DocumentStore(makeDocument(start.params, start.seed));
+    this.store = new DocumentStore(makeDocument(start.params, start.seed, start.viaPoints));
+    this.loop = new LoopSource(this.store.document);
     this.playback = new Playback(!reducedMotion);
     this.stage = new Stage(el, dark, { box: () => this.framedBox(), insets: (vp) => this.insets(vp) }, () =>
       this.requestDraw(),
     );
     this.toast = new Toast(el.toast);
-    el.unshifted.addEventListener("change", () => this.settings.update({ unshifted: el.unshifted.checked }));
+    this.editing = new Editing({
+      store: this.store,
+      settings: this.settings,
+      stage: this.stage,
+      canvas: el.moving,
+      tableRoot: el.viaTable,
+      scene: () => this.scene,
+      message: (text) => this.message(text),
+    });
+    this.edit = this.editing.mode;
+    const onUnshifted = () => this.settings.update({ unshifted: el.unshifted.checked });
+    el.unshifted.addEventListener("change", onUnshifted);
     buildHelp(el.help, () => this.toggleHelp(false));
-    el.helpButton.addEventListener("click", () => this.toggleHelp());
+    const onHelp = () => this.toggleHelp();
+    el.helpButton.addEventListener("click", onHelp);
+    this.disposers.push(
+      () => el.unshifted.removeEventListener("change", onUnshifted),
+      () => el.helpButton.removeEventListener("click", onHelp),
+      () => this.stage.plots.dispose(),
+      () => this.url.cancel(),
+    );
 
-    this.regenerate();
-    this.url.schedule(this.store.document);
+    this.showLoop();
+    this.writeUrl();
     if (start.freshSeed) this.url.flush(); // a first visit gets its seed into the URL at once
     if (start.problems.length > 0) showNotice(el.notice, "This link had values that were corrected:", start.problems);
 
@@ -103,13 +123,18 @@ export class App implements PanelHost {
         toggleHelp: () => this.toggleHelp(),
         undo: () => this.undo(),
         redo: () => this.redo(),
+        toggleEdit: () => this.edit.toggle(),
+        deletePoint: () => this.edit.deleteSelected(),
+        rerandomisePoint: () => this.edit.rerandomiseSelected(),
         escape: () => {
           this.toggleHelp(false);
           hideNotice(el.notice);
+          if (this.edit.active) this.edit.select(null);
         },
       }),
-      bindPointer(el.moving, [new PanZoomTool(this.stage)]),
+      bindPointer(el.moving, [this.editing.tool, new PanZoomTool(this.stage)]),
     );
+    this.disposers.push(bindDrop(document.body, (file) => void this.openFile(file)));
     const onResize = () => this.stage.resize();
     window.addEventListener("resize", onResize);
     this.disposers.push(() => window.removeEventListener("resize", onResize));
@@ -121,7 +146,11 @@ export class App implements PanelHost {
     this.requestDraw();
     this.updateReadout();
     // The panel once that frame is painted (the animation frame, then a task after its paint).
-    requestAnimationFrame(() => setTimeout(() => this.buildPanel(), 0));
+    const panelFrame = requestAnimationFrame(() => {
+      const panelTask = setTimeout(() => this.buildPanel(), 0);
+      this.disposers.push(() => clearTimeout(panelTask));
+    });
+    this.disposers.push(() => cancelAnimationFrame(panelFrame));
   }
 
   private buildPanel(): void {
@@ -141,7 +170,8 @@ export class App implements PanelHost {
   private documentChanged(change: Change): void {
     if (sameDocument(change.document, change.previous)) return;
     if (movesTheLoop(change)) this.stage.followLoop();
-    this.url.schedule(change.document);
+    this.editing.documentChanged(change.document);
+    this.writeUrl();
     this.regeneratePending = true;
     this.requestDraw();
   }
@@ -150,35 +180,12 @@ export class App implements PanelHost {
     if (next.framing !== previous.framing) this.stage.followLoop();
     if (next.showPlots !== previous.showPlots) this.stage.plots.setVisible(next.showPlots);
     if (this.el.unshifted.checked !== next.unshifted) this.el.unshifted.checked = next.unshifted;
+    this.editing.settingsChanged(next, previous);
     this.stage.refit();
     this.requestDraw();
   }
 
   // ---- PanelHost ----
-
-  get playing(): boolean {
-    return this.playback.playing;
-  }
-
-  get speed(): number {
-    return this.playback.speed;
-  }
-
-  get pacing(): Pacing {
-    return this.playback.pacing;
-  }
-
-  get t(): number {
-    return this.playback.t;
-  }
-
-  setSpeed(speed: number): void {
-    this.playback.speed = speed;
-  }
-
-  setPacing(pacing: Pacing): void {
-    this.playback.pacing = pacing;
-  }
 
   newSeed(): void {
     this.store.dispatch({ type: "setSeed", seed: randomSeedWord(Math.random) });
@@ -225,8 +232,26 @@ export class App implements PanelHost {
     this.guard(() => exportCSV(this.generated, this.settings.current));
   }
 
+  openJSON(): void {
+    pickFile().then((file) => file && this.openFile(file));
+  }
+
+  /** The state of an exported JSON, whole, or a notice and nothing changed. */
+  async openFile(file: File): Promise<void> {
+    const parsed = await readExport(file);
+    if (parsed.params === null || parsed.seed === null) {
+      showNotice(this.el.notice, `${file.name} was not opened:`, parsed.problems);
+      return;
+    }
+    const doc = makeDocument(parsed.params, parsed.seed, parsed.viaPoints);
+    this.store.dispatch({ type: "replace", document: doc });
+    if (parsed.problems.length > 0)
+      showNotice(this.el.notice, `${file.name} had values that were corrected:`, parsed.problems);
+    else this.message(`Opened ${file.name}`);
+  }
+
   copyLink(): void {
-    this.url.schedule(this.store.document);
+    this.writeUrl();
     this.url.flush();
     copyLink(this.store.document, (text) => this.message(text));
   }
@@ -261,14 +286,32 @@ export class App implements PanelHost {
     this.el.help.hidden = !show;
   }
 
+  /** The address bar follows the document, when it fits in a link; says once when it does not. */
+  private writeUrl(): void {
+    const linkable = this.url.schedule(this.store.document);
+    if (!linkable && !this.unlinkable) this.message(unlinkableReason(this.store.document) ?? "");
+    this.unlinkable = !linkable;
+  }
+
+  private get generated(): Generated {
+    return this.loop.generated;
+  }
+
+  private get scene(): Scene {
+    return this.loop.scene;
+  }
+
   private regenerate(): void {
-    const { params, seed } = this.store.document;
-    this.generated = generate(params, seed);
-    this.scene = prepareScene(this.generated);
+    if (this.loop.update(this.store.document)) this.showLoop();
+  }
+
+  /** The loop source has a new loop: everything that shows it follows. */
+  private showLoop(): void {
     // Same phase of the lap: the point keeps its place when the loop changes under it.
     this.playback.rebase(this.scene.contour);
     this.panel?.setPeriod(this.scene.contour.period);
     this.stage.setScene(this.scene);
+    this.editing.sceneChanged();
     this.lastReadout = -Infinity;
   }
 
@@ -291,7 +334,7 @@ export class App implements PanelHost {
   }
 
   requestDraw(): void {
-    if (this.raf === 0) this.raf = requestAnimationFrame(this.frame);
+    if (this.raf === 0 && !this.disposed) this.raf = requestAnimationFrame(this.frame);
   }
 
   private readonly frame = (now: number): void => {
@@ -312,7 +355,7 @@ export class App implements PanelHost {
 
   private drawNow(plots = true): void {
     const { display, unshifted } = this.settings.current;
-    this.stage.draw(this.scene, this.playback.t, display, unshifted, plots);
+    this.stage.draw(this.scene, this.playback.t, display, unshifted, plots, this.editing.overlay());
   }
 
   private updateReadout(): void {
@@ -324,58 +367,35 @@ export class App implements PanelHost {
 
   /** Stops listening to the page (tests, and a future embedding of the app). */
   dispose(): void {
+    this.disposed = true;
     cancelAnimationFrame(this.raf);
     this.raf = 0;
     for (const dispose of this.disposers.splice(0)) dispose();
     this.panel?.dispose();
   }
 
-  // ---- for tests and the benchmark ----
-
-  snapshot(): AppSnapshot {
-    const vp = this.stage.getViewport();
-    return {
-      t: this.playback.t,
-      playing: this.playback.playing,
-      frames: this.stage.frames,
-      seed: this.store.document.seed,
-      period: this.scene.contour.period,
-      canvas: {
-        width: this.el.stage.width,
-        height: this.el.stage.height,
-        cssWidth: vp.width,
-        cssHeight: vp.height,
-        dpr: vp.dpr,
-      },
-    };
-  }
-
-  /** Display options and playback, for the benchmark: through the same paths as the panel. */
-  configure(patch: Partial<ViewSettings["display"]> & { playing?: boolean }): void {
-    const { playing, ...display } = patch;
-    this.settings.update({ display: Object.freeze({ ...this.settings.current.display, ...display }) });
-    if (playing !== undefined && playing !== this.playback.playing) this.togglePlay();
-    this.requestDraw();
-  }
-
-  /**
-   * Times `count` full redraws (contour, trail, arrows, plots), each flushed to pixels by a
-   * one-pixel read. `cold`: drop the cached layers before each frame.
-   */
-  benchmark(count: number, cold: boolean): number[] {
-    const times: number[] = [];
-    const { painter, plots } = this.stage;
-    const plotCtx = plots.painter.ctx;
-    for (let k = 0; k < count; k++) {
-      // One 60 Hz frame's advance at speed 1.
-      this.playback.seek(advanceTime(this.scene.contour, this.playback.t, 1 / 60, 1, "time"));
-      if (cold) painter.invalidate();
-      const started = performance.now();
-      this.drawNow();
-      painter.flush();
-      plotCtx.getImageData(0, 0, 1, 1);
-      times.push(performance.now() - started);
+  /** Draws now what the next frame would (the loop rebuilt first if it changed): for the probe. */
+  renderNow(): void {
+    if (this.regeneratePending) {
+      this.regeneratePending = false;
+      this.regenerate();
     }
-    return times;
+    this.drawNow();
+  }
+
+  /** Read-only views and timings for the browser tests and the render benchmark. */
+  probe(): Probe {
+    return new Probe({
+      store: this.store,
+      settings: this.settings,
+      playback: this.playback,
+      stage: this.stage,
+      edit: this.edit,
+      canvas: this.el.moving,
+      scene: () => this.scene,
+      renderNow: () => this.renderNow(),
+      togglePlay: () => this.togglePlay(),
+      requestDraw: () => this.requestDraw(),
+    });
   }
 }

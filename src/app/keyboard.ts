@@ -11,6 +11,9 @@ export interface KeyActions {
   escape(): void;
   undo(): void;
   redo(): void;
+  toggleEdit(): void;
+  deletePoint(): void;
+  rerandomisePoint(): void;
 }
 
 export interface KeyBinding {
@@ -18,6 +21,8 @@ export interface KeyBinding {
   readonly key: string;
   /** Ctrl, or ⌘ on a Mac. */
   readonly mod?: boolean;
+  /** With mod: Ctrl only (⌘Y is Safari's history, not ours). */
+  readonly ctrlOnly?: boolean;
   /** Must Shift be held (true) or not (false)? Absent: either, e.g. "?" needs Shift on most layouts. */
   readonly shift?: boolean;
 }
@@ -43,6 +48,24 @@ export const SHORTCUTS: readonly Shortcut[] = [
   },
   { label: "F", description: "fit the view", bindings: [{ key: "f" }], run: (a) => a.fit() },
   {
+    label: "E",
+    description: "edit mode: drag via points and their arrows",
+    bindings: [{ key: "e" }],
+    run: (a) => a.toggleEdit(),
+  },
+  {
+    label: "Delete, Backspace",
+    description: "delete the selected via point (edit mode)",
+    bindings: [{ key: "Delete" }, { key: "Backspace" }],
+    run: (a) => a.deletePoint(),
+  },
+  {
+    label: "R",
+    description: "re-randomise the selected via point (edit mode)",
+    bindings: [{ key: "r" }],
+    run: (a) => a.rerandomisePoint(),
+  },
+  {
     label: "Ctrl+Z (⌘Z)",
     description: "undo a change of the loop",
     bindings: [{ key: "z", mod: true, shift: false }],
@@ -53,11 +76,11 @@ export const SHORTCUTS: readonly Shortcut[] = [
     description: "redo",
     bindings: [
       { key: "z", mod: true, shift: true },
-      { key: "y", mod: true, shift: false },
+      { key: "y", mod: true, ctrlOnly: true, shift: false },
     ],
     run: (a) => a.redo(),
   },
-  { label: "?", description: "this help", bindings: [{ key: "?" }, { key: "h" }], run: (a) => a.toggleHelp() },
+  { label: "? or H", description: "this help", bindings: [{ key: "?" }, { key: "h" }], run: (a) => a.toggleHelp() },
   {
     label: "Esc",
     description: "close help and notices",
@@ -70,8 +93,9 @@ export const SHORTCUTS: readonly Shortcut[] = [
 /** Pointer gestures, listed in the help after the keys. */
 export const POINTER_HELP: readonly (readonly [string, string])[] = [
   ["Wheel, pinch", "zoom"],
-  ["Drag", "pan"],
-  ["Double-click", "reset the view"],
+  ["Drag", "pan (edit mode: on a via point or an arrow's square, move it)"],
+  ["Shift / Alt while dragging", "keep it horizontal or vertical / steps of 0.001 instead of whole numbers"],
+  ["Double-click", "reset the view (edit mode: on the curve, insert a via point)"],
 ];
 
 function sameKey(a: string, b: string): boolean {
@@ -93,6 +117,7 @@ export function matchShortcut(event: KeyState, shortcuts: readonly Shortcut[] = 
   for (const shortcut of shortcuts) {
     for (const b of shortcut.bindings) {
       if (!sameKey(b.key, event.key) || (b.mod ?? false) !== mod) continue;
+      if (b.ctrlOnly && !event.ctrlKey) continue;
       if (b.shift !== undefined && b.shift !== event.shiftKey) continue;
       return shortcut;
     }
@@ -102,10 +127,15 @@ export function matchShortcut(event: KeyState, shortcuts: readonly Shortcut[] = 
 
 const NON_TEXT_INPUTS = new Set(["button", "checkbox", "color", "file", "image", "radio", "range", "reset", "submit"]);
 
+/** The keys a focused panel button or checkbox acts on. */
+const CONTROL_KEYS = new Set([" ", "Enter"]);
+
 /**
- * Whether the focused element needs this key itself: a text field needs every key (its own
- * Ctrl+Z included); a button, checkbox or slider needs plain keys (Space presses a button) but
- * not Ctrl/⌘ ones, so undo works right after clicking a panel button.
+ * Whether the focused element needs this key itself. A text field or a select needs every key
+ * (its own Ctrl+Z included). A panel control (lil-gui's `.lil-controller`: a button, a checkbox)
+ * needs Space and Enter; every other key is the app's, so Delete or Ctrl+Z work right after
+ * clicking "Export JSON". Anywhere else (the canvas, a folder title, the help button) the
+ * shortcut wins, as it did before keys were caught on the way in.
  */
 function focusNeedsKey(target: EventTarget | null, event: KeyState): boolean {
   if (!(target instanceof HTMLElement)) return false;
@@ -117,7 +147,7 @@ function focusNeedsKey(target: EventTarget | null, event: KeyState): boolean {
     (tag === "INPUT" && !NON_TEXT_INPUTS.has((target as HTMLInputElement).type));
   if (textEntry) return true;
   if (event.ctrlKey || event.metaKey) return false;
-  return target.closest("button, summary, a[href], input, select, [role=button], [role=slider]") !== null;
+  return CONTROL_KEYS.has(event.key) && target.closest(".lil-controller") !== null;
 }
 
 /** Listens for the shortcuts on `target`; returns the function that stops listening. */

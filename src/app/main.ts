@@ -25,6 +25,7 @@ const elements: AppElements = {
   unshifted: element("unshifted"),
   coefficients: element("coefficients-body"),
   guiHost: element("gui-host"),
+  viaTable: element("via-body"),
 };
 
 const dark = window.matchMedia("(prefers-color-scheme: dark)");
@@ -40,9 +41,5 @@ dark.addEventListener("change", () => {
   app.setTheme(dark.matches);
 });
 
-// Read-only hooks for the browser tests and the render benchmark.
-(window as unknown as { quinticLoops: unknown }).quinticLoops = {
-  snapshot: () => app.snapshot(),
-  benchmark: (count: number, cold: boolean) => app.benchmark(count, cold),
-  configure: (patch: Parameters<App["configure"]>[0]) => app.configure(patch),
-};
+// Hooks for the browser tests and the render benchmark.
+(window as unknown as { quinticLoops: unknown }).quinticLoops = app.probe();

@@ -7,7 +7,8 @@
 import GUI, { type Controller, type NumberController } from "lil-gui";
 import { LIMITS, PARAM_SPECS, describeRange, type ContourParams } from "../core/index.ts";
 import { isDecimalNumber } from "../core/internal.ts";
-import { SPEED_RANGE, type DisplayOptions, type Pacing } from "../render/index.ts";
+import { SPEED_RANGE, type DisplayOptions, type Pacing, type Playback } from "../render/index.ts";
+import type { EditMode } from "./edit/editMode.ts";
 import { SVG_HINT } from "./exports.ts";
 import type { ViewSettings } from "./state.ts";
 import type { DocumentStore } from "./store/index.ts";
@@ -19,15 +20,11 @@ export const PANEL_WIDTH = 300;
 export interface PanelHost {
   readonly store: DocumentStore;
   readonly settings: Settings<ViewSettings>;
-  /** Playback as the panel shows it. */
-  readonly playing: boolean;
-  readonly speed: number;
-  readonly pacing: Pacing;
-  readonly t: number;
+  /** Read for what the fields show; speed and pacing are set on it directly. */
+  readonly playback: Playback;
+  readonly edit: EditMode;
   togglePlay(): void;
   scrub(t: number): void;
-  setSpeed(speed: number): void;
-  setPacing(pacing: Pacing): void;
   newSeed(): void;
   undo(): void;
   redo(): void;
@@ -36,6 +33,7 @@ export interface PanelHost {
   exportSVG(): void;
   exportJSON(): void;
   exportCSV(): void;
+  openJSON(): void;
   copyLink(): void;
   embed(): void;
   message(text: string): void;
@@ -83,7 +81,7 @@ export class Panel {
     const { store, settings } = host;
     this.params = { ...store.document.params };
     this.seed = { seed: store.document.seed };
-    this.playback = { speed: host.speed, pacing: host.pacing, t: host.t };
+    this.playback = { speed: host.playback.speed, pacing: host.playback.pacing, t: host.playback.t };
     this.display = { ...settings.current.display };
     this.view = { ...settings.current };
     // lil-gui's stylesheet comes bundled (main.ts), not injected: the app then runs under a strict CSP.
@@ -98,8 +96,12 @@ export class Panel {
       svg: () => host.exportSVG(),
       json: () => host.exportJSON(),
       csv: () => host.exportCSV(),
+      open: () => host.openJSON(),
       link: () => host.copyLink(),
       embed: () => host.embed(),
+      deletePoint: () => host.edit.deleteSelected(),
+      rerandomise: () => host.edit.rerandomiseSelected(),
+      reset: () => host.edit.resetToSeed(),
     };
 
     const contour = this.gui.addFolder("Contour (seed document's constants)");
@@ -109,12 +111,8 @@ export class Panel {
       // Arrow keys and drags move whole numbers; "false": do not snap typed values silently.
       if (spec.integer) (c as NumberController).step(1, false);
       // Typing applies the nearest valid value at once; its sentence waits for the typing to end.
-      c.onChange((value: number) =>
-        store.dispatch({ type: "setParam", name: spec.name, value, finished: false }, false),
-      );
-      c.onFinishChange((value: number) =>
-        this.say(store.dispatch({ type: "setParam", name: spec.name, value, finished: true })),
-      );
+      c.onChange((value: number) => store.dispatch({ type: "setParam", name: spec.name, value }, false));
+      c.onFinishChange((value: number) => this.say(store.dispatch({ type: "setParam", name: spec.name, value })));
       const input = (c as unknown as { $input?: HTMLInputElement }).$input;
       input?.addEventListener("change", () => {
         if (!isDecimalNumber(input.value)) {
@@ -141,10 +139,25 @@ export class Panel {
     seed.add(buttons, "link").name("Copy link");
     seed.add(buttons, "embed").name("Embed");
 
+    const edit = this.gui.addFolder("Edit");
+    this.controllers.push(
+      edit
+        .add(this.view, "editing")
+        .name("Edit mode (E)")
+        .onChange(() => host.edit.toggle()),
+    );
+    edit.add(buttons, "deletePoint").name("Delete point (Del)");
+    edit.add(buttons, "rerandomise").name("Re-randomise point (R)");
+    edit.add(buttons, "reset").name("Reset to seed");
+    hint(
+      edit,
+      "Drag a via point, or the squares at the ends of its v and a arrows. Shift: straight; Alt: 0.001 steps. Double-click the curve to insert a point. Values: the via-point table under the plots.",
+    );
+
     const anim = this.gui.addFolder("Animation");
     this.playController = anim.add(buttons, "play");
     const speed = anim.add(this.playback, "speed", SPEED_RANGE.min, SPEED_RANGE.max, 0.05);
-    speed.name("speed (laps / 12 s)").onChange((v: number) => host.setSpeed(v));
+    speed.name("speed (laps / 12 s)").onChange((v: number) => (host.playback.speed = v));
     this.tController = anim
       .add(this.playback, "t", 0, 1, 0.001)
       .name("t")
@@ -154,7 +167,7 @@ export class Panel {
     anim
       .add(this.playback, "pacing", pacings)
       .name("pacing")
-      .onChange((v: Pacing) => host.setPacing(v));
+      .onChange((v: Pacing) => (host.playback.pacing = v));
 
     const display = this.gui.addFolder("Display").close();
     const setDisplay = (patch: Partial<DisplayOptions>) =>
@@ -199,6 +212,7 @@ export class Panel {
     exp.add(buttons, "svg").name("Export SVG");
     exp.add(buttons, "json").name("Export JSON");
     exp.add(buttons, "csv").name("Export CSV");
+    exp.add(buttons, "open").name("Open JSON…");
     this.controllers.push(
       exp
         .add(this.view, "csvKind", { "random points": "random", "evenly spaced points": "even" })
@@ -211,7 +225,7 @@ export class Panel {
     );
     hint(
       exp,
-      `PNG: the canvas at device resolution. ${SVG_HINT}. JSON: the whole state, identical for the same link. CSV: x, y, t, s.`,
+      `PNG: the canvas at device resolution. ${SVG_HINT}. JSON: the whole state, identical for the same link; Open JSON… (or drop a file on the page) reads one back. CSV: x, y, t, s.`,
     );
 
     // Mid-typing changes are the panel's own echo: refreshing then would rewrite the field being typed in.
@@ -251,12 +265,12 @@ export class Panel {
   }
 
   updateTime(): void {
-    this.playback.t = this.host.t;
+    this.playback.t = this.host.playback.t;
     this.tController.updateDisplay();
   }
 
   syncPlaying(): void {
-    this.playController.name(this.host.playing ? "Pause (space)" : "Play (space)");
+    this.playController.name(this.host.playback.playing ? "Pause (space)" : "Play (space)");
   }
 
   dispose(): void {

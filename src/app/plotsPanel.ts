@@ -7,6 +7,7 @@ export class PlotsPanel {
   readonly painter: PlotPainter;
   private readonly table: CoefficientTable;
   private size = { width: 0, height: 0, dpr: 0 };
+  private readonly observer: ResizeObserver;
 
   constructor(
     private readonly root: HTMLElement,
@@ -20,10 +21,11 @@ export class PlotsPanel {
     this.table = new CoefficientTable(tableRoot);
     const details = tableRoot.closest("details");
     details?.addEventListener("toggle", () => this.table.render());
-    new ResizeObserver(() => {
+    this.observer = new ResizeObserver(() => {
       this.measure();
       onResize();
-    }).observe(canvas);
+    });
+    this.observer.observe(canvas);
     this.measure();
   }
 
@@ -52,5 +54,9 @@ export class PlotsPanel {
     if (this.root.hidden || this.size.width === 0) return;
     this.measure();
     this.painter.draw(scene, t, { unshifted }, theme);
+  }
+
+  dispose(): void {
+    this.observer.disconnect();
   }
 }

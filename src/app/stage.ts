@@ -9,6 +9,7 @@ import {
   layerContexts,
   themeFor,
   type DisplayOptions,
+  type EditOverlay,
   type Insets,
   type Scene,
   type Theme,
@@ -34,6 +35,9 @@ export interface Framing {
   insets(viewport: Viewport): Insets;
 }
 
+/** How often the plots follow a drag (ms): about ten times a second. */
+const PLOT_DRAG_MS = 100;
+
 /** Loop margin around the fitted box, as a fraction of its size. */
 const FIT_MARGIN = 0.05;
 
@@ -44,6 +48,10 @@ export class Stage implements ViewControl {
   private followsLoop = true;
   private theme: Theme;
   private framesDrawn = 0;
+  private plotted: Scene | null = null;
+  private plottedAt = -Infinity;
+  /** ms the last redraw of the plots' curves took. */
+  private plotCost = 0;
 
   constructor(
     private readonly el: StageElements,
@@ -89,10 +97,40 @@ export class Stage implements ViewControl {
     this.requestDraw();
   }
 
-  draw(scene: Scene, t: number, options: Readonly<DisplayOptions>, unshifted: boolean, plots = true): void {
-    this.painter.draw({ scene, view: this.view, t, options, theme: this.theme });
-    if (plots) this.plots.draw(scene, t, unshifted, this.theme);
+  draw(
+    scene: Scene,
+    t: number,
+    options: Readonly<DisplayOptions>,
+    unshifted: boolean,
+    plots = true,
+    edit: EditOverlay | null = null,
+  ): void {
+    this.painter.draw({ scene, view: this.view, t, options, theme: this.theme, edit });
+    if (plots) {
+      const shown = this.plotScene(scene, edit);
+      const started = performance.now();
+      this.plots.draw(shown.scene, t, unshifted, this.theme);
+      if (shown.fresh) this.plotCost = performance.now() - started;
+    }
     if (this.framesDrawn++ === 0) performance.mark("quintic:first-frame");
+  }
+
+  /**
+   * The loop the plots show. During a drag they follow at most every PLOT_DRAG_MS, or four times
+   * what redrawing them took, whichever is longer: their curves cost more than the canvas's whole
+   * drag frame in a software rasterizer. The drag's end (no live edit) brings them up to date.
+   */
+  private plotScene(scene: Scene, edit: EditOverlay | null): { scene: Scene; fresh: boolean } {
+    const now = performance.now();
+    const wait = Math.max(PLOT_DRAG_MS, 4 * this.plotCost);
+    if (edit?.live && this.plotted !== null && now - this.plottedAt < wait)
+      return { scene: this.plotted, fresh: false };
+    const fresh = this.plotted !== scene;
+    if (fresh) {
+      this.plotted = scene;
+      this.plottedAt = now;
+    }
+    return { scene, fresh };
   }
 
   // ---- ViewControl, for the pan/zoom tool ----

@@ -13,6 +13,10 @@ export interface ViewSettings {
   unshifted: boolean;
   csvKind: CsvKind;
   csvCount: number;
+  /** Edit mode: via points are handles. */
+  editing: boolean;
+  /** The selected via point in edit mode, or null. */
+  selected: number | null;
 }
 
 export function initialViewSettings(): ViewSettings {
@@ -23,5 +27,7 @@ export function initialViewSettings(): ViewSettings {
     unshifted: false,
     csvKind: "random",
     csvCount: 200,
+    editing: false,
+    selected: null,
   };
 }

@@ -1,20 +1,48 @@
-// The query string mirrors the generator state (SPEC.md keys, defaults omitted, seed always).
-// Writes are debounced: dragging a number would otherwise flood the history API.
+// The query string mirrors the document (SPEC.md keys, defaults omitted, seed always, `via`
+// when the via points were set by hand). Writes are debounced: a drag would otherwise flood the
+// history API. An edit with more via points than a link holds cannot be a link: the address
+// bar then keeps the last state that could, and the app says so.
 
-import { parseQuery, randomSeedWord, toQuery, type ContourParams } from "../core/index.ts";
+import { parseQuery, randomSeedWord, toQuery, type ContourParams, type ViaPoint } from "../core/index.ts";
+
+/** SPEC: "A URL holds 1–1 000 tuples". */
+export const MAX_LINK_VIA_POINTS = 1000;
 
 export interface UrlState {
   params: ContourParams;
   seed: string;
+  viaPoints: ViaPoint[] | null;
   problems: string[];
   /** True when the URL had no usable seed and one was drawn. */
   freshSeed: boolean;
 }
 
+interface Linkable {
+  readonly params: ContourParams;
+  readonly seed: string;
+  readonly viaPoints: readonly Readonly<ViaPoint>[] | null;
+}
+
 export function readUrl(search: string): UrlState {
   const parsed = parseQuery(search);
   const seed = parsed.seed ?? randomSeedWord(Math.random);
-  return { params: parsed.params, seed, problems: parsed.problems, freshSeed: parsed.seed === null };
+  return {
+    params: parsed.params,
+    seed,
+    viaPoints: parsed.viaPoints,
+    problems: parsed.problems,
+    freshSeed: parsed.seed === null,
+  };
+}
+
+/** Whether the document fits in a link. */
+export function isLinkable(doc: Linkable): boolean {
+  return doc.viaPoints === null || doc.viaPoints.length <= MAX_LINK_VIA_POINTS;
+}
+
+/** The share query of a linkable document. */
+export function queryOf(doc: Linkable): string {
+  return toQuery(doc.params, doc.seed, doc.viaPoints ?? undefined);
 }
 
 export class UrlWriter {
@@ -23,10 +51,24 @@ export class UrlWriter {
 
   constructor(private readonly delayMs = 250) {}
 
-  schedule(doc: { readonly params: ContourParams; readonly seed: string }): void {
-    this.pending = toQuery(doc.params, doc.seed);
+  /** Returns false when the document cannot be a link (the address bar keeps what it has). */
+  schedule(doc: Linkable): boolean {
     if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = null;
+    if (!isLinkable(doc)) {
+      this.pending = null;
+      return false;
+    }
+    this.pending = queryOf(doc);
     this.timer = setTimeout(() => this.flush(), this.delayMs);
+    return true;
+  }
+
+  /** Forget a pending write. */
+  cancel(): void {
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = null;
+    this.pending = null;
   }
 
   /** Write now (first visit, before copying a link). */
@@ -40,10 +82,10 @@ export class UrlWriter {
   }
 }
 
-export function shareUrl(params: ContourParams, seed: string): string {
+export function shareUrl(doc: Linkable): string {
   // Not location.origin: it is "null" for a file: page, whose link must still open.
   const url = new URL(location.href);
-  url.search = toQuery(params, seed);
+  url.search = queryOf(doc);
   url.hash = "";
   return url.href;
 }

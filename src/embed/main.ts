@@ -4,7 +4,8 @@
 
 import "./embed.css";
 import "../widget/index.ts";
-import { PARAM_SPECS, parseQuery, randomSeedWord, toQuery } from "../core/index.ts";
+import { PARAM_SPECS, VIA_KEY, parseQuery, randomSeedWord, toQuery } from "../core/index.ts";
+import { writeVia } from "../core/internal.ts";
 import { DISPLAY_ATTRIBUTES, attributeName } from "../widget/attributes.ts";
 
 const DISPLAY = new Set<string>(DISPLAY_ATTRIBUTES.filter((name) => name !== "app-url"));
@@ -27,7 +28,12 @@ for (const spec of PARAM_SPECS) {
   const value = parsed.params[spec.name];
   if (value !== spec.default) loop.setAttribute(attributeName(spec), String(value));
 }
+// Via points set by hand, as read (clamped where they had to be): the element reads them again.
+if (parsed.viaPoints !== null) loop.setAttribute(VIA_KEY, writeVia(parsed.viaPoints));
 for (const [name, value] of display) loop.setAttribute(name, value);
 // The app beside this page, whatever the sub-path; the element replaces the query with its state.
-loop.setAttribute("app-url", new URL(`index.html?${toQuery(parsed.params, seed)}`, location.href).href);
+loop.setAttribute(
+  "app-url",
+  new URL(`index.html?${toQuery(parsed.params, seed, parsed.viaPoints)}`, location.href).href,
+);
 document.body.append(loop);

@@ -1,7 +1,17 @@
 // The renderer's public API: everything the app and the embeddable widget draw with. No GUI,
 // no URL, no document beyond the canvas it is given.
 
-export { fitView, zoomAt, panBy, deviceTransform, type View, type Viewport, type Insets } from "./view.ts";
+export {
+  fitView,
+  zoomAt,
+  panBy,
+  deviceTransform,
+  worldToScreen,
+  screenToWorld,
+  type View,
+  type Viewport,
+  type Insets,
+} from "./view.ts";
 export { prepareScene, indexAtTime, type Scene, type ScenePolyline } from "./scene.ts";
 export { ContourPainter, TOLERANCE_PX, type Frame } from "./painter.ts";
 export { PlotPainter, POSITION_SERIES, type PlotOptions, type PlotSeries, type SeriesSamples } from "./plots.ts";
@@ -18,3 +28,5 @@ export { advanceTime, wrapTime, LAP_SECONDS, SPEED_RANGE, type Pacing } from "./
 export { Playback, MAX_FRAME_STEP } from "./playback.ts";
 export { findLayerContexts, layerContexts, type Ctx2D, type LayerCanvas, type PainterLayers } from "./layer.ts";
 export { compositePNG } from "./snapshot.ts";
+export { drawHandles, handleScales, handleTips, niceScale, HANDLE_GRAB_PX, type EditOverlay } from "./handles.ts";
+export { liveRanges, type LiveEdit } from "./liveEdit.ts";

@@ -5,7 +5,7 @@ import type { Ctx2D } from "./layer.ts";
 import { MAX_NUMBERED_VIA_POINTS, type DisplayOptions } from "./options.ts";
 import type { Scene, ScenePolyline } from "./scene.ts";
 import type { Theme } from "./theme.ts";
-import { traceDots, tracePolyline, type DeviceTransform } from "./trace.ts";
+import { traceDots, tracePolyline, type DeviceTransform, type DirtyBox } from "./trace.ts";
 
 export interface Surface {
   readonly ctx: Ctx2D;
@@ -26,16 +26,16 @@ const DENSE_POINTS = 150_000;
 /** Points per stroke() call: rasterizing one huge self-crossing path costs far more than its pieces. */
 const CHUNK = 4096;
 
-function strokeChunks(s: Surface, xy: Float64Array, from: number, to: number): void {
+function strokeChunks(s: Surface, xy: Float64Array, from: number, to: number, box?: DirtyBox): void {
   const { ctx } = s;
   for (let a = from; a < to; a += CHUNK) {
     ctx.beginPath();
-    tracePolyline(ctx, xy, a, Math.min(to, a + CHUNK), s.toDevice, s.width, s.height);
+    tracePolyline(ctx, xy, a, Math.min(to, a + CHUNK), s.toDevice, s.width, s.height, box);
     ctx.stroke();
   }
 }
 
-/** Strokes polyline points from..to, one colour after the other. */
+/** Strokes polyline points from..to, one colour after the other; `box` grows to cover them. */
 export function strokeRange(
   s: Surface,
   scene: Scene,
@@ -45,6 +45,7 @@ export function strokeRange(
   options: DisplayOptions,
   theme: Theme,
   colour: string,
+  box?: DirtyBox,
 ): void {
   const { ctx } = s;
   ctx.lineWidth = line.count > DENSE_POINTS ? 1 : options.lineWidth * s.dpr;
@@ -52,7 +53,7 @@ export function strokeRange(
   ctx.lineCap = "round";
   if (!options.colourSegments) {
     ctx.strokeStyle = colour;
-    strokeChunks(s, line.xy, from, to);
+    strokeChunks(s, line.xy, from, to, box);
     return;
   }
   const n = scene.contour.viaPointCount;
@@ -76,6 +77,7 @@ export function strokeRange(
         s.toDevice,
         s.width,
         s.height,
+        box,
       );
     }
     ctx.stroke();
@@ -98,12 +100,20 @@ export function drawViaBox(s: Surface, scene: Scene, theme: Theme): void {
   ctx.restore();
 }
 
-export function drawViaPoints(s: Surface, scene: Scene, options: DisplayOptions, theme: Theme): void {
+/** Via points from..to − 1 (all by default) with their numbers. */
+export function drawViaPoints(
+  s: Surface,
+  scene: Scene,
+  options: DisplayOptions,
+  theme: Theme,
+  from = 0,
+  to = scene.contour.viaPointCount,
+): void {
   const { ctx, dpr } = s;
   const n = scene.contour.viaPointCount;
   const many = n > 2000;
   ctx.beginPath();
-  traceDots(ctx, scene.via, s.toDevice, s.width, s.height, (many ? 1.5 : 4) * dpr, !many);
+  traceDots(ctx, scene.via.subarray(2 * from, 2 * to), s.toDevice, s.width, s.height, (many ? 1.5 : 4) * dpr, !many);
   if (many) {
     ctx.fillStyle = theme.viaPoint;
     ctx.fill();
@@ -119,7 +129,7 @@ export function drawViaPoints(s: Surface, scene: Scene, options: DisplayOptions,
   ctx.fillStyle = theme.viaLabel;
   ctx.font = `${11 * dpr}px system-ui, sans-serif`;
   ctx.textBaseline = "bottom";
-  for (let i = 0; i < n; i++) {
+  for (let i = from; i < to; i++) {
     const x = a * scene.via[2 * i] + e;
     const y = d * scene.via[2 * i + 1] + f;
     if (x < -20 || y < -20 || x > s.width + 20 || y > s.height + 20) continue;

@@ -43,7 +43,7 @@ export type CachedLayer = "curve" | "marks";
 /**
  * The cached layers each option shows in: a layer is redrawn when one of its options changes.
  * The type demands every field of DisplayOptions, so a new option cannot leave a stale picture
- * (and tests/options.test.ts checks DEFAULT_DISPLAY against it). [] means the moving parts only.
+ * (and tests/painterLayers.test.ts checks DEFAULT_DISPLAY against it). [] means the moving parts only.
  */
 export const OPTION_LAYERS: { readonly [K in keyof DisplayOptions]: readonly CachedLayer[] } = Object.freeze({
   mode: ["curve"],

@@ -6,6 +6,8 @@
 // (small pictures, e.g. an embedded widget).
 
 import type { Ctx2D, LayerCanvas, PainterLayers } from "./layer.ts";
+import { drawHandles, type EditOverlay } from "./handles.ts";
+import { drawLiveParts, drawStillViaPoints, strokeStill, type LiveEdit } from "./liveEdit.ts";
 import { drawSamples, drawViaBox, drawViaPoints, strokeRange, type Surface } from "./marks.ts";
 import { layerOptions, type DisplayOptions } from "./options.ts";
 import { indexAtTime, type Scene, type ScenePolyline } from "./scene.ts";
@@ -23,6 +25,8 @@ export interface Frame {
   t: number;
   options: DisplayOptions;
   theme: Theme;
+  /** Edit mode: the selected via point's handles, drawn with the marks. */
+  edit?: EditOverlay | null;
 }
 
 /** Flattening tolerance in CSS pixels. */
@@ -49,6 +53,9 @@ interface LayerState {
   line: ScenePolyline | null;
   /** Pen mode: polyline drawn up to this index. */
   drawnTo: number;
+  edit: EditOverlay | null;
+  /** The drag it was drawn for (its still part only), or null: drawn whole. */
+  liveId: number | null;
 }
 
 const blank = (): LayerState => ({
@@ -60,18 +67,32 @@ const blank = (): LayerState => ({
   view: null,
   line: null,
   drawnTo: 0,
+  edit: null,
+  liveId: null,
 });
 
-/** Whether `state` shows what `frame` asks of a layer that depends on `fields` of the options. */
+function sameOverlay(a: EditOverlay | null, b: EditOverlay | null): boolean {
+  if (a === null || b === null) return a === b;
+  return (
+    a.selected === b.selected && a.velocityScale === b.velocityScale && a.accelerationScale === b.accelerationScale
+  );
+}
+
+/**
+ * Whether `state` shows what `frame` asks of a layer that depends on `fields` of the options.
+ * `live`: a drag under way, whose still part stays the same while each frame brings a new scene.
+ */
 function shows(
   state: LayerState,
   frame: Frame,
   fields: readonly (keyof DisplayOptions)[],
   width: number,
   height: number,
+  live: LiveEdit | null,
 ): boolean {
   const drawn = state.options;
-  if (drawn === null || state.scene !== frame.scene || state.theme !== frame.theme) return false;
+  if (drawn === null || state.theme !== frame.theme || state.liveId !== (live?.id ?? null)) return false;
+  if (live === null && state.scene !== frame.scene) return false;
   if (state.width !== width || state.height !== height) return false;
   for (const name of fields) if (drawn[name] !== frame.options[name]) return false;
   return state.view !== null && sameView(state.view, frame.view);
@@ -83,9 +104,11 @@ function drawnFrom(
   height: number,
   line: ScenePolyline | null,
   drawnTo: number,
+  live: LiveEdit | null = null,
 ): LayerState {
   const { scene, view, options, theme } = frame;
-  return { options: { ...options }, theme, width, height, scene, view, line, drawnTo };
+  const edit = frame.edit ?? null;
+  return { options: { ...options }, theme, width, height, scene, view, line, drawnTo, edit, liveId: live?.id ?? null };
 }
 
 export class ContourPainter {
@@ -162,10 +185,16 @@ export class ContourPainter {
       ctx.globalAlpha = 1;
     }
 
-    // Curve: whole, or (pen) grown from where the last frame stopped.
+    // A drag in edit mode: the cached layers keep what does not move (liveEdit.ts).
+    const edit = frame.edit ?? null;
+    const live = !this.single && !pen && edit !== null ? edit.live : null;
+
+    // Curve: whole, or (pen) grown from where the last frame stopped, or (a drag) its still part.
     const drawnCurve = this.curve;
     const curveValid =
-      !this.single && drawnCurve.line === line && shows(drawnCurve, frame, CURVE_OPTIONS, width, height);
+      !this.single &&
+      (live !== null || drawnCurve.line === line) &&
+      shows(drawnCurve, frame, CURVE_OPTIONS, width, height, live);
     const paintBackground = () => {
       curveCtx.fillStyle = theme.background;
       curveCtx.fillRect(0, 0, width, height);
@@ -182,18 +211,28 @@ export class ContourPainter {
       }
     } else if (!curveValid) {
       paintBackground();
-      strokeRange(surface(curveCtx), scene, line, 0, line.count - 1, options, theme, theme.curve);
-      this.curve = drawnFrom(frame, width, height, line, 0);
+      if (live !== null) strokeStill(surface(curveCtx), scene, line, live, options, theme);
+      else strokeRange(surface(curveCtx), scene, line, 0, line.count - 1, options, theme, theme.curve);
+      this.curve = drawnFrom(frame, width, height, line, 0, live);
     }
 
-    // Marks: via-point box, via points and numbers, random points.
-    if (this.single || !shows(this.marks, frame, MARKS_OPTIONS, width, height)) {
+    // Marks: via-point box, via points and numbers, random points (a drag: the still ones).
+    if (
+      this.single ||
+      !shows(this.marks, frame, MARKS_OPTIONS, width, height, live) ||
+      (live === null && !sameOverlay(this.marks.edit, edit))
+    ) {
       if (!this.single) marksCtx.clearRect(0, 0, width, height);
       const marks = surface(marksCtx);
       if (options.viaBox) drawViaBox(marks, scene, theme);
-      if (options.viaPoints) drawViaPoints(marks, scene, options, theme);
-      drawSamples(marks, scene, options, theme);
-      this.marks = drawnFrom(frame, width, height, null, 0);
+      if (live !== null) {
+        if (options.viaPoints) drawStillViaPoints(marks, scene, live, options, theme);
+      } else {
+        if (options.viaPoints) drawViaPoints(marks, scene, options, theme);
+        drawSamples(marks, scene, options, theme);
+        if (edit !== null) drawHandles(marks, scene, edit, theme);
+      }
+      this.marks = drawnFrom(frame, width, height, null, 0, live);
     }
 
     // Moving parts: clear only where the last frame drew them.
@@ -204,6 +243,7 @@ export class ContourPainter {
     }
     emptyBox(box);
     const moving = surface(movingCtx);
+    if (live !== null && edit !== null) drawLiveParts(moving, scene, line, edit, live, options, theme, box);
     const reach = Math.max(options.lineWidth + 2, 8) * dpr;
     if (pen) {
       // The last bit, from the polyline to the exact tracing point.

@@ -17,7 +17,7 @@ export class Playback {
   private moving: boolean;
   /** requestAnimationFrame time of the last tick while playing; null: the next tick only starts the clock. */
   private lastNow: number | null = null;
-  private lap: Contour | null = null;
+  private current: Contour | null = null;
 
   constructor(playing = false) {
     this.moving = playing;
@@ -33,7 +33,7 @@ export class Playback {
   }
 
   get contour(): Contour | null {
-    return this.lap;
+    return this.current;
   }
 
   /** A frame at requestAnimationFrame time `now` (ms): advances by the real time since the last one, at most MAX_FRAME_STEP. */
@@ -49,21 +49,21 @@ export class Playback {
 
   /** Advances exactly `dt` seconds of playback, playing or not (a video frame: step(1 / fps)). */
   step(dt: number): number {
-    if (this.lap !== null) this.time = advanceTime(this.lap, this.time, dt, this.speed, this.pacing);
+    if (this.current !== null) this.time = advanceTime(this.current, this.time, dt, this.speed, this.pacing);
     return this.time;
   }
 
   /** A new contour under the point, at the same phase of the lap (the first one: at t = 0). */
   rebase(contour: Contour): void {
-    const old = this.lap;
+    const old = this.current;
     const phase = old !== null && old.period > 0 ? this.time / old.period : 0;
-    this.lap = contour;
+    this.current = contour;
     this.time = wrapTime(phase * contour.period, contour.period);
   }
 
   /** Puts the point at `t` (any real: taken modulo the lap). */
   seek(t: number): void {
-    this.time = this.lap === null ? 0 : wrapTime(t, this.lap.period);
+    this.time = this.current === null ? 0 : wrapTime(t, this.current.period);
   }
 
   play(): void {

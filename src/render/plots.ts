@@ -152,7 +152,13 @@ export class PlotPainter {
       cache.height !== height ||
       !sameOptions(cache.options, options)
     ) {
-      const layer = createLayer(width, height);
+      // The same bitmap again when the size allows: a new canvas and context cost more than clearing.
+      const reuse = cache !== null && cache.width === width && cache.height === height;
+      const layer = reuse ? cache!.layer : createLayer(width, height);
+      if (reuse) {
+        layer.ctx.setTransform(1, 0, 0, 1, 0, 0);
+        layer.ctx.clearRect(0, 0, width, height);
+      }
       const ranges = new Float64Array(2 * this.series.length);
       this.series.forEach((series, k) => {
         const { lo, hi } = series.range(scene);
@@ -247,7 +253,12 @@ export class PlotPainter {
     });
   }
 
-  /** The lap's values as, per pixel column, first → min → max → last: exact for dense data. */
+  /**
+   * The lap's values as, per pixel column, first → min → max → last: exact for dense data. The
+   * line joins the columns' first and last values; each column's min…max span is a filled bar
+   * of the line's width. Stroking the spans as one zigzag path looks the same but costs a
+   * software rasterizer ten times more (a drag redraws the plots every frame).
+   */
   private envelope(
     ctx: Ctx2D,
     scene: Scene,
@@ -259,7 +270,10 @@ export class PlotPainter {
     const { count, t, data, offset, stride } = series.samples(scene);
     const period = scene.contour.period;
     const columns = Math.max(1, Math.round(rect.w * this.viewport.dpr));
-    ctx.strokeStyle = series.colour(theme);
+    const colour = series.colour(theme);
+    const width = ctx.lineWidth;
+    ctx.strokeStyle = colour;
+    ctx.fillStyle = colour;
     ctx.beginPath();
     let column = -1,
       first = 0,
@@ -269,11 +283,11 @@ export class PlotPainter {
     const flush = () => {
       const x = rect.x + ((column + 0.5) / columns) * rect.w;
       ctx.lineTo(x, mapY(first));
-      if (max !== min) {
-        ctx.lineTo(x, mapY(min));
-        ctx.lineTo(x, mapY(max));
-      }
       ctx.lineTo(x, mapY(last));
+      if (max !== min) {
+        const top = mapY(max);
+        ctx.fillRect(x - width / 2, top, width, mapY(min) - top);
+      }
     };
     for (let k = 0; k < count; k++) {
       const v = data[offset + k * stride];

@@ -10,6 +10,7 @@ import {
   type Generated,
   type Polyline,
 } from "../core/index.ts";
+import { changedSegments, reflatten } from "./reflatten.ts";
 
 export interface ScenePolyline extends Polyline {
   /** The tolerance (world units) it was flattened to. */
@@ -31,6 +32,8 @@ export interface Scene {
   readonly meanAcceleration: number;
   /** The polyline within about `tolerance` of the curve (never coarser than twice that). */
   polyline(tolerance: number): ScenePolyline;
+  /** The polylines flattened so far, by tolerance exponent: what the next scene of an edit starts from. */
+  polylines(): ReadonlyMap<number, ScenePolyline>;
 }
 
 // A polyline much above this many points is not worth it: screens show no more detail.
@@ -68,9 +71,17 @@ function meanAcceleration(contour: Contour): number {
   return sum / samples;
 }
 
-export function prepareScene(generated: Generated): Scene {
+/**
+ * `generated` ready to draw. `previous`: the scene of the same loop before an edit; its
+ * polylines are rebuilt segment by segment instead of flattened anew (reflatten.ts).
+ */
+export function prepareScene(generated: Generated, previous?: Scene): Scene {
   const { contour } = generated;
   const cache = new Map<number, ScenePolyline>();
+  // Only the old polylines are kept, not the old scene: a drag must not chain every scene it made.
+  const inherited = new Map(previous?.polylines() ?? []);
+  const before = previous?.contour ?? null;
+  let changed: Uint8Array | null | undefined;
   let naive: Float64Array | null = null;
   const b = contour.bounds;
   const size = Math.max(b.maxX - b.minX, b.maxY - b.minY);
@@ -88,8 +99,13 @@ export function prepareScene(generated: Generated): Scene {
         return hit;
       }
       const tol = 2 ** exponent;
+      const base = inherited.get(exponent);
+      inherited.delete(exponent);
+      if (base !== undefined && before !== null) changed ??= changedSegments(before, contour);
+      const rebuilt =
+        base !== undefined && changed ? reflatten(base, contour, tol, changed, MAX_POLYLINE_POINTS) : null;
       try {
-        const line = flattenContour(contour, tol, MAX_POLYLINE_POINTS);
+        const line = rebuilt ?? flattenContour(contour, tol, MAX_POLYLINE_POINTS);
         const entry: ScenePolyline = {
           ...line,
           tolerance: tol,
@@ -118,6 +134,7 @@ export function prepareScene(generated: Generated): Scene {
     meanSpeed: contour.period > 0 ? contour.length / contour.period : 0,
     meanAcceleration: meanAcceleration(contour),
     polyline,
+    polylines: () => cache,
   };
 }
 

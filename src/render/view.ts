@@ -86,3 +86,13 @@ export function deviceTransform(view: View, viewport: Viewport): [number, number
 export function sameView(a: View, b: View): boolean {
   return a.cx === b.cx && a.cy === b.cy && a.scale === b.scale;
 }
+
+/** Where world point (x, y) shows, in CSS pixels from the viewport's top left. */
+export function worldToScreen(view: View, viewport: Viewport, x: number, y: number): { x: number; y: number } {
+  return { x: (x - view.cx) * view.scale + viewport.width / 2, y: viewport.height / 2 - (y - view.cy) * view.scale };
+}
+
+/** The world point under CSS pixel (sx, sy): worldToScreen's inverse. */
+export function screenToWorld(view: View, viewport: Viewport, sx: number, sy: number): { x: number; y: number } {
+  return { x: view.cx + (sx - viewport.width / 2) / view.scale, y: view.cy - (sy - viewport.height / 2) / view.scale };
+}

@@ -2,9 +2,18 @@
 // attributes are SPEC.md's URL keys and follow the share link's rules (core's correctParam), so
 // `<quintic-loop n="7">` and `?n=7` mean the same loop; the display attributes are the widget's
 // own. Every value that had to change yields one sentence naming the attribute and the value used.
+// `via` (SPEC.md's edited contours) is read exactly as a link's `via` key.
 
-import { PARAM_SPECS, correctParam, seedProblem, type ContourParams, type ParamSpec } from "../core/index.ts";
-import { orderPairs, truncateSeed } from "../core/internal.ts";
+import {
+  PARAM_SPECS,
+  VIA_KEY,
+  correctParam,
+  seedProblem,
+  type ContourParams,
+  type ParamSpec,
+  type ViaPoint,
+} from "../core/index.ts";
+import { orderPairs, readViaInto, truncateSeed } from "../core/internal.ts";
 import type { DrawMode, Pacing } from "../render/index.ts";
 // pacing.ts, not the index: reading attributes needs one constant, not the painters.
 import { SPEED_RANGE } from "../render/pacing.ts";
@@ -29,6 +38,8 @@ export interface WidgetDisplay {
 export interface WidgetConfig {
   params: ContourParams;
   seed: string;
+  /** Via points set by hand (the `via` attribute), or null: the seed's draw. */
+  viaPoints: ViaPoint[] | null;
   display: WidgetDisplay;
 }
 
@@ -64,6 +75,7 @@ export const DISPLAY_ATTRIBUTES = [
 export const OBSERVED_ATTRIBUTES: readonly string[] = [
   "seed",
   ...PARAM_SPECS.map(attributeName),
+  VIA_KEY,
   ...DISPLAY_ATTRIBUTES,
 ];
 
@@ -146,6 +158,7 @@ function readSeed(get: Get, freshSeed: () => string, problems: string[]): string
 export function readAttributes(get: Get, freshSeed: () => string): AttributeReading {
   const problems: string[] = [];
   const params = {} as ContourParams;
+  let givenCount: number | null = null;
   for (const spec of PARAM_SPECS) {
     const raw = get(attributeName(spec));
     if (raw === null) {
@@ -154,9 +167,12 @@ export function readAttributes(get: Get, freshSeed: () => string): AttributeRead
     }
     const read = correctParam(spec.name, raw);
     params[spec.name] = read.value;
+    if (spec.name === "viaPointCount") givenCount = read.value;
     if (read.problem !== undefined) problems.push(read.problem);
   }
   orderPairs(params, problems);
+  const via = get(VIA_KEY);
+  const viaPoints = via === null ? null : readViaInto(via, params, givenCount, problems);
   const seed = readSeed(get, freshSeed, problems);
   const appUrl = get("app-url");
   const display: WidgetDisplay = {
@@ -169,5 +185,5 @@ export function readAttributes(get: Get, freshSeed: () => string): AttributeRead
     appLink: readSwitch(get, "app-link", true, problems) && !readSwitch(get, "no-app-link", false, problems),
     appUrl: appUrl === null || appUrl.trim() === "" ? null : appUrl.trim(),
   };
-  return { config: { params, seed, display }, problems };
+  return { config: { params, seed, viaPoints, display }, problems };
 }

@@ -32,6 +32,11 @@ export type { ContourChangeDetail } from "./contourChange.ts";
 
 export const TAG = "quintic-loop";
 
+/** The share query of a configuration: what "Open in app" and contour-change carry, and the regenerate key. */
+function queryOf(config: WidgetConfig): string {
+  return toQuery(config.params, config.seed, config.viaPoints);
+}
+
 function prefersReducedMotion(): boolean {
   return typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
 }
@@ -52,6 +57,8 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   declare y1: number;
   declare v: number;
   declare a: number;
+  /** The via points set by hand as SPEC.md's `via` text (null: the seed's draw); settable as text or an array. */
+  declare via: string | null;
   declare autoplay: boolean;
   declare speed: number;
   declare pacing: Pacing;
@@ -160,8 +167,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
 
   /** Share query of the state the attributes describe. */
   get query(): string {
-    const { params, seed } = this.read().config;
-    return toQuery(params, seed);
+    return queryOf(this.read().config);
   }
 
   get playing(): boolean {
@@ -184,7 +190,9 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     this.playing = !this.playback.playing;
   }
 
+  /** A new random loop: a new seed, and via points set by hand (`via`) dropped, as in the app. */
   newSeed(): void {
+    this.removeAttribute("via");
     this.seed = randomSeedWord(Math.random);
   }
 
@@ -205,7 +213,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   /** The "Open in app" link's address, or null when it is turned off. */
   get appLink(): string | null {
     const { config } = this.read();
-    return this.appHref(config, toQuery(config.params, config.seed));
+    return this.appHref(config, queryOf(config));
   }
 
   // ---- internals ----
@@ -254,7 +262,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     this.display = { ...DEFAULT_DISPLAY, mode: d.mode };
     this.dark = d.theme === "dark" || (d.theme === "auto" && this.darkQuery !== null && this.darkQuery.matches);
     this.frameEl.classList.toggle("dark", this.dark);
-    const key = toQuery(config.params, config.seed);
+    const key = queryOf(config);
     const changed = key !== this.key;
     if (changed) this.regenerate(config, key);
     else if (previous !== null && previous.display.controls !== d.controls) this.fit();
@@ -270,7 +278,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   }
 
   private regenerate(config: WidgetConfig, key: string): void {
-    this.generated = generate(config.params, config.seed);
+    this.generated = generate(config.params, config.seed, config.viaPoints);
     this.scene = prepareScene(this.generated);
     this.key = key;
     // Same phase of the lap, as in the app: the point keeps its place when the loop changes.

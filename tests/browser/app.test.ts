@@ -137,6 +137,20 @@ describe("the app page", () => {
     await app.page.waitForFunction((old) => new URLSearchParams(location.search).get("seed") !== old, seed);
   });
 
+  it("a shortcut still works after clicking a panel folder's title (as before keys were caught early)", async () => {
+    const title = app.page.locator(".lil-gui .lil-title", { hasText: "Animation" }).first();
+    await title.click(); // closes the folder, and leaves the focus on its title
+    await title.click();
+    const before = (await snapshot(app.page)).playing;
+    const open = () =>
+      app.page.locator(".lil-gui .lil-title", { hasText: "Animation" }).first().getAttribute("aria-expanded");
+    expect(await open()).toBe("true");
+    await app.page.keyboard.press("Space");
+    await expect.poll(async () => (await snapshot(app.page)).playing).toBe(!before);
+    expect(await open()).toBe("true");
+    await app.page.keyboard.press("Space"); // back as it was
+  });
+
   it("sizes the canvas for devicePixelRatio 2 and starts paused for reduced motion", async () => {
     const hidpi = await openApp(browser, `${base}?seed=hidpi`, {
       viewport: { width: 800, height: 600 },

@@ -242,6 +242,50 @@ describe("<quintic-loop>", () => {
     }
   });
 
+  it("reads via as a share link does: Node's JSON, Open in app carries it, a bad tuple warns and falls back", async () => {
+    const via = "10,-20,3,4,0.5,-0.25;-30,15,0,-2,1e-7,0;5,25,-0,0.1,2,999999.9999999999";
+    const query = `seed=hand-made-1&r=4&T=2&via=${via}`;
+    const expected = parseQuery(query);
+    expect(expected.problems).toEqual([]);
+    const page = await openWidgetPage(
+      browser,
+      base,
+      `<quintic-loop id="v" seed="hand-made-1" r="4" T="2" autoplay="off" via="${via}"></quintic-loop>`,
+    );
+    try {
+      const { page: p } = page;
+      await p.waitForFunction(() => (window as unknown as { __changes: unknown[] }).__changes.length > 0);
+      const first = (await counters(p)).changes.at(-1)!;
+      expect(first.json).toBe(toJSON(generate(expected.params, "hand-made-1", expected.viaPoints!)));
+      const state = await p.$eval("#v", (el) => ({
+        via: (el as unknown as { via: string | null }).via,
+        n: (el as unknown as { n: number }).n,
+        link: el.shadowRoot!.querySelector("a")!.href,
+      }));
+      expect(state.n).toBe(3);
+      expect(parseQuery(state.via === null ? "" : `via=${state.via}`).viaPoints).toEqual(expected.viaPoints);
+      const linked = parseQuery(new URL(state.link).search);
+      expect(linked.viaPoints).toEqual(expected.viaPoints);
+      expect(linked.seed).toBe("hand-made-1");
+
+      // A tuple of five numbers: the key is ignored, with a warning naming it; the seed's draw.
+      await p.$eval("#v", (el) => el.setAttribute("via", "1,2,3,4,5,6;1,2,3,4,5"));
+      await p.waitForFunction(() => (window as unknown as { __changes: unknown[] }).__changes.length > 1);
+      const second = (await counters(p)).changes.at(-1)!;
+      const seedDraw = parseQuery("seed=hand-made-1&r=4&T=2");
+      expect(second.json).toBe(toJSON(generate(seedDraw.params, "hand-made-1")));
+      expect(page.warnings.filter((w) => w.includes("via"))).toEqual([
+        expect.stringContaining(
+          `via tuple 1 ("1,2,3,4,5") has 5 values, not 6; ignoring via (using the seed's via points)`,
+        ),
+      ]);
+      expect(await p.$eval("#v", (el) => (el as unknown as { via: string | null }).via)).toBeNull();
+      expect(page.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
   it("playing and appUrl set before the element is defined still reach the element", async () => {
     // A classic script runs before the deferred module script that defines the element.
     const page = await openWidgetPage(

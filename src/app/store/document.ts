@@ -1,11 +1,8 @@
-// The shared document: what a share link, an exported JSON and the undo history hold. Snapshots
-// are frozen and replaced, never mutated, so a subscriber can compare by identity and the history
-// can keep them as they are. Commands are plain data; `applyCommand` is the one place that turns
-// one into the next snapshot, validating on the way, so every caller (panel, keys, URL, the
-// coming edit mode) gets the same rules and the same sentences.
+// Commands on the shared document (snapshot.ts). Commands are plain data; `applyCommand` is the
+// one place that turns one into the next snapshot, validating on the way, so every caller
+// (panel, keys, links, files, the edit mode) gets the same rules and the same sentences.
 
 import {
-  DEFAULT_PARAMS,
   ORDERED_PAIRS,
   PARAM_SPEC,
   correctParam,
@@ -15,18 +12,20 @@ import {
   type ViaPoint,
 } from "../../core/index.ts";
 import { truncateSeed } from "../../core/internal.ts";
-
-export interface LoopDocument {
-  readonly params: Readonly<ContourParams>;
-  readonly seed: string;
-  /** Via points set by hand (SPEC's `via`); null: the seed's draw. */
-  readonly viaPoints: readonly Readonly<ViaPoint>[] | null;
-}
+import { makeDocument, type LoopDocument } from "./snapshot.ts";
+import { deleteViaPoint, insertViaPoint, setViaPoint } from "./viaEdits.ts";
 
 export type Command =
-  /** `value` as typed: the reducer corrects it. Mid-typing (`finished` false) a crossed pair is not applied. */
-  | { readonly type: "setParam"; readonly name: ParamName; readonly value: unknown; readonly finished: boolean }
+  /** `value` as typed: the reducer corrects it. Mid-typing (not finished) a crossed pair is not applied. */
+  | { readonly type: "setParam"; readonly name: ParamName; readonly value: unknown }
   | { readonly type: "setSeed"; readonly seed: string }
+  /** Via point `index` (of the document's via points, or the seed's draw) becomes `point`. */
+  | { readonly type: "setViaPoint"; readonly index: number; readonly point: Readonly<ViaPoint> }
+  /** A new via point at `index` (0 … n): the ones from there on move up by one. */
+  | { readonly type: "insertViaPoint"; readonly index: number; readonly point: Readonly<ViaPoint> }
+  | { readonly type: "deleteViaPoint"; readonly index: number }
+  /** Drops the hand edits: the seed's draw again. */
+  | { readonly type: "resetToSeed" }
   /** A whole document at once (a link opened, a file loaded): trusted to be valid already. */
   | { readonly type: "replace"; readonly document: LoopDocument };
 
@@ -36,27 +35,26 @@ export interface Outcome {
   readonly notes: readonly string[];
 }
 
-export function makeDocument(
-  params: Partial<ContourParams>,
-  seed: string,
-  viaPoints: LoopDocument["viaPoints"] = null,
-): LoopDocument {
-  return Object.freeze({
-    params: Object.freeze({ ...DEFAULT_PARAMS, ...params }),
-    seed,
-    viaPoints: viaPoints === null ? null : Object.freeze(viaPoints.map((p) => Object.freeze({ ...p }))),
-  });
-}
-
-/** The next snapshot, or the same object when nothing changes. Never throws. */
-export function applyCommand(doc: LoopDocument, command: Command): Outcome {
+/**
+ * The next snapshot, or the same object when nothing changes. Never throws. `finished` false:
+ * a step of a change under way (typing, dragging).
+ */
+export function applyCommand(doc: LoopDocument, command: Command, finished = true): Outcome {
   switch (command.type) {
     case "setParam":
-      return setParam(doc, command.name, command.value, command.finished);
+      return setParam(doc, command.name, command.value, finished);
     case "setSeed":
       return setSeed(doc, command.seed);
     case "replace":
       return { document: command.document, notes: [] };
+    case "setViaPoint":
+      return setViaPoint(doc, command.index, command.point);
+    case "insertViaPoint":
+      return insertViaPoint(doc, command.index, command.point);
+    case "deleteViaPoint":
+      return deleteViaPoint(doc, command.index);
+    case "resetToSeed":
+      return { document: doc.viaPoints === null ? doc : makeDocument(doc.params, doc.seed, null), notes: [] };
   }
 }
 
@@ -74,6 +72,11 @@ function setParam(doc: LoopDocument, name: ParamName, input: unknown, finished: 
   // good. Keep the document as it is until the typing ends and the order can be enforced.
   if (!finished && crossed.length > 0) return { document: doc, notes };
   const next: ContourParams = { ...params, [name]: value };
+  if (name === "viaPointCount" && doc.viaPoints !== null) {
+    // A count typed over hand-set via points asks for the seed's draw of that many.
+    if (finished) notes.push("VIA_POINT_COUNT changed: the hand edits are dropped (Undo brings them back)");
+    return { document: makeDocument(next, doc.seed, null), notes };
+  }
   for (const [lo, hi] of crossed) {
     // Keep the pair ordered by moving the partner, never the value just typed.
     const other = name === lo ? hi : lo;
@@ -97,12 +100,4 @@ function setSeed(doc: LoopDocument, input: string): Outcome {
   if (cut.seed === doc.seed) return { document: doc, notes };
   // A new seed is a new loop: via points edited on the old one do not carry over.
   return { document: makeDocument(doc.params, cut.seed, null), notes };
-}
-
-/** Whether two snapshots describe the same contour inputs. */
-export function sameDocument(a: LoopDocument, b: LoopDocument): boolean {
-  if (a === b) return true;
-  if (a.seed !== b.seed || a.viaPoints !== b.viaPoints) return false;
-  for (const key of Object.keys(a.params) as ParamName[]) if (a.params[key] !== b.params[key]) return false;
-  return true;
 }

@@ -5,9 +5,10 @@
 // finished change becomes one history entry however many steps it took.
 
 import { History } from "./history.ts";
-import { applyCommand, sameDocument, type Command, type LoopDocument } from "./document.ts";
+import { applyCommand, type Command } from "./document.ts";
+import { sameDocument, type LoopDocument } from "./snapshot.ts";
 
-/** Why the document changed: subscribers that echo user input skip their own kind. */
+/** Why the document changed: an edit, or a step through the history. */
 export type ChangeCause = "edit" | "undo" | "redo";
 
 export interface Change {
@@ -56,7 +57,7 @@ export class DocumentStore {
    */
   dispatch(command: Command, finished = true): readonly string[] {
     const previous = this.current;
-    const { document, notes } = applyCommand(previous, command);
+    const { document, notes } = applyCommand(previous, command, finished);
     if (!sameDocument(document, previous)) this.current = document;
     if (finished) {
       if (sameDocument(this.current, this.settled)) {

@@ -1,7 +1,7 @@
 // Page helpers shared by the browser tests.
 
 import type { Browser, BrowserContextOptions, Page } from "playwright-core";
-import type { AppSnapshot } from "../../../src/app/app.ts";
+import type { AppSnapshot } from "../../../src/app/probe.ts";
 
 /** What the app's test hook reports (window.quinticLoops.snapshot()). */
 export type Snapshot = AppSnapshot;

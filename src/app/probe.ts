@@ -1,0 +1,132 @@
+// What the browser tests and the render benchmark may ask of a running app: where things are,
+// what state it is in, and how long frames take. It reads, or changes things only through the
+// same paths the panel uses; nothing here is needed to use the app.
+
+import type { ViaPoint } from "../core/index.ts";
+import { advanceTime, handleTips, worldToScreen, type Playback, type Scene } from "../render/index.ts";
+import type { EditMode } from "./edit/editMode.ts";
+import type { Stage } from "./stage.ts";
+import type { ViewSettings } from "./state.ts";
+import type { DocumentStore } from "./store/index.ts";
+import type { Settings } from "./store/settings.ts";
+
+export interface AppSnapshot {
+  t: number;
+  playing: boolean;
+  frames: number;
+  seed: string;
+  period: number;
+  canvas: { width: number; height: number; cssWidth: number; cssHeight: number; dpr: number };
+}
+
+export interface ProbeHost {
+  readonly store: DocumentStore;
+  readonly settings: Settings<ViewSettings>;
+  readonly playback: Playback;
+  readonly stage: Stage;
+  readonly edit: EditMode;
+  /** The canvas that takes input (on top of the others, the same size). */
+  readonly canvas: HTMLCanvasElement;
+  scene(): Scene;
+  renderNow(): void;
+  togglePlay(): void;
+  requestDraw(): void;
+}
+
+type Point = { x: number; y: number };
+
+export class Probe {
+  constructor(private readonly host: ProbeHost) {}
+
+  snapshot(): AppSnapshot {
+    const { stage, playback, store } = this.host;
+    const vp = stage.getViewport();
+    const canvas = stage.painter.canvases()[0];
+    return {
+      t: playback.t,
+      playing: playback.playing,
+      frames: stage.frames,
+      seed: store.document.seed,
+      period: this.host.scene().contour.period,
+      canvas: { width: canvas.width, height: canvas.height, cssWidth: vp.width, cssHeight: vp.height, dpr: vp.dpr },
+    };
+  }
+
+  private toPage(world: Point): Point {
+    const at = worldToScreen(this.host.stage.getView(), this.host.stage.getViewport(), world.x, world.y);
+    const r = this.host.canvas.getBoundingClientRect();
+    return { x: r.left + at.x, y: r.top + at.y };
+  }
+
+  /** Where via point i (or, with `handle`, the selected point's handle tip) is in the page, in CSS px. */
+  viaPointOnScreen(i: number, handle?: "velocity" | "acceleration"): Point | null {
+    const via = this.host.scene().contour.viaPoints;
+    if (!Number.isInteger(i) || i < 0 || i >= via.length) return null;
+    if (handle === undefined) return this.toPage(via[i]);
+    const overlay = this.host.edit.overlay();
+    if (overlay === null || overlay.selected !== i) return null;
+    return this.toPage(handleTips(via[i], overlay)[handle]);
+  }
+
+  /** Where the curve is at time t in the page, in CSS px. */
+  curvePointOnScreen(t: number): Point {
+    return this.toPage(this.host.scene().contour.pointAt(t));
+  }
+
+  /** Display options and playback, for the benchmark: through the same paths as the panel. */
+  configure(patch: Partial<ViewSettings["display"]> & { playing?: boolean }): void {
+    const { playing, ...display } = patch;
+    const { settings } = this.host;
+    settings.update({ display: Object.freeze({ ...settings.current.display, ...display }) });
+    if (playing !== undefined && playing !== this.host.playback.playing) this.host.togglePlay();
+    this.host.requestDraw();
+  }
+
+  /**
+   * Times `count` full redraws (contour, trail, arrows, plots), each flushed to pixels by a
+   * one-pixel read. `cold`: drop the cached layers before each frame.
+   */
+  benchmark(count: number, cold: boolean): number[] {
+    const { painter } = this.host.stage;
+    const times: number[] = [];
+    for (let k = 0; k < count; k++) {
+      // One 60 Hz frame's advance at speed 1.
+      const { playback } = this.host;
+      playback.seek(advanceTime(this.host.scene().contour, playback.t, 1 / 60, 1, "time"));
+      if (cold) painter.invalidate();
+      times.push(this.timedFrame());
+    }
+    return times;
+  }
+
+  /**
+   * Times `count` frames of a drag of via point `index` in edit mode: each moves it a little
+   * (as a pointer move does: a live store step), then rebuilds and redraws what depends on it.
+   * Ends the drag as a pointer release does: one history entry.
+   */
+  dragBenchmark(count: number, index: number): number[] {
+    const { edit } = this.host;
+    const start: ViaPoint = { ...this.host.scene().contour.viaPoints[index] };
+    const times: number[] = [];
+    let last = start;
+    this.host.settings.update({ editing: true, selected: index });
+    edit.beginDrag(index);
+    for (let k = 1; k <= count; k++) {
+      const started = performance.now();
+      last = { ...start, x: start.x + (k % 40), y: start.y + ((3 * k) % 40) };
+      edit.setPoint(index, last, false);
+      times.push(this.timedFrame(started));
+    }
+    edit.endDrag();
+    edit.setPoint(index, last, true);
+    return times;
+  }
+
+  private timedFrame(started = performance.now()): number {
+    const { painter, plots } = this.host.stage;
+    this.host.renderNow();
+    painter.flush();
+    plots.painter.ctx.getImageData(0, 0, 1, 1);
+    return performance.now() - started;
+  }
+}
