@@ -72,6 +72,7 @@ function otherValue(name: keyof DisplayOptions, value: unknown): unknown {
   if (typeof value === "boolean") return !value;
   if (typeof value === "number") return value + 1;
   if (name === "mode") return value === "pen" ? "trail" : "pen";
+  if (name === "colourBy") return value === "none" ? "speed" : "none";
   throw new Error(`the test knows no other value of option ${name}: add one to otherValue()`);
 }
 
@@ -83,7 +84,7 @@ describe("OPTION_LAYERS", () => {
   });
 
   it("reads back as each layer's options", () => {
-    expect(layerOptions("curve")).toEqual(["mode", "colourSegments", "lineWidth"]);
+    expect(layerOptions("curve")).toEqual(["mode", "colourSegments", "colourBy", "lineWidth"]);
     for (const name of layerOptions("marks")) expect(OPTION_LAYERS[name]).toContain("marks");
   });
 });
@@ -122,6 +123,24 @@ describe("ContourPainter's layer cache", () => {
       }
     }
   });
+
+  it.each(["speed", "curvature"] as const)(
+    "colouring by %s redraws the curve layer only, and each change of it the curve again",
+    (by) => {
+      const { frame, redrawn } = setUp();
+      redrawn(frame);
+      const coloured = { ...frame, options: { ...frame.options, colourBy: by } };
+      expect(redrawn(coloured)).toEqual(["curve"]);
+      expect(redrawn(coloured)).toEqual([]);
+      const other = by === "speed" ? "curvature" : "speed";
+      expect(redrawn({ ...frame, options: { ...frame.options, colourBy: other } })).toEqual(["curve"]);
+      expect(redrawn(frame)).toEqual(["curve"]);
+      // In pen mode too: the curve grows in the same colours without a redraw.
+      const pen = { ...coloured, options: { ...coloured.options, mode: "pen" as const } };
+      redrawn(pen);
+      expect(redrawn({ ...pen, t: pen.t * 1.1 })).toEqual([]);
+    },
+  );
 
   it("redraws both for a new theme, scene, view or size, and the curve for a new time in pen mode only when going back", () => {
     const { painter, frame, redrawn } = setUp();

@@ -31,6 +31,7 @@ describe("readAttributes", () => {
       controls: false,
       theme: "auto",
       mode: "trail",
+      colourBy: "none",
       appLink: true,
       appUrl: null,
     });
@@ -67,6 +68,16 @@ describe("readAttributes", () => {
       'speed="99" is out of range; using 8 (allowed: a number from 0.05 to 8)',
       'pacing="fast" is not one of time, length; using time',
     ]);
+  });
+
+  it("reads colour-by (none, speed, curvature; any case), and warns about anything else, using none", () => {
+    expect(read({ "colour-by": "speed" }).config.display.colourBy).toBe("speed");
+    expect(read({ "colour-by": " Curvature " }).config.display.colourBy).toBe("curvature");
+    expect(read({ "colour-by": "none" })).toMatchObject({ config: { display: { colourBy: "none" } }, problems: [] });
+    const bad = read({ "colour-by": "rainbow" });
+    expect(bad.config.display.colourBy).toBe("none");
+    expect(bad.problems).toEqual(['colour-by="rainbow" is not one of none, speed, curvature; using none']);
+    expect(read({ "colour-by": "" }).problems).toHaveLength(1);
   });
 
   it("keeps a seed with markup as text, truncates long seeds like the link reader", () => {

@@ -6,6 +6,14 @@ import { randomSeedWord, type Box, type Generated, type ParamName } from "../cor
 import { Playback, type Insets, type Scene, type Viewport } from "../render/index.ts";
 import type { EditMode } from "./edit/editMode.ts";
 import { Editing } from "./edit/editing.ts";
+import {
+  exportCoefficientCSV,
+  exportPlotterSVG,
+  exportTrajectoryCSV,
+  exportTrajectoryJSON,
+  lapDuration,
+} from "./analysis/tableExports.ts";
+import { LegendView } from "./analysis/legendView.ts";
 import { exportCSV, exportJSON, exportPNG, exportSVG } from "./exports.ts";
 import { buildHelp } from "./help.ts";
 import { bindKeys } from "./keyboard.ts";
@@ -26,6 +34,7 @@ import { UrlWriter, type UrlState } from "./url.ts";
 
 export interface AppElements extends StageElements {
   readout: HTMLElement;
+  colourLegend: HTMLElement;
   notice: HTMLElement;
   toast: HTMLElement;
   help: HTMLElement;
@@ -62,6 +71,7 @@ export class App implements PanelHost {
   private panel: Panel | null = null;
   private readonly url = new UrlWriter();
   private readonly toast: Toast;
+  private readonly legend: LegendView;
   private raf = 0;
   private regeneratePending = false;
   private lastReadout = -Infinity;
@@ -84,6 +94,8 @@ export class App implements PanelHost {
     this.stage = new Stage(el, dark, { box: () => this.framedBox(), insets: (vp) => this.insets(vp) }, () =>
       this.requestDraw(),
     );
+    this.stage.plots.onSeek = (t) => this.scrub(t);
+    this.legend = new LegendView(el.colourLegend);
     this.toast = new Toast(el.toast);
     this.editing = new Editing({
       store: this.store,
@@ -181,6 +193,7 @@ export class App implements PanelHost {
     if (next.showPlots !== previous.showPlots) this.stage.plots.setVisible(next.showPlots);
     if (this.el.unshifted.checked !== next.unshifted) this.el.unshifted.checked = next.unshifted;
     this.editing.settingsChanged(next, previous);
+    if (next.tables !== previous.tables) this.updateReadout();
     this.stage.refit();
     this.requestDraw();
   }
@@ -230,6 +243,26 @@ export class App implements PanelHost {
 
   exportCSV(): void {
     this.guard(() => exportCSV(this.generated, this.settings.current));
+  }
+
+  exportTrajectoryCSV(): void {
+    this.guard(() => exportTrajectoryCSV(this.generated, this.settings.current.tables));
+  }
+
+  exportTrajectoryJSON(): void {
+    this.guard(() => exportTrajectoryJSON(this.generated, this.settings.current.tables));
+  }
+
+  exportCoefficientCSV(): void {
+    this.guard(() => exportCoefficientCSV(this.generated));
+  }
+
+  exportPlotterSVG(): void {
+    this.guard(() => exportPlotterSVG(this.generated, this.settings.current.tables));
+  }
+
+  period(): number {
+    return this.generated.contour.period;
   }
 
   openJSON(): void {
@@ -355,6 +388,7 @@ export class App implements PanelHost {
 
   private drawNow(plots = true): void {
     const { display, unshifted } = this.settings.current;
+    this.legend.update(this.scene.contour, display.colourBy);
     this.stage.draw(this.scene, this.playback.t, display, unshifted, plots, this.editing.overlay());
   }
 
@@ -362,7 +396,10 @@ export class App implements PanelHost {
     const c = this.scene.contour;
     const digits = (v: number) => (Math.abs(v) >= 1e6 ? v.toExponential(3) : v.toFixed(2));
     const { seed } = this.store.document;
-    this.el.readout.textContent = `seed ${seed} · n = ${c.viaPointCount} · t = ${digits(this.playback.t)} of ${digits(c.period)} · L = ${digits(c.length)}`;
+    const lap = lapDuration(this.generated, this.settings.current.tables);
+    // The lap's own seconds only when they differ from n·T: the t readout already says n·T.
+    const own = lap === c.period ? "" : ` · lap ${digits(lap)} s`;
+    this.el.readout.textContent = `seed ${seed} · n = ${c.viaPointCount} · t = ${digits(this.playback.t)} of ${digits(c.period)}${own} · L = ${digits(c.length)}`;
   }
 
   /** Stops listening to the page (tests, and a future embedding of the app). */

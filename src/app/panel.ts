@@ -8,6 +8,7 @@ import GUI, { type Controller, type NumberController } from "lil-gui";
 import { LIMITS, PARAM_SPECS, describeRange, type ContourParams } from "../core/index.ts";
 import { isDecimalNumber } from "../core/internal.ts";
 import { SPEED_RANGE, type DisplayOptions, type Pacing, type Playback } from "../render/index.ts";
+import { TableFields, type TableFieldsHost } from "./analysis/tableFields.ts";
 import type { EditMode } from "./edit/editMode.ts";
 import { SVG_HINT } from "./exports.ts";
 import type { ViewSettings } from "./state.ts";
@@ -17,7 +18,7 @@ import type { Settings } from "./store/settings.ts";
 /** The panel's width in CSS pixels. */
 export const PANEL_WIDTH = 300;
 
-export interface PanelHost {
+export interface PanelHost extends TableFieldsHost {
   readonly store: DocumentStore;
   readonly settings: Settings<ViewSettings>;
   /** Read for what the fields show; speed and pacing are set on it directly. */
@@ -73,6 +74,7 @@ export class Panel {
   private readonly undoController: Controller;
   private readonly redoController: Controller;
   private readonly unsubscribe: (() => void)[];
+  private readonly tables: TableFields;
 
   constructor(
     container: HTMLElement,
@@ -184,6 +186,12 @@ export class Panel {
         .onChange((framing: ViewSettings["framing"]) => settings.update({ framing })),
     );
     display.add(buttons, "fit").name("Fit view (F)");
+    this.controllers.push(
+      display
+        .add(this.display, "colourBy", { "one colour": "none", "speed |v|": "speed", "curvature κ": "curvature" })
+        .name("colour by")
+        .onChange((colourBy: DisplayOptions["colourBy"]) => setDisplay({ colourBy })),
+    );
     for (const [flag, label] of DISPLAY_FLAGS) {
       this.controllers.push(
         display
@@ -223,6 +231,12 @@ export class Panel {
         .name("evenly spaced m")
         .onChange((csvCount: number) => settings.update({ csvCount })),
     );
+    const analysis = this.gui.addFolder("Analysis").close();
+    this.tables = new TableFields(analysis, exp, host);
+    hint(
+      analysis,
+      "Speed and curvature are plotted under x(t), y(t); the figures (extremes, crossings) are beside them, each a button to the place. The lap duration rescales the trajectory table's time.",
+    );
     hint(
       exp,
       `PNG: the canvas at device resolution. ${SVG_HINT}. JSON: the whole state, identical for the same link; Open JSON… (or drop a file on the page) reads one back. CSV: x, y, t, s.`,
@@ -252,6 +266,7 @@ export class Panel {
     Object.assign(this.display, settings.current.display);
     Object.assign(this.view, settings.current);
     for (const c of this.controllers) c.updateDisplay();
+    this.tables.refresh();
     this.undoController.enable(store.canUndo);
     this.redoController.enable(store.canRedo);
   }

@@ -2,7 +2,7 @@
 // what state it is in, and how long frames take. It reads, or changes things only through the
 // same paths the panel uses; nothing here is needed to use the app.
 
-import type { ViaPoint } from "../core/index.ts";
+import { toJSON, type ViaPoint } from "../core/index.ts";
 import { advanceTime, handleTips, worldToScreen, type Playback, type Scene } from "../render/index.ts";
 import type { EditMode } from "./edit/editMode.ts";
 import type { Stage } from "./stage.ts";
@@ -50,6 +50,11 @@ export class Probe {
       period: this.host.scene().contour.period,
       canvas: { width: canvas.width, height: canvas.height, cssWidth: vp.width, cssHeight: vp.height, dpr: vp.dpr },
     };
+  }
+
+  /** What Export JSON would download now: the engine comparisons read it. */
+  json(): string {
+    return toJSON(this.host.scene().generated);
   }
 
   private toPage(world: Point): Point {

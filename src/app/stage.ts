@@ -26,7 +26,10 @@ export interface StageElements {
   moving: HTMLCanvasElement;
   plots: HTMLElement;
   plotCanvas: HTMLCanvasElement;
+  analysisCanvas: HTMLCanvasElement;
+  againstLength: HTMLInputElement;
   coefficients: HTMLElement;
+  stats: HTMLElement;
 }
 
 /** What the view fits: a world box, inside the viewport less the room that panels take. */
@@ -61,7 +64,7 @@ export class Stage implements ViewControl {
   ) {
     this.theme = themeFor(dark);
     this.painter = new ContourPainter(layerContexts(el.stage, el.marks, el.moving));
-    this.plots = new PlotsPanel(el.plots, el.plotCanvas, el.coefficients, requestDraw);
+    this.plots = new PlotsPanel(el, requestDraw);
   }
 
   get frames(): number {

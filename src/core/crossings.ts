@@ -32,7 +32,7 @@
 
 import type { ContourData } from "./contourData.ts";
 import { EdgeGrid } from "./edgeGrid.ts";
-import { cutEdges, edgeErrors, flattenLoop, type LoopPolyline } from "./loopPolyline.ts";
+import { cutEdges, edgeErrors, edgeErrorsAfterCut, flattenLoop, type LoopPolyline } from "./loopPolyline.ts";
 import { orientation } from "./predicates.ts";
 
 /** First flattening, relative to the loop's size: coarse, as close pairs are refined anyway. */
@@ -296,8 +296,9 @@ function refine(data: ContourData): { polyline: CrossingPolyline; crossings: num
   let roots: RootPairs | null = null;
   // Crossing pairs (a·M + b) between edges no round has cut since.
   let pairs: number[] = [];
+  let error = edgeErrors(data, p);
   for (let round = 0; ; round++) {
-    const c = { count: p.count, x: p.x, y: p.y, error: edgeErrors(data, p) };
+    const c = { count: p.count, x: p.x, y: p.y, error };
     if (!(size > 0) || p.count < 4) return { polyline: c, crossings: 0 };
     const r: Round = { c, slack, floor: FLOOR_TOLERANCE * size, marked: new Uint8Array(p.count), found: pairs };
     if (roots === null || fresh === null) roots = firstRound(r);
@@ -320,6 +321,7 @@ function refine(data: ContourData): { polyline: CrossingPolyline; crossings: num
       if (a >= 0 && q >= 0) kept.push(a < q ? a * N + q : q * N + a);
     }
     pairs = kept;
+    error = edgeErrorsAfterCut(data, cut, error);
     p = cut.polyline;
     fresh = cut.fresh;
   }

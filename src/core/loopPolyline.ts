@@ -89,6 +89,25 @@ export function edgeErrors(data: ContourData, p: LoopPolyline): Float64Array {
 }
 
 /**
+ * Each edge's chord error bound after a cut: an edge that the cut left as it was (not fresh, its
+ * ends the same two vertices) keeps its bound from before, the others get theirs computed.
+ */
+export function edgeErrorsAfterCut(data: ContourData, cut: Cut, before: Float64Array): Float64Array {
+  const p = cut.polyline;
+  const { fresh, origin } = cut;
+  const M = p.count;
+  const previous = before.length;
+  const error = new Float64Array(M);
+  for (let k = 0; k < M; k++) {
+    const o = origin[k];
+    const next = origin[k + 1 < M ? k + 1 : 0];
+    if (fresh[k] === 0 && o >= 0 && next === (o + 1 < previous ? o + 1 : 0)) error[k] = before[o];
+    else error[k] = chordError(data.coef, p.segment[k], p.w[k], endW(p, k));
+  }
+  return error;
+}
+
+/**
  * The loop flattened to `tolerance`: each segment from its via point (exactly: two branches
  * through one via point share that vertex) through the points where halving stops. Each edge is
  * its own root.
@@ -96,20 +115,32 @@ export function edgeErrors(data: ContourData, p: LoopPolyline): Float64Array {
 export function flattenLoop(data: ContourData, tolerance: number): LoopPolyline {
   const { coef, count: n } = data;
   let p = emptyPolyline(1024);
-  const emit = (i: number, a: number, b: number, depth: number): void => {
-    if (chordError(coef, i, a, b) <= tolerance || depth >= MAX_DEPTH) {
-      const o = i * SEGMENT_STRIDE;
-      if (b < 1) p = push(p, i, b, quintic(coef, o, b), quintic(coef, o + 6, b), p.count);
-      return;
-    }
-    const m = 0.5 * (a + b);
-    emit(i, a, m, depth + 1);
-    emit(i, m, b, depth + 1);
-  };
+  // Halving depth first, left half first, without recursion: the right halves wait on a stack.
+  const ends = new Float64Array(MAX_DEPTH + 1);
+  const depths = new Int32Array(MAX_DEPTH + 1);
   for (let i = 0; i < n; i++) {
     const o = i * SEGMENT_STRIDE;
     p = push(p, i, 0, coef[o], coef[o + 6], p.count);
-    emit(i, 0, 1, 0);
+    let a = 0;
+    let b = 1;
+    let depth = 0;
+    let waiting = 0;
+    for (;;) {
+      if (chordError(coef, i, a, b) <= tolerance || depth >= MAX_DEPTH) {
+        if (b < 1) p = push(p, i, b, quintic(coef, o, b), quintic(coef, o + 6, b), p.count);
+        if (waiting === 0) break;
+        waiting--;
+        a = b;
+        b = ends[waiting];
+        depth = depths[waiting];
+      } else {
+        ends[waiting] = b;
+        depths[waiting] = depth + 1;
+        waiting++;
+        b = 0.5 * (a + b);
+        depth++;
+      }
+    }
   }
   return close(p);
 }

@@ -15,6 +15,7 @@ export {
 export { prepareScene, indexAtTime, type Scene, type ScenePolyline } from "./scene.ts";
 export { ContourPainter, TOLERANCE_PX, type Frame } from "./painter.ts";
 export { PlotPainter, POSITION_SERIES, type PlotOptions, type PlotSeries, type SeriesSamples } from "./plots.ts";
+export { ANALYSIS_SERIES, SPEED_SERIES, CURVATURE_SERIES, analysisTable } from "./analysisSeries.ts";
 export {
   DEFAULT_DISPLAY,
   OPTION_LAYERS,
@@ -30,3 +31,15 @@ export { findLayerContexts, layerContexts, type Ctx2D, type LayerCanvas, type Pa
 export { compositePNG } from "./snapshot.ts";
 export { drawHandles, handleScales, handleTips, niceScale, HANDLE_GRAB_PX, type EditOverlay } from "./handles.ts";
 export { liveRanges, type LiveEdit } from "./liveEdit.ts";
+export {
+  colourRange,
+  colourLegend,
+  formatValue,
+  COLOUR_BY_CHOICES,
+  VIRIDIS_GRADIENT,
+  type ColourBy,
+  type ColourQuantity,
+  type ColourRange,
+  type ColourLegend,
+} from "./colourBy.ts";
+export { viridis, writeViridis, VIRIDIS_STOPS, BUCKET_COLOURS, COLOUR_BUCKETS } from "./colourMap.ts";

@@ -1,6 +1,7 @@
 // The still parts of the picture: the via-point box, the whole curve, via points with their
 // numbers, and the random points. Each kind of mark is one path, filled or stroked once.
 
+import { strokeColoured } from "./colourRuns.ts";
 import type { Ctx2D } from "./layer.ts";
 import { MAX_NUMBERED_VIA_POINTS, type DisplayOptions } from "./options.ts";
 import type { Scene, ScenePolyline } from "./scene.ts";
@@ -35,7 +36,10 @@ function strokeChunks(s: Surface, xy: Float64Array, from: number, to: number, bo
   }
 }
 
-/** Strokes polyline points from..to, one colour after the other; `box` grows to cover them. */
+/**
+ * Strokes polyline points from..to, one colour after the other (by quantity, by segment, or
+ * `colour`); `box` grows to cover them.
+ */
 export function strokeRange(
   s: Surface,
   scene: Scene,
@@ -51,6 +55,10 @@ export function strokeRange(
   ctx.lineWidth = line.count > DENSE_POINTS ? 1 : options.lineWidth * s.dpr;
   ctx.lineJoin = "round";
   ctx.lineCap = "round";
+  if (options.colourBy !== "none") {
+    strokeColoured(s, scene, line, from, to, options.colourBy, box);
+    return;
+  }
   if (!options.colourSegments) {
     ctx.strokeStyle = colour;
     strokeChunks(s, line.xy, from, to, box);

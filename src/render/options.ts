@@ -1,5 +1,7 @@
 // What to show. Plain data, so the app can keep it in lil-gui and the widget in attributes.
 
+import type { ColourBy } from "./colourBy.ts";
+
 export type DrawMode = "pen" | "trail";
 
 export interface DisplayOptions {
@@ -10,6 +12,8 @@ export interface DisplayOptions {
   /** The box the via points are drawn from (MIN/MAX_X/Y_POS). */
   viaBox: boolean;
   colourSegments: boolean;
+  /** Colour the curve by speed or by curvature (viridis); takes precedence over colourSegments. */
+  colourBy: ColourBy;
   randomPoints: boolean;
   /** The naive uniform-in-t sample, beside the uniform-in-length one. */
   naivePoints: boolean;
@@ -26,6 +30,7 @@ export const DEFAULT_DISPLAY: Readonly<DisplayOptions> = Object.freeze({
   viaNumbers: true,
   viaBox: true,
   colourSegments: false,
+  colourBy: "none",
   randomPoints: true,
   naivePoints: false,
   tracer: true,
@@ -51,6 +56,7 @@ export const OPTION_LAYERS: { readonly [K in keyof DisplayOptions]: readonly Cac
   viaNumbers: ["marks"],
   viaBox: ["marks"],
   colourSegments: ["curve"],
+  colourBy: ["curve"],
   randomPoints: ["marks"],
   naivePoints: ["marks"],
   tracer: [],

@@ -5,6 +5,7 @@
 // so a frame must not touch every pixel. Given one canvas, it draws everything every frame
 // (small pictures, e.g. an embedded widget).
 
+import { colourAtIndex, strokeColoured } from "./colourRuns.ts";
 import type { Ctx2D, LayerCanvas, PainterLayers } from "./layer.ts";
 import { drawHandles, type EditOverlay } from "./handles.ts";
 import { drawLiveParts, drawStillViaPoints, strokeStill, type LiveEdit } from "./liveEdit.ts";
@@ -254,9 +255,12 @@ export class ContourPainter {
       movingCtx.lineTo(pointX, pointY);
       movingCtx.lineWidth = options.lineWidth * dpr;
       movingCtx.lineCap = "round";
-      movingCtx.strokeStyle = options.colourSegments
-        ? theme.segmentColours[Math.floor(t / scene.contour.stepSize) % theme.segmentColours.length]
-        : theme.curve;
+      movingCtx.strokeStyle =
+        options.colourBy !== "none"
+          ? colourAtIndex(scene, line, options.colourBy, tracerIndex)
+          : options.colourSegments
+            ? theme.segmentColours[Math.floor(t / scene.contour.stepSize) % theme.segmentColours.length]
+            : theme.curve;
       movingCtx.stroke();
       growBox(box, lineX, lineY, reach);
     } else {
@@ -272,7 +276,10 @@ export class ContourPainter {
     }
   }
 
-  /** The last stretch of the lap behind the tracing point, fading with age. */
+  /**
+   * The last stretch of the lap behind the tracing point, fading with age: in the trail colour,
+   * or (colourBy) in the curve's own colours, which a plain trail would hide where it matters.
+   */
   private drawTrail(
     surface: Surface,
     scene: Scene,
@@ -292,6 +299,12 @@ export class ContourPainter {
     ctx.lineCap = "round";
     ctx.lineJoin = "round";
     ctx.strokeStyle = theme.trail;
+    const by = options.colourBy;
+    // Plain: added to the chunk's path. Coloured: stroked at once, a stroke per colour there.
+    const piece = (from: number, to: number) => {
+      if (by === "none") tracePolyline(ctx, line.xy, from, to, toDevice, width, height, box);
+      else strokeColoured(surface, scene, line, from, to, by, box);
+    };
     const current = indexAtTime(line, t);
     for (let age = TRAIL_CHUNKS - 1; age >= 0; age--) {
       ctx.globalAlpha = 0.9 * (1 - age / TRAIL_CHUNKS);
@@ -304,7 +317,7 @@ export class ContourPainter {
         // stops at its own end (else it overdraws newer ones and adds a piece at t = 0).
         const whole = age > 0 && end <= 0;
         const to = whole ? Math.min(line.count - 1, indexAtTime(line, end + period) + 1) : line.count - 1;
-        tracePolyline(ctx, line.xy, indexAtTime(line, start + period), to, toDevice, width, height, box);
+        piece(indexAtTime(line, start + period), to);
         if (whole) {
           ctx.stroke();
           continue;
@@ -313,21 +326,19 @@ export class ContourPainter {
       }
       const from = indexAtTime(line, start);
       if (age === 0) {
-        tracePolyline(ctx, line.xy, from, current, toDevice, width, height, box);
-        if (current === from)
-          ctx.moveTo(toDevice[0] * line.xy[2 * from] + toDevice[2], toDevice[1] * line.xy[2 * from + 1] + toDevice[3]);
+        piece(from, current);
+        if (by !== "none") {
+          ctx.strokeStyle = colourAtIndex(scene, line, by, current);
+          ctx.beginPath();
+        }
+        if (current === from || by !== "none")
+          ctx.moveTo(
+            toDevice[0] * line.xy[2 * current] + toDevice[2],
+            toDevice[1] * line.xy[2 * current + 1] + toDevice[3],
+          );
         ctx.lineTo(pointX, pointY);
       } else {
-        tracePolyline(
-          ctx,
-          line.xy,
-          from,
-          Math.min(line.count - 1, indexAtTime(line, end) + 1),
-          toDevice,
-          width,
-          height,
-          box,
-        );
+        piece(from, Math.min(line.count - 1, indexAtTime(line, end) + 1));
       }
       ctx.stroke();
     }

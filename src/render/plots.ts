@@ -12,6 +12,8 @@ import type { Viewport } from "./view.ts";
 export interface PlotOptions {
   /** Every segment drawn from t = 0 (the seed's first figure) instead of shifted into place. */
   unshifted: boolean;
+  /** The horizontal axis: time (the default) or arc length, for series whose samples carry s. */
+  against?: "t" | "s";
 }
 
 /** Values sampled densely over one lap: value k is data[offset + k·stride], at time t[k]. */
@@ -21,6 +23,8 @@ export interface SeriesSamples {
   readonly data: Float64Array;
   readonly offset: number;
   readonly stride: number;
+  /** Arc length at each sample, rising: needed to plot against s. */
+  readonly s?: Float64Array;
 }
 
 /** One plot of the stack. */
@@ -93,6 +97,14 @@ function stack(viewport: Viewport, count: number): PlotRect[] {
     y = y + h + BOTTOM + GAP + TOP;
   }
   return rects;
+}
+
+/** Where the cursor sits across a plot, 0 … 1, for the tracing point at t. */
+function horizontalFraction(scene: Scene, t: number, options: PlotOptions): number {
+  const { period, stepSize: T, length: L } = scene.contour;
+  if (options.unshifted) return T > 0 ? (t - Math.floor(t / T) * T) / T : 0;
+  if (options.against === "s") return L > 0 ? scene.contour.lengthAt(t) / L : 0;
+  return period > 0 ? t / period : 0;
 }
 
 function formatValue(v: number): string {
@@ -173,13 +185,11 @@ export class PlotPainter {
     ctx.drawImage(cache.layer.canvas, 0, 0);
 
     // Cursor: a line at the tracing point's t and a dot on each curve.
-    const { period, stepSize: T } = scene.contour;
-    const span = options.unshifted ? T : period;
-    const local = options.unshifted ? t - Math.floor(t / T) * T : t;
+    const fraction = horizontalFraction(scene, t, options);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     for (let k = 0; k < this.series.length; k++) {
       const rect = this.rects[k];
-      const x = rect.x + (span > 0 ? (local / span) * rect.w : 0);
+      const x = rect.x + fraction * rect.w;
       const lo = cache.ranges[2 * k],
         hi = cache.ranges[2 * k + 1];
       const v = this.series[k].valueAt(scene, t);
@@ -192,6 +202,8 @@ export class PlotPainter {
       ctx.lineTo(x, rect.y + rect.h);
       ctx.stroke();
       ctx.globalAlpha = 1;
+      // A quantity with no value here (curvature where the point stalls) gets no dot.
+      if (!Number.isFinite(y)) continue;
       ctx.beginPath();
       ctx.arc(x, y, 3.5, 0, 2 * Math.PI);
       ctx.fillStyle = theme.tracer;
@@ -202,8 +214,9 @@ export class PlotPainter {
   private drawCurves(ctx: Ctx2D, scene: Scene, options: PlotOptions, theme: Theme, ranges: Float64Array): void {
     const dpr = this.viewport.dpr;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const { period, stepSize: T, viaPointCount: n } = scene.contour;
-    const span = options.unshifted ? T : period;
+    const { period, stepSize: T, viaPointCount: n, length: L } = scene.contour;
+    const bySpace = options.against === "s" && !options.unshifted;
+    const span = options.unshifted ? T : bySpace ? L : period;
     ctx.font = "10px system-ui, sans-serif";
 
     this.series.forEach((series, k) => {
@@ -219,7 +232,8 @@ export class PlotPainter {
       if (!options.unshifted && n > 1 && n <= MAX_BOUNDARIES) {
         ctx.beginPath();
         for (let i = 1; i < n; i++) {
-          const x = Math.round(rect.x + ((i * T) / period) * rect.w) + 0.5;
+          const at = bySpace ? (L > 0 ? scene.contour.lengthAt(i * T) / L : 0) : (i * T) / period;
+          const x = Math.round(rect.x + at * rect.w) + 0.5;
           ctx.moveTo(x, rect.y);
           ctx.lineTo(x, rect.y + rect.h);
         }
@@ -238,7 +252,7 @@ export class PlotPainter {
       ctx.textBaseline = "top";
       ctx.fillText("0", rect.x, rect.y + rect.h + 3);
       ctx.textAlign = "right";
-      ctx.fillText(`t = ${formatValue(span)}`, rect.x + rect.w, rect.y + rect.h + 3);
+      ctx.fillText(`${bySpace ? "s" : "t"} = ${formatValue(span)}`, rect.x + rect.w, rect.y + rect.h + 3);
       ctx.textAlign = "left";
 
       ctx.save();
@@ -248,7 +262,7 @@ export class PlotPainter {
       ctx.lineWidth = 1.25;
       ctx.lineJoin = "round";
       if (options.unshifted) this.unshiftedCurves(ctx, scene, series, rect, mapY, theme);
-      else this.envelope(ctx, scene, series, rect, mapY, theme);
+      else this.envelope(ctx, scene, series, rect, mapY, theme, bySpace);
       ctx.restore();
     });
   }
@@ -266,9 +280,13 @@ export class PlotPainter {
     rect: PlotRect,
     mapY: (v: number) => number,
     theme: Theme,
+    bySpace: boolean,
   ): void {
-    const { count, t, data, offset, stride } = series.samples(scene);
-    const period = scene.contour.period;
+    const samples = series.samples(scene);
+    const { count, data, offset, stride } = samples;
+    // Against s the columns come from the samples' arc lengths, else from their times.
+    const along = bySpace && samples.s !== undefined ? samples.s : samples.t;
+    const span = bySpace && samples.s !== undefined ? scene.contour.length : scene.contour.period;
     const columns = Math.max(1, Math.round(rect.w * this.viewport.dpr));
     const colour = series.colour(theme);
     const width = ctx.lineWidth;
@@ -291,7 +309,9 @@ export class PlotPainter {
     };
     for (let k = 0; k < count; k++) {
       const v = data[offset + k * stride];
-      const c = Math.min(columns - 1, Math.floor((t[k] / period) * columns));
+      // No value (curvature at a stall): the line breaks there rather than reading NaN.
+      if (Number.isNaN(v)) continue;
+      const c = span > 0 ? Math.min(columns - 1, Math.floor((along[k] / span) * columns)) : 0;
       if (c !== column) {
         if (column >= 0) flush();
         column = c;

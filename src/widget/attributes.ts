@@ -14,7 +14,7 @@ import {
   type ViaPoint,
 } from "../core/index.ts";
 import { orderPairs, readViaInto, truncateSeed } from "../core/internal.ts";
-import type { DrawMode, Pacing } from "../render/index.ts";
+import type { ColourBy, DrawMode, Pacing } from "../render/index.ts";
 // pacing.ts, not the index: reading attributes needs one constant, not the painters.
 import { SPEED_RANGE } from "../render/pacing.ts";
 
@@ -29,6 +29,8 @@ export interface WidgetDisplay {
   controls: boolean;
   theme: ThemeChoice;
   mode: DrawMode;
+  /** Colour the loop by speed or by curvature, with a small legend. */
+  colourBy: ColourBy;
   /** The "Open in app" link. */
   appLink: boolean;
   /** Where the app lives, when the embedder says so (else next to the module). */
@@ -58,7 +60,9 @@ const CHOICES = {
   pacing: ["time", "length"],
   theme: ["auto", "light", "dark"],
   mode: ["trail", "pen"],
-} as const;
+  // The same list as render's COLOUR_BY_CHOICES; spelt out so that this module needs no painter code.
+  colourBy: ["none", "speed", "curvature"],
+} as const satisfies Record<string, readonly string[]> & { colourBy: readonly ColourBy[] };
 
 export const DISPLAY_ATTRIBUTES = [
   "autoplay",
@@ -67,6 +71,7 @@ export const DISPLAY_ATTRIBUTES = [
   "controls",
   "theme",
   "mode",
+  "colour-by",
   "app-link",
   "no-app-link",
   "app-url",
@@ -182,6 +187,7 @@ export function readAttributes(get: Get, freshSeed: () => string): AttributeRead
     controls: readSwitch(get, "controls", false, problems),
     theme: readChoice(get, "theme", CHOICES.theme, problems),
     mode: readChoice(get, "mode", CHOICES.mode, problems),
+    colourBy: readChoice(get, "colour-by", CHOICES.colourBy, problems),
     appLink: readSwitch(get, "app-link", true, problems) && !readSwitch(get, "no-app-link", false, problems),
     appUrl: appUrl === null || appUrl.trim() === "" ? null : appUrl.trim(),
   };

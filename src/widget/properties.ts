@@ -53,6 +53,7 @@ export function installReflectedProperties<E extends Element>(
   reflect("controls", "controls", (c) => c.display.controls, toSwitch("controls", "", null));
   reflect("theme", "theme", (c) => c.display.theme, asText);
   reflect("mode", "mode", (c) => c.display.mode, asText);
+  reflect("colourBy", "colour-by", (c) => c.display.colourBy, asText);
   return names;
 }
 

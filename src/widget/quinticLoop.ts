@@ -12,6 +12,7 @@ import {
   fitView,
   prepareScene,
   themeFor,
+  type ColourBy,
   type DisplayOptions,
   type DrawMode,
   type Pacing,
@@ -24,6 +25,7 @@ import { OBSERVED_ATTRIBUTES, readAttributes, type ThemeChoice, type WidgetConfi
 import { ConsoleOnce } from "./consoleOnce.ts";
 import { contourChangeDetail, type ContourChangeDetail } from "./contourChange.ts";
 import { Controls, type ControlsHost } from "./controls.ts";
+import { LEGEND_HEIGHT, Legend } from "./legend.ts";
 import { installReflectedProperties } from "./properties.ts";
 import { applyStyles } from "./styles.ts";
 import { Visibility } from "./visibility.ts";
@@ -65,11 +67,13 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   declare controls: boolean;
   declare theme: ThemeChoice;
   declare mode: DrawMode;
+  declare colourBy: ColourBy;
 
   private readonly frameEl: HTMLDivElement;
   private readonly painter: ContourPainter | null = null;
   /** The play / new seed / speed bar and the app link (not `controls`: that is the attribute). */
   private readonly controlBar: Controls;
+  private readonly legend = new Legend();
   private readonly visibility: Visibility;
   private resizeObserver: ResizeObserver | null = null;
   private darkQuery: MediaQueryList | null = null;
@@ -113,7 +117,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
       marks = canvas(),
       moving = canvas("A closed quintic loop, traced by a moving point");
     this.controlBar = new Controls(this);
-    this.frameEl.append(this.controlBar.bar, this.controlBar.link);
+    this.frameEl.append(this.legend.element, this.controlBar.bar, this.controlBar.link);
     root.append(this.frameEl);
     this.visibility = new Visibility(this, (visible) => this.guard(() => this.visibilityChanged(visible)));
     const layers = findLayerContexts(curve, marks, moving);
@@ -259,13 +263,17 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     }
     this.playback.speed = d.speed;
     this.playback.pacing = d.pacing;
-    this.display = { ...DEFAULT_DISPLAY, mode: d.mode };
+    this.display = { ...DEFAULT_DISPLAY, mode: d.mode, colourBy: d.colourBy };
     this.dark = d.theme === "dark" || (d.theme === "auto" && this.darkQuery !== null && this.darkQuery.matches);
     this.frameEl.classList.toggle("dark", this.dark);
     const key = queryOf(config);
     const changed = key !== this.key;
     if (changed) this.regenerate(config, key);
-    else if (previous !== null && previous.display.controls !== d.controls) this.fit();
+    else if (
+      previous !== null &&
+      (previous.display.controls !== d.controls || previous.display.colourBy !== d.colourBy)
+    )
+      this.fit();
     this.controlBar.show(d.controls, this.playback.playing, d.speed);
     this.controlBar.setLink(this.appHref(config, key));
     this.requestFrame();
@@ -303,12 +311,16 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     this.requestFrame();
   }
 
+  /** Fits the loop to the frame, clear of the legend above and the controls below; places the legend. */
   private fit(): void {
     if (this.scene === null) return;
-    const { height } = this.viewport;
+    const { width, height } = this.viewport;
+    const by = this.config?.display.colourBy ?? "none";
+    this.legend.show(this.scene.contour, by, width, height);
     // Keep the loop clear of the bottom bar and link when there is room to spare.
     const bottom = height >= 160 && (this.config?.display.controls || this.config?.display.appLink) ? 30 : 0;
-    this.view = fitView(this.scene.contour.bounds, this.viewport, 0.05, { top: 0, right: 0, bottom, left: 0 });
+    const top = Legend.fits(by, width, height) ? LEGEND_HEIGHT : 0;
+    this.view = fitView(this.scene.contour.bounds, this.viewport, 0.05, { top, right: 0, bottom, left: 0 });
   }
 
   private setPlaying(playing: boolean): void {

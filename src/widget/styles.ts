@@ -3,6 +3,8 @@
 // stylesheets built through the CSSOM. A <style> element remains only as the fallback for
 // browsers without adoptedStyleSheets.
 
+import { VIRIDIS_GRADIENT } from "../render/index.ts";
+
 const CSS = `
 :host {
   display: block;
@@ -29,6 +31,14 @@ input[type="range"] { width: 72px; margin: 0 2px; accent-color: #2563eb; }
 .app-link { position: absolute; right: 6px; bottom: 6px; padding: 5px 8px; border-radius: 4px;
   background: var(--panel); color: var(--fg); text-decoration: none; border: 1px solid var(--border); }
 .app-link:hover { text-decoration: underline; }
+.legend { position: absolute; left: 6px; top: 4px; display: flex; gap: 3px; align-items: center; max-width: calc(100% - 12px);
+  box-sizing: border-box; padding: 1px 4px; border-radius: 4px; background: var(--panel); border: 1px solid var(--border);
+  color: var(--fg); font-size: 10px; line-height: 14px; white-space: nowrap; pointer-events: none; }
+.legend[hidden] { display: none; }
+.legend-label { font-weight: 600; }
+.legend-min, .legend-max { font-variant-numeric: tabular-nums; }
+/* The bar gives way first, so the numbers fit a 200 px wide widget. */
+.legend-bar { flex: 0 1 48px; min-width: 12px; height: 8px; border-radius: 2px; background: ${VIRIDIS_GRADIENT}; }
 `;
 
 let shared: CSSStyleSheet | null | undefined;

@@ -5,6 +5,7 @@
 import type { Browser } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { generate, parseQuery, toJSON } from "../../src/core/index.ts";
+import { colourLegend, colourRange } from "../../src/render/index.ts";
 import { launchChromium } from "./support/browser.ts";
 import { counters, frameCount, openWidgetPage, widgetImage, type WidgetPage } from "./support/widget.ts";
 
@@ -362,6 +363,67 @@ describe("<quintic-loop>", () => {
       expect(page.warnings.filter((w) => w.includes("app-url"))).toEqual([
         '<quintic-loop>: attribute app-url="javascript:alert(1)" is not a web address; hiding the Open in app link',
       ]);
+      expect(page.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it("colour-by draws the loop in many more colours with a legend of the range; a bad value warns and falls back", async () => {
+    const page = await openWidgetPage(
+      browser,
+      base,
+      `<quintic-loop id="plain" seed="viridis-loop-7" autoplay="off" no-app-link></quintic-loop>
+      <quintic-loop id="speed" seed="viridis-loop-7" autoplay="off" no-app-link colour-by="speed"></quintic-loop>
+      <quintic-loop id="small" seed="viridis-loop-7" autoplay="off" colour-by="curvature" style="width: 160px; height: 120px"></quintic-loop>
+      <quintic-loop id="wrong" seed="viridis-loop-7" autoplay="off" colour-by="rainbow"></quintic-loop>`,
+    );
+    try {
+      const { page: p } = page;
+      await p.waitForFunction(() =>
+        ["plain", "speed", "small", "wrong"].every(
+          (id) => (document.getElementById(id) as unknown as { frameCount: number }).frameCount > 0,
+        ),
+      );
+      const [plain, speed] = await Promise.all([widgetImage(p, "#plain"), widgetImage(p, "#speed")]);
+      expect(speed.colours).toBeGreaterThan(plain.colours + 10);
+      const legend = (selector: string) =>
+        p.$eval(selector, (el) => {
+          const box = el.shadowRoot!.querySelector<HTMLElement>(".legend")!;
+          const rect = box.getBoundingClientRect(),
+            host = el.getBoundingClientRect();
+          return {
+            hidden: box.hidden || getComputedStyle(box).display === "none",
+            text: [...box.children].map((c) => c.textContent),
+            inside: rect.left >= host.left && rect.right <= host.right && rect.bottom <= host.bottom,
+          };
+        });
+      const expected = colourLegend(colourRange(generate({}, "viridis-loop-7").contour, "speed"), "speed");
+      expect(await legend("#speed")).toEqual({
+        hidden: false,
+        text: ["speed", expected.min, "", expected.max],
+        inside: true,
+      });
+      expect((await legend("#plain")).hidden).toBe(true);
+      expect((await legend("#small")).hidden).toBe(true); // under 200 × 150: the loop needs the room
+
+      // At 200 × 150 it fits; by property, and back to none.
+      await p.$eval("#speed", (el) => {
+        (el as HTMLElement).style.width = "200px";
+        (el as HTMLElement).style.height = "150px";
+        (el as unknown as { colourBy: string }).colourBy = "curvature";
+      });
+      await expect.poll(async () => (await legend("#speed")).text[0]).toBe("curvature");
+      expect(await legend("#speed")).toMatchObject({ hidden: false, inside: true });
+      expect(await p.$eval("#speed", (el) => el.getAttribute("colour-by"))).toBe("curvature");
+      await p.$eval("#speed", (el) => ((el as unknown as { colourBy: string }).colourBy = "none"));
+      await expect.poll(async () => (await legend("#speed")).hidden).toBe(true);
+
+      expect(page.warnings.filter((w) => w.includes("colour-by"))).toEqual([
+        '<quintic-loop>: attribute colour-by="rainbow" is not one of none, speed, curvature; using none',
+      ]);
+      expect(await p.$eval("#wrong", (el) => (el as unknown as { colourBy: string }).colourBy)).toBe("none");
+      expect((await legend("#wrong")).hidden).toBe(true);
       expect(page.errors).toEqual([]);
     } finally {
       await page.close();
