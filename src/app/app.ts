@@ -14,6 +14,7 @@ import {
   lapDuration,
 } from "./analysis/tableExports.ts";
 import { LegendView } from "./analysis/legendView.ts";
+import { LoopDescription } from "./describe.ts";
 import { exportCSV, exportJSON, exportPNG, exportSVG } from "./exports.ts";
 import { buildHelp } from "./help.ts";
 import { bindKeys } from "./keyboard.ts";
@@ -34,6 +35,9 @@ import { UrlWriter, type UrlState } from "./url.ts";
 
 export interface AppElements extends StageElements {
   readout: HTMLElement;
+  /** The canvas's text alternative and the live region that announces a new loop. */
+  description: HTMLElement;
+  announce: HTMLElement;
   colourLegend: HTMLElement;
   notice: HTMLElement;
   toast: HTMLElement;
@@ -72,6 +76,7 @@ export class App implements PanelHost {
   private readonly url = new UrlWriter();
   private readonly toast: Toast;
   private readonly legend: LegendView;
+  private readonly description: LoopDescription;
   private raf = 0;
   private regeneratePending = false;
   private lastReadout = -Infinity;
@@ -96,6 +101,8 @@ export class App implements PanelHost {
     );
     this.stage.plots.onSeek = (t) => this.scrub(t);
     this.legend = new LegendView(el.colourLegend);
+    this.description = new LoopDescription(el.description, el.announce);
+    this.disposers.push(() => this.description.dispose());
     this.toast = new Toast(el.toast);
     this.editing = new Editing({
       store: this.store,
@@ -344,6 +351,7 @@ export class App implements PanelHost {
     this.playback.rebase(this.scene.contour);
     this.panel?.setPeriod(this.scene.contour.period);
     this.stage.setScene(this.scene);
+    this.description.update(this.scene.generated);
     this.editing.sceneChanged();
     this.lastReadout = -Infinity;
   }

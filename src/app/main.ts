@@ -16,6 +16,8 @@ const elements: AppElements = {
   marks: element("stage-marks"),
   moving: element("stage-moving"),
   readout: element("readout"),
+  description: element("stage-description"),
+  announce: element("announce"),
   colourLegend: element("colour-legend"),
   notice: element("notice"),
   toast: element("toast"),

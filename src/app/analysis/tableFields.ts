@@ -27,7 +27,7 @@ interface NumberRule {
 }
 
 // Core samples up to 10^7 rows, but a file built in a tab holds every row in memory at once
-// (about 150 bytes each): a million rows is about 150 MB, as far as a page should go.
+// (about 220 bytes each as CSV): a million rows is about 220 MB, as far as a page should go.
 export const TRAJECTORY_ROWS = { label: "rows", min: 1, max: 1_000_000, integer: true } as const;
 const MARGIN = { label: "margin (mm)", min: 0, max: 200 } as const;
 const STROKE = { label: "pen width (mm)", min: 0.01, max: 10 } as const;
