@@ -7,7 +7,7 @@ export default defineConfig({
         test: {
           name: "unit",
           include: ["tests/**/*.test.ts"],
-          exclude: ["tests/browser/**"],
+          exclude: ["tests/browser/**", "tests/engines/**"],
           environment: "node",
           testTimeout: 60_000,
         },
@@ -20,6 +20,18 @@ export default defineConfig({
           environment: "node",
           globalSetup: ["tests/browser/support/globalSetup.ts"],
           testTimeout: 60_000,
+          hookTimeout: 120_000,
+        },
+      },
+      {
+        // The same JSON in Chromium, Firefox and WebKit as in Node: globalSetup builds the site into
+        // a temporary folder and serves it; one file, the engines one after another.
+        test: {
+          name: "engines",
+          include: ["tests/engines/**/*.test.ts"],
+          environment: "node",
+          globalSetup: ["tests/engines/support/globalSetup.ts"],
+          testTimeout: 120_000,
           hookTimeout: 120_000,
         },
       },

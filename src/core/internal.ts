@@ -1,23 +1,29 @@
 // What the app, the widget, the renderer, the benchmarks and the tests share with the core
 // beyond its public API: helpers with no promise of stability, kept out of index.ts so that the
-// package's surface is only what it means to offer.
+// package's surface is only what it means to offer. Every export is @internal: the package's
+// declarations (vite.lib.config.ts, stripInternal) leave them out.
 
 import type { Contour } from "./contour.ts";
 import { checkContour } from "./contourData.ts";
 import type { Segments } from "./segments.ts";
 
+/** @internal */
 export { wrapModulo } from "./wrap.ts";
+/** @internal */
 export { isDecimalNumber, orderPairs, truncateSeed } from "./query.ts";
+/** @internal */
 export { escapeAttribute } from "./embed.ts";
+/** @internal */
 export { emitSegment } from "./flatten.ts";
+/** @internal */
 export { readViaInto, writeVia } from "./viaQuery.ts";
 
-/** The contour's normalised polynomials (count, stepSize, coef), read-only by convention. */
+/** The contour's normalised polynomials (count, stepSize, coef), read-only by convention. @internal */
 export function contourSegments(contour: Contour): Segments {
   return checkContour(contour);
 }
 
-/** Pieces in the contour's arc-length table: a measure of its size and build cost. */
+/** Pieces in the contour's arc-length table: a measure of its size and build cost. @internal */
 export function arcLengthPieceCount(contour: Contour): number {
   return checkContour(contour).arcLength.pieceLength.length;
 }

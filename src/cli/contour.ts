@@ -1,0 +1,128 @@
+// The contour a command line asks for: the share link's keys as flags (--n 7 --T 12.5 …), or a
+// share link itself (--query), flags winning. The same rules as parseQuery and correctParam, but
+// strict: where a link is corrected ("using 1"), a command line is refused, naming the flag, the
+// value and the allowed range, before any work.
+
+import {
+  FORMAT_KEY,
+  FORMAT_VERSION,
+  ORDERED_PAIRS,
+  PARAM_SPEC,
+  PARAM_SPECS,
+  SEED_KEY,
+  VIA_KEY,
+  correctParam,
+  describeRange,
+  parseQuery,
+  seedProblem,
+  type ContourParams,
+  type ParamSpec,
+  type ViaPoint,
+} from "../core/index.ts";
+import { text, type Values } from "./args.ts";
+import { UsageError } from "./errors.ts";
+
+/** What to generate: the parameters, the seed (null if none was given) and any hand-set via points. */
+export interface ContourRequest {
+  params: ContourParams;
+  seed: string | null;
+  viaPoints: ViaPoint[] | null;
+  /** The share link's query of the request, for messages and `--format query`. */
+  search: URLSearchParams;
+}
+
+/** A value as a message quotes it: bare when it is plain, else as a JSON string. */
+export function quote(value: string): string {
+  if (value.length > 60) return JSON.stringify(`${value.slice(0, 60)}…`);
+  return /^[\w.+-]+$/.test(value) ? value : JSON.stringify(value);
+}
+
+/** The query part of a share link, a query ("seed=…&n=…", with or without "?") or a whole URL. */
+export function queryPart(link: string): string {
+  let q = link.trim();
+  const hash = q.indexOf("#");
+  if (hash !== -1) q = q.slice(0, hash);
+  const mark = q.indexOf("?");
+  if (mark !== -1) return q.slice(mark + 1);
+  // A URL without a query says nothing about the loop; anything else is a query as it stands.
+  return /^[a-z][a-z0-9+.-]*:\/\//i.test(q) ? "" : q;
+}
+
+const KNOWN_KEYS = [SEED_KEY, FORMAT_KEY, ...PARAM_SPECS.map((s) => s.key), VIA_KEY];
+
+/** Why this text is refused for this parameter (parseQuery's rules, strictly), or null. */
+export function paramTextProblem(spec: ParamSpec, value: string): string | null {
+  const { problem } = correctParam(spec.name, value);
+  if (problem === undefined) return null;
+  const reason =
+    /is empty|is not a number|is out of range|is not a whole number/.exec(problem)?.[0] ?? "is not allowed";
+  return `${reason} (allowed: ${describeRange(spec)})`;
+}
+
+/**
+ * Reads --query and the contour flags into one share link, checked strictly, then lets
+ * parseQuery read it: the result is what the app would show for that link.
+ * @throws UsageError in one line
+ */
+export function readContour(values: Values, options: { seedFlag: boolean }): ContourRequest {
+  const search = new URLSearchParams();
+  const from = new Map<string, string>();
+  const link = text(values, "query");
+  if (link !== undefined) {
+    const given = new URLSearchParams(queryPart(link));
+    for (const [key, value] of given) {
+      if (!KNOWN_KEYS.includes(key)) {
+        throw new UsageError(`--query: unknown key ${quote(key)} (allowed: ${KNOWN_KEYS.join(", ")})`);
+      }
+      if (search.has(key)) throw new UsageError(`--query: key ${quote(key)} is given more than once`);
+      if (!options.seedFlag && key === SEED_KEY) {
+        throw new UsageError("--query: batch draws its own seeds (--seed-prefix); leave seed out of the query");
+      }
+      search.set(key, value);
+      from.set(key, `--query ${key}`);
+    }
+  }
+  const flags = options.seedFlag ? [SEED_KEY, ...PARAM_SPECS.map((s) => s.key), VIA_KEY] : KNOWN_KEYS.slice(2);
+  for (const key of flags) {
+    const value = text(values, key);
+    if (value === undefined) continue;
+    search.set(key, value);
+    from.set(key, `--${key}`);
+  }
+
+  const fv = search.get(FORMAT_KEY);
+  if (fv !== null && fv.trim() !== String(FORMAT_VERSION)) {
+    throw new UsageError(`--query fv=${quote(fv)} is not a format this release knows (allowed: ${FORMAT_VERSION})`);
+  }
+  for (const spec of PARAM_SPECS) {
+    const value = search.get(spec.key);
+    if (value === null) continue;
+    const problem = paramTextProblem(spec, value);
+    if (problem !== null) throw new UsageError(`${from.get(spec.key)}=${quote(value)} ${problem}`);
+  }
+  const seed = search.get(SEED_KEY);
+  if (seed !== null) {
+    const problem = seedProblem(seed);
+    if (problem !== null) throw new UsageError(`${from.get(SEED_KEY)}=${quote(seed)}: ${problem}`);
+  }
+  for (const [lo, hi] of ORDERED_PAIRS) {
+    const a = PARAM_SPEC[lo];
+    const b = PARAM_SPEC[hi];
+    const low = Number(search.get(a.key) ?? a.default);
+    const high = Number(search.get(b.key) ?? b.default);
+    if (low > high) {
+      const where = (spec: ParamSpec, value: number) =>
+        from.has(spec.key) ? `${from.get(spec.key)}=${value}` : `${spec.key}=${value} (the default)`;
+      throw new UsageError(`${where(a, low)} is above ${where(b, high)} (allowed: ${a.key} at most ${b.key})`);
+    }
+  }
+
+  const parsed = parseQuery(search);
+  if (parsed.problems.length > 0) {
+    // What is left after the checks above is about the via points (SPEC.md's `via` key).
+    const label = from.get(VIA_KEY) ?? "--query";
+    const problem = parsed.problems[0].replace(/; using [^(]*\(/, " (").replace(/; ignoring via.*$/, "");
+    throw new UsageError(`${label}: ${problem}`);
+  }
+  return { params: parsed.params, seed, viaPoints: parsed.viaPoints, search };
+}

@@ -1,0 +1,71 @@
+// --help for the program and each command, with examples.
+
+import { LIMITS, PARAM_SPECS, describeRange } from "../core/index.ts";
+import { BATCH_FORMATS, GENERATE_FORMATS } from "./formats.ts";
+
+const PARAMS = PARAM_SPECS.map(
+  (s) => `  --${s.key.padEnd(4)} ${s.description} (${describeRange(s)}; default ${s.default})`,
+).join("\n");
+
+const CONTOUR = `Contour (the share link's keys, checked like a link but strictly: a bad value stops the command):
+${PARAMS}
+  --via  via points set by hand, SPEC.md's x,y,vx,vy,ax,ay;… (1 to ${LIMITS.maxLinkViaPoints} tuples)
+  --query  a share link's query ("seed=misty-heron-42&n=7") or the whole link; flags given
+         beside it win. A negative value is written --x0=-100.`;
+
+export const MAIN_HELP = `quintic-loops: random smooth closed curves from quintic via-point splines
+
+Usage:
+  quintic-loops generate --seed S [contour flags] [--format ${GENERATE_FORMATS.join("|")}] [--out FILE]
+  quintic-loops batch --count N --out PATH [--seed-prefix P] [contour flags] [--format ${BATCH_FORMATS.join("|")}] [--jobs K]
+  quintic-loops <command> --help
+  quintic-loops --version
+
+Exit status: 0 done, 1 failed while writing, 2 bad flags or values (nothing written), 130 interrupted.
+`;
+
+export const GENERATE_HELP = `quintic-loops generate: one loop, on stdout or in a file
+
+Usage: quintic-loops generate --seed S [flags]
+
+  -s, --seed S      the seed: 1 to ${LIMITS.maxSeedLength} characters (or seed= in --query)
+  -f, --format F    json (default: the app's Export JSON, byte for byte), svg (the app's Export
+                    SVG), csv (x,y,t,s of the random points), query (the share link's query)
+  -o, --out FILE    write FILE (whole or not at all) instead of stdout
+      --plain       svg: the curve only, without via points and random points
+      --even N      csv: N evenly spaced points (by arc length) instead of the random points
+
+${CONTOUR}
+
+Examples:
+  quintic-loops generate --seed misty-heron-42 --n 7 --T 12.5 > loop.json
+  quintic-loops generate --query "https://example.org/loops/?seed=misty-heron-42&n=7" --format svg -o loop.svg
+  quintic-loops generate --seed track --x0=-500 --x1 500 --format csv --even 1000
+  quintic-loops generate --seed s --via "0,0,100,0,0,20;300,200,-50,80,0,0" --format query
+`;
+
+export const BATCH_HELP = `quintic-loops batch: N reproducible loops, seeds P-0 … P-(N-1), in parallel
+
+Usage: quintic-loops batch --count N --out PATH [flags]
+
+  -c, --count N        how many loops (1 to 100000000)
+  -p, --seed-prefix P  seeds are P-0, P-1, …, P-(N-1) (default "loop")
+  -f, --format F       jsonl (default: one JSON document a line, as the app's Export JSON),
+                       csv (seed,x,y,t,s: the random points of every loop), svg-dir (a folder
+                       of P-i.svg files)
+  -o, --out PATH       the file (jsonl, csv) or new folder (svg-dir); "-" for stdout (jsonl, csv).
+                       Written to a temporary name and renamed when done: never half a file
+  -j, --jobs K         worker threads (default: this machine's cores)
+  -q, --quiet          no summary line
+      --plain          svg-dir: the curve only
+      --even N         csv: N evenly spaced points a loop instead of the random points
+
+${CONTOUR.replace(/\n {2}--query[\s\S]*$/, "\n  --query  a share link's query without seed (the seeds are P-i); flags beside it win.")}
+
+Progress (done/total, rate, ETA) is shown on stderr when it is a terminal; a summary line ends it.
+
+Examples:
+  quintic-loops batch --count 10000 --seed-prefix track --out tracks.jsonl
+  quintic-loops batch -c 500 -p train --n 9 --T 4 --format csv --even 200 -o points.csv
+  quintic-loops batch -c 100 --format svg-dir --plain -o loops/ --jobs 2
+`;
