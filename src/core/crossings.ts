@@ -27,7 +27,8 @@
 // Cost: the first round finds the close pairs of the first flattening with a uniform grid
 // (edgeGrid.ts), with tubes 1.5 times as wide; they are remembered, and a later round with few
 // new edges tests each only against the descendants of its root's partners (descendants stay
-// within 1.25 times their root's tube); one with many goes through a new grid. Expected
+// within 1.25 times their root's tube), passing over a partner whose descendants' box is apart
+// from it; one with many goes through a new grid (each edge's cells found once, kept). Expected
 // O(N + K) a round for N edges and K close pairs, as a flattened loop's edges are spread out.
 
 import type { ContourData } from "./contourData.ts";
@@ -58,9 +59,8 @@ function sideOfPath(x: Float64Array, y: Float64Array, q: number, v: number, r: n
   return before;
 }
 
-/** Whether p lies strictly inside the segment a → b (exactly: on its line, between its ends). */
-function inside(x: Float64Array, y: Float64Array, a: number, b: number, p: number): boolean {
-  if (orientation(x[a], y[a], x[b], y[b], x[p], y[p]) !== 0) return false;
+/** Whether p, on the line of the segment a → b, lies strictly between its ends. */
+function between(x: Float64Array, y: Float64Array, a: number, b: number, p: number): boolean {
   const along = Math.abs(x[b] - x[a]) >= Math.abs(y[b] - y[a]) ? x : y;
   return (along[p] - along[a]) * (along[p] - along[b]) < 0;
 }
@@ -79,14 +79,20 @@ export function edgesCross(x: Float64Array, y: Float64Array, M: number, i: numbe
   if (x[i] === x[j] && y[i] === y[j]) {
     return sideOfPath(x, y, i0, i, i1, j0) * sideOfPath(x, y, i0, i, i1, j1) < 0;
   }
-  if (inside(x, y, j, j1, i)) return sideOfPath(x, y, i0, i, i1, j) * sideOfPath(x, y, i0, i, i1, j1) < 0;
-  if (inside(x, y, i, i1, j)) return sideOfPath(x, y, j0, j, j1, i) * sideOfPath(x, y, j0, j, j1, i1) < 0;
-  const a = orientation(x[i], y[i], x[i1], y[i1], x[j], y[j]);
-  const b = orientation(x[i], y[i], x[i1], y[i1], x[j1], y[j1]);
-  if (a === 0 || b === 0 || a === b) return false;
+  // A start inside the other edge lies on its line: c and a, needed below anyway, come first.
   const c = orientation(x[j], y[j], x[j1], y[j1], x[i], y[i]);
+  if (c === 0 && between(x, y, j, j1, i)) {
+    return sideOfPath(x, y, i0, i, i1, j) * sideOfPath(x, y, i0, i, i1, j1) < 0;
+  }
+  const a = orientation(x[i], y[i], x[i1], y[i1], x[j], y[j]);
+  if (a === 0 && between(x, y, i, i1, j)) {
+    return sideOfPath(x, y, j0, j, j1, i) * sideOfPath(x, y, j0, j, j1, i1) < 0;
+  }
+  if (a === 0 || c === 0) return false;
+  const b = orientation(x[i], y[i], x[i1], y[i1], x[j1], y[j1]);
+  if (b === 0 || a === b) return false;
   const d = orientation(x[j], y[j], x[j1], y[j1], x[i1], y[i1]);
-  return c !== 0 && d !== 0 && c !== d;
+  return d !== 0 && c !== d;
 }
 
 /** The polyline the count is made on, with each edge's chord error bound. */
@@ -206,25 +212,30 @@ function firstRound(r: Round): RootPairs {
   const reach = error.map((e) => ROOT_REACH * e + r.slack);
   const pairs: number[] = [];
   const degree = new Int32Array(M + 1);
-  new EdgeGrid(x, y, M, reach).forEachPair(null, (a, b) => {
-    testPair(r, a, b);
-    if (r.found.length > MAX_CROSSINGS || pairs.length > 16 * MAX_CROSSINGS) return true;
-    const near = ROOT_REACH * (error[a] + error[b]) + 2 * r.slack;
+  const grid = new EdgeGrid(x, y, M, reach);
+  search: for (let a = 0; a < M; a++) {
+    const count = grid.partnersOf(a, null);
+    const partners = grid.partners;
     const a1 = a + 1 < M ? a + 1 : 0;
-    const b1 = b + 1 < M ? b + 1 : 0;
-    if (
-      Math.min(x[a], x[a1]) - near > Math.max(x[b], x[b1]) ||
-      Math.min(x[b], x[b1]) - near > Math.max(x[a], x[a1]) ||
-      Math.min(y[a], y[a1]) - near > Math.max(y[b], y[b1]) ||
-      Math.min(y[b], y[b1]) - near > Math.max(y[a], y[a1])
-    ) {
-      return false;
+    for (let q = 0; q < count; q++) {
+      const b = partners[q]; // above a
+      testPair(r, a, b);
+      if (r.found.length > MAX_CROSSINGS || pairs.length > 16 * MAX_CROSSINGS) break search;
+      const near = ROOT_REACH * (error[a] + error[b]) + 2 * r.slack;
+      const b1 = b + 1 < M ? b + 1 : 0;
+      if (
+        Math.min(x[a], x[a1]) - near > Math.max(x[b], x[b1]) ||
+        Math.min(x[b], x[b1]) - near > Math.max(x[a], x[a1]) ||
+        Math.min(y[a], y[a1]) - near > Math.max(y[b], y[b1]) ||
+        Math.min(y[b], y[b1]) - near > Math.max(y[a], y[a1])
+      ) {
+        continue;
+      }
+      pairs.push(a, b);
+      degree[a + 1]++;
+      degree[b + 1]++;
     }
-    pairs.push(a, b);
-    degree[a + 1]++;
-    degree[b + 1]++;
-    return false;
-  });
+  }
   for (let k = 0; k < M; k++) degree[k + 1] += degree[k];
   const partner = new Int32Array(degree[M]);
   const fill = degree.slice(0, M);
@@ -239,10 +250,18 @@ function firstRound(r: Round): RootPairs {
 function gridRound(r: Round, fresh: Uint8Array): void {
   const { x, y, count: M, error } = r.c;
   const reach = error.map((e) => e + r.slack);
-  new EdgeGrid(x, y, M, reach).forEachPair(fresh, (a, b) => {
-    testPair(r, a, b);
-    return r.found.length > MAX_CROSSINGS;
-  });
+  const grid = new EdgeGrid(x, y, M, reach);
+  for (let a = 0; a < M; a++) {
+    if (fresh[a] === 0) continue;
+    const count = grid.partnersOf(a, fresh);
+    const partners = grid.partners;
+    for (let q = 0; q < count; q++) {
+      const b = partners[q];
+      if (a < b) testPair(r, a, b);
+      else testPair(r, b, a);
+      if (r.found.length > MAX_CROSSINGS) return;
+    }
+  }
 }
 
 function countOnes(flags: Uint8Array): number {
@@ -261,23 +280,55 @@ function laterRound(r: Round, p: LoopPolyline, fresh: Uint8Array, roots: RootPai
   const first = new Int32Array(rootCount + 1).fill(M);
   for (let k = M - 1; k >= 0; k--) first[p.root[k]] = k;
   for (let q = rootCount - 1; q >= 0; q--) if (first[q] > first[q + 1]) first[q] = first[q + 1];
-  const visit = (f: number, q: number) => {
-    for (let g = first[q]; g < first[q + 1]; g++) {
-      if (g === f || (fresh[g] === 1 && g < f)) continue; // a fresh pair is tested from its lower edge
-      if (f < g) testPair(r, f, g);
-      else testPair(r, g, f);
-    }
-  };
+  // Each root's descendants' box and largest error: a fresh edge whose tube's box is apart from
+  // it, widened by that error, is apart from every descendant's (testPair's first test, with
+  // rounding monotone), so they are passed over together.
+  const { x, y, error } = r.c;
+  const minX = new Float64Array(rootCount).fill(Infinity);
+  const maxX = new Float64Array(rootCount).fill(-Infinity);
+  const minY = new Float64Array(rootCount).fill(Infinity);
+  const maxY = new Float64Array(rootCount).fill(-Infinity);
+  const widest = new Float64Array(rootCount);
+  for (let g = 0; g < M; g++) {
+    const q = p.root[g];
+    const g1 = g + 1 < M ? g + 1 : 0;
+    minX[q] = Math.min(minX[q], x[g], x[g1]);
+    maxX[q] = Math.max(maxX[q], x[g], x[g1]);
+    minY[q] = Math.min(minY[q], y[g], y[g1]);
+    maxY[q] = Math.max(maxY[q], y[g], y[g1]);
+    widest[q] = Math.max(widest[q], error[g]);
+  }
   for (let f = 0; f < M; f++) {
     if (fresh[f] === 0) continue;
     const root = p.root[f];
-    visit(f, root);
-    visit(f, root > 0 ? root - 1 : rootCount - 1);
-    if (rootCount > 2) visit(f, root + 1 < rootCount ? root + 1 : 0);
-    for (let j = roots.start[root]; j < roots.start[root + 1]; j++) {
-      const q = roots.partner[j];
-      // The neighbours were visited already.
-      if (q !== root && q !== (root > 0 ? root - 1 : rootCount - 1) && q !== (root + 1) % rootCount) visit(f, q);
+    const f1 = f + 1 < M ? f + 1 : 0;
+    const fMinX = Math.min(x[f], x[f1]),
+      fMaxX = Math.max(x[f], x[f1]),
+      fMinY = Math.min(y[f], y[f1]),
+      fMaxY = Math.max(y[f], y[f1]);
+    const before = root > 0 ? root - 1 : rootCount - 1;
+    const after = root + 1 < rootCount ? root + 1 : 0;
+    // The root itself, then its neighbours, then its partners (the neighbours once only).
+    const last = roots.start[root + 1];
+    for (let j = roots.start[root] - 3; j < last; j++) {
+      let q: number;
+      if (j < roots.start[root]) {
+        const which = j - roots.start[root] + 3;
+        if (which === 2 && rootCount <= 2) continue;
+        q = which === 0 ? root : which === 1 ? before : after;
+      } else {
+        q = roots.partner[j];
+        if (q === root || q === before || q === (root + 1) % rootCount) continue;
+      }
+      const near = error[f] + widest[q] + 2 * r.slack;
+      if (fMinX - near > maxX[q] || minX[q] - near > fMaxX || fMinY - near > maxY[q] || minY[q] - near > fMaxY) {
+        continue;
+      }
+      for (let g = first[q], end = first[q + 1]; g < end; g++) {
+        if (g === f || (fresh[g] === 1 && g < f)) continue; // a fresh pair is tested from its lower edge
+        if (f < g) testPair(r, f, g);
+        else testPair(r, g, f);
+      }
     }
   }
 }

@@ -5,7 +5,7 @@
 // Each pair sharing a cell is visited once. Expected cost O(N + pairs) when edges are spread
 // out, as a flattened loop's are.
 
-/** Cells of a uniform grid and the edges entered in each (compressed rows), rebuilt every round. */
+/** Cells of a uniform grid, the edges entered in each and each edge's cells (compressed rows). */
 export class EdgeGrid {
   private x0 = 0;
   private y0 = 0;
@@ -16,6 +16,10 @@ export class EdgeGrid {
   private items = new Int32Array(0);
   private cells = new Int32Array(64);
   private stamp = new Int32Array(0);
+  private edgeStart = new Int32Array(1);
+  private edgeCells = new Int32Array(0);
+  /** partnersOf's answer. */
+  partners = new Int32Array(64);
 
   constructor(
     private readonly x: Float64Array,
@@ -51,20 +55,35 @@ export class EdgeGrid {
     this.columns = Math.floor(width / size) + 1;
     this.rows = Math.floor(height / size) + 1;
     const cellCount = this.columns * this.rows;
+    // Each edge's cells, found once and kept (compressed rows) for forEachPair.
+    const edgeStart = new Int32Array(M + 1);
+    let edgeCells = new Int32Array(4 * M + 16);
     const start = new Int32Array(cellCount + 1);
+    let filled = 0;
     for (let k = 0; k < M; k++) {
       const found = this.cellsOf(k);
-      for (let c = 0; c < found; c++) start[this.cells[c] + 1]++;
+      if (filled + found > edgeCells.length) {
+        const bigger = new Int32Array(2 * (filled + found));
+        bigger.set(edgeCells);
+        edgeCells = bigger;
+      }
+      for (let c = 0; c < found; c++) {
+        const cell = this.cells[c];
+        edgeCells[filled++] = cell;
+        start[cell + 1]++;
+      }
+      edgeStart[k + 1] = filled;
     }
     for (let c = 0; c < cellCount; c++) start[c + 1] += start[c];
     const items = new Int32Array(start[cellCount]);
     const fill = start.slice(0, cellCount);
     for (let k = 0; k < M; k++) {
-      const found = this.cellsOf(k);
-      for (let c = 0; c < found; c++) items[fill[this.cells[c]]++] = k;
+      for (let q = edgeStart[k]; q < edgeStart[k + 1]; q++) items[fill[edgeCells[q]]++] = k;
     }
     this.start = start;
     this.items = items;
+    this.edgeStart = edgeStart;
+    this.edgeCells = edgeCells;
     this.stamp = new Int32Array(M).fill(-1);
   }
 
@@ -77,8 +96,12 @@ export class EdgeGrid {
       bx = x[k1],
       by = y[k1];
     if (ax > bx) {
-      [ax, bx] = [bx, ax];
-      [ay, by] = [by, ay];
+      const tx = ax,
+        ty = ay;
+      ax = bx;
+      ay = by;
+      bx = tx;
+      by = ty;
     }
     const h = this.size;
     // The reach, plus a margin for the rounding of the interpolation below.
@@ -107,25 +130,52 @@ export class EdgeGrid {
   }
 
   /**
+   * The edges b that share a cell with edge a, each once, into this.partners (returns how many):
+   * all but a, when fresh is null those above a, otherwise those not fresh or above a. Called
+   * for the edges a in ascending order, each once (after reset), it yields each pair of
+   * forEachPair once, in the same order.
+   */
+  partnersOf(a: number, fresh: Uint8Array | null): number {
+    const { start, items, stamp, edgeStart, edgeCells } = this;
+    let partners = this.partners;
+    let count = 0;
+    for (let c = edgeStart[a]; c < edgeStart[a + 1]; c++) {
+      const cell = edgeCells[c];
+      const end = start[cell + 1];
+      if (count + end - start[cell] > partners.length) {
+        const bigger = new Int32Array(2 * (count + end - start[cell]));
+        bigger.set(partners);
+        partners = this.partners = bigger;
+      }
+      for (let q = start[cell]; q < end; q++) {
+        const b = items[q];
+        // A pair of two fresh edges is visited from its lower one only.
+        if (b !== a && stamp[b] !== a && (fresh === null ? b > a : fresh[b] === 0 || b > a)) {
+          stamp[b] = a;
+          partners[count++] = b;
+        }
+      }
+    }
+    return count;
+  }
+
+  /** Forgets which pairs partnersOf has yielded, for another pass. */
+  reset(): void {
+    this.stamp.fill(-1);
+  }
+
+  /**
    * Calls visit(a, b) once for each pair a < b of edges that share a cell and of which one at
    * least is fresh (all, when fresh is null), until a visit returns true.
    */
   forEachPair(fresh: Uint8Array | null, visit: (a: number, b: number) => boolean): void {
-    const { start, items, stamp } = this;
-    stamp.fill(-1);
+    this.reset();
     for (let a = 0; a < this.M; a++) {
       if (fresh !== null && fresh[a] === 0) continue;
-      const found = this.cellsOf(a);
-      for (let c = 0; c < found; c++) {
-        const cell = this.cells[c];
-        for (let q = start[cell]; q < start[cell + 1]; q++) {
-          const b = items[q];
-          // A pair of two fresh edges is visited from its lower one only.
-          if (b !== a && stamp[b] !== a && (fresh === null ? b > a : fresh[b] === 0 || b > a)) {
-            stamp[b] = a;
-            if (a < b ? visit(a, b) : visit(b, a)) return;
-          }
-        }
+      const count = this.partnersOf(a, fresh);
+      for (let q = 0; q < count; q++) {
+        const b = this.partners[q];
+        if (a < b ? visit(a, b) : visit(b, a)) return;
       }
     }
   }

@@ -159,7 +159,9 @@ export interface Cut {
 
 /** The polyline with every marked edge cut into PIECES equal steps of w. */
 export function cutEdges(data: ContourData, p: LoopPolyline, marked: Uint8Array): Cut {
-  let q = emptyPolyline(p.count + 64);
+  let cuts = 0;
+  for (let k = 0; k < p.count; k++) cuts += marked[k];
+  let q = emptyPolyline(p.count + (PIECES - 1) * cuts + 64);
   let origin = new Int32Array(q.x.length);
   let fresh = new Uint8Array(q.x.length);
   const coef = data.coef;

@@ -51,6 +51,11 @@ function bracketedRoot(p: Float64Array, dp: Float64Array, deg: number, lo: numbe
   return x;
 }
 
+/** rootsInInterval's derivative chain, chainBuffers[k] of length k + 1, grown as needed. */
+const chainBuffers: Float64Array[] = [new Float64Array(1)];
+/** rootsInInterval's two lists of roots, each at least as long as any list of roots yet. */
+const rootBuffers: Float64Array[] = [new Float64Array(16), new Float64Array(16)];
+
 /**
  * The real roots of c strictly inside (lo, hi), ascending. Each root lies between consecutive
  * roots of the derivative, where c is monotone, so none is missed, however close together:
@@ -59,34 +64,46 @@ function bracketedRoot(p: Float64Array, dp: Float64Array, deg: number, lo: numbe
 export function rootsInInterval(c: ArrayLike<number>, lo: number, hi: number): number[] {
   const deg = degreeOf(c);
   if (deg === 0) return [];
-  // chain[k] is the (deg − k)-th derivative, of degree k.
-  const chain: Float64Array[] = new Array(deg + 1);
-  chain[deg] = Float64Array.from({ length: deg + 1 }, (_, k) => c[k]);
+  // chain[k] is the (deg − k)-th derivative, of degree k: buffers kept between calls.
+  while (chainBuffers.length <= deg) chainBuffers.push(new Float64Array(chainBuffers.length + 1));
+  const chain = chainBuffers;
+  const top = chain[deg];
+  for (let k = 0; k <= deg; k++) top[k] = c[k];
   for (let k = deg; k > 0; k--) {
-    const d = new Float64Array(k);
-    for (let j = 1; j <= k; j++) d[j - 1] = j * chain[k][j];
-    chain[k - 1] = d;
+    const d = chain[k - 1];
+    const ck = chain[k];
+    for (let j = 1; j <= k; j++) d[j - 1] = j * ck[j];
   }
-  let roots: number[] = [];
+  if (rootBuffers[0].length < deg) {
+    rootBuffers[0] = new Float64Array(deg);
+    rootBuffers[1] = new Float64Array(deg);
+  }
+  // The roots of chain[k − 1] in roots[0 … count − 1]; those of chain[k] go to next.
+  let roots = rootBuffers[0];
+  let next = rootBuffers[1];
+  let count = 0;
   const r = -chain[1][0] / chain[1][1];
-  if (r > lo && r < hi) roots.push(r);
+  if (r > lo && r < hi) roots[count++] = r;
   for (let k = 2; k <= deg; k++) {
     const p = chain[k];
-    const next: number[] = [];
+    let found = 0;
     let a = lo;
     let fa = horner(p, 0, k, a);
-    for (let j = 0; j <= roots.length; j++) {
-      const b = j < roots.length ? roots[j] : hi;
+    for (let j = 0; j <= count; j++) {
+      const b = j < count ? roots[j] : hi;
       const fb = horner(p, 0, k, b);
       if (fa === 0) {
-        if (a > lo) next.push(a);
+        if (a > lo) next[found++] = a;
       } else if (fb !== 0 && fa < 0 !== fb < 0) {
-        next.push(bracketedRoot(p, chain[k - 1], k, a, b, fa));
+        next[found++] = bracketedRoot(p, chain[k - 1], k, a, b, fa);
       }
       a = b;
       fa = fb;
     }
+    const t = roots;
     roots = next;
+    next = t;
+    count = found;
   }
-  return roots;
+  return Array.from(roots.subarray(0, count));
 }
