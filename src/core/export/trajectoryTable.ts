@@ -11,10 +11,10 @@ import {
   allocateColumns,
   checkTrajectoryOptions,
   TRAJECTORY_COLUMNS,
-  TrajectorySampler,
   type CheckedTrajectoryOptions,
   type TrajectoryOptions,
 } from "../trajectory.ts";
+import { TrajectorySampler } from "../trajectorySampler.ts";
 import { MAX_NUMBER_BYTES, writeShortest } from "./shortestDecimal.ts";
 
 /** Rows a block: its columns and bytes stay in cache, and a string is one block's text. */
