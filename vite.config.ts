@@ -9,6 +9,9 @@ export default defineConfig({
     // so that the app runs under a strict Content-Security-Policy.
     alias: { "lil-gui/style.css": resolve(import.meta.dirname, "node_modules/lil-gui/dist/lil-gui.css") },
   },
+  // The generator worker (src/app/worker/) as a module of its own, loaded from the site's own
+  // origin next to the page's scripts: no blob: or data: URL, so a strict CSP needs nothing new.
+  worker: { format: "es" },
   build: {
     target: "es2022",
     rollupOptions: {

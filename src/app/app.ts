@@ -6,16 +6,10 @@ import { randomSeedWord, type Box, type Generated, type ParamName } from "../cor
 import { Playback, type Insets, type Scene, type Viewport } from "../render/index.ts";
 import type { EditMode } from "./edit/editMode.ts";
 import { Editing } from "./edit/editing.ts";
-import {
-  exportCoefficientCSV,
-  exportPlotterSVG,
-  exportTrajectoryCSV,
-  exportTrajectoryJSON,
-  lapDuration,
-} from "./analysis/tableExports.ts";
+import { lapDuration } from "./analysis/tableExports.ts";
 import { LegendView } from "./analysis/legendView.ts";
 import { LoopDescription } from "./describe.ts";
-import { exportCSV, exportJSON, exportPNG, exportSVG } from "./exports.ts";
+import { ExportActions } from "./exportActions.ts";
 import { buildHelp } from "./help.ts";
 import { bindKeys } from "./keyboard.ts";
 import { stageInsets } from "./layout.ts";
@@ -76,9 +70,11 @@ export class App implements PanelHost {
   private readonly url = new UrlWriter();
   private readonly toast: Toast;
   private readonly legend: LegendView;
+  readonly exports: ExportActions;
   private readonly description: LoopDescription;
   private raf = 0;
   private regeneratePending = false;
+  private computing: ReturnType<typeof setTimeout> | undefined;
   private lastReadout = -Infinity;
   private readonly editing: Editing;
   readonly edit: EditMode;
@@ -94,13 +90,27 @@ export class App implements PanelHost {
     dark: boolean,
   ) {
     this.store = new DocumentStore(makeDocument(start.params, start.seed, start.viaPoints));
-    this.loop = new LoopSource(this.store.document);
+    this.loop = new LoopSource(this.store.document, {
+      loop: () => this.loopArrived(),
+      failed: (text) => this.message(`The loop could not be generated: ${text}`),
+    });
+    this.disposers.push(() => this.loop.dispose());
     this.playback = new Playback(!reducedMotion);
     this.stage = new Stage(el, dark, { box: () => this.framedBox(), insets: (vp) => this.insets(vp) }, () =>
       this.requestDraw(),
     );
     this.stage.plots.onSeek = (t) => this.scrub(t);
     this.legend = new LegendView(el.colourLegend);
+    this.exports = new ExportActions({
+      generated: () => this.generated,
+      settings: () => this.settings.current,
+      whenSettled: (then) => this.loop.whenSettled(then),
+      canvases: () => {
+        this.drawNow(); // the file shows this very moment
+        return this.stage.painter.canvases();
+      },
+      message: (text) => this.message(text),
+    });
     this.description = new LoopDescription(el.description, el.announce);
     this.disposers.push(() => this.description.dispose());
     this.toast = new Toast(el.toast);
@@ -235,39 +245,6 @@ export class App implements PanelHost {
     this.stage.reset();
   }
 
-  exportPNG(): void {
-    this.drawNow(); // the file shows this very moment
-    exportPNG(this.stage.painter.canvases(), this.generated.seed).catch((error: Error) => this.message(error.message));
-  }
-
-  exportSVG(): void {
-    this.guard(() => exportSVG(this.generated, this.settings.current));
-  }
-
-  exportJSON(): void {
-    this.guard(() => exportJSON(this.generated));
-  }
-
-  exportCSV(): void {
-    this.guard(() => exportCSV(this.generated, this.settings.current));
-  }
-
-  exportTrajectoryCSV(): void {
-    this.guard(() => exportTrajectoryCSV(this.generated, this.settings.current.tables));
-  }
-
-  exportTrajectoryJSON(): void {
-    this.guard(() => exportTrajectoryJSON(this.generated, this.settings.current.tables));
-  }
-
-  exportCoefficientCSV(): void {
-    this.guard(() => exportCoefficientCSV(this.generated));
-  }
-
-  exportPlotterSVG(): void {
-    this.guard(() => exportPlotterSVG(this.generated, this.settings.current.tables));
-  }
-
   period(): number {
     return this.generated.contour.period;
   }
@@ -306,14 +283,6 @@ export class App implements PanelHost {
 
   // ---- internals ----
 
-  private guard(run: () => void): void {
-    try {
-      run();
-    } catch (error) {
-      this.message(`Export failed: ${(error as Error).message}`);
-    }
-  }
-
   private step(direction: -1 | 1, big: boolean): void {
     if (this.playback.playing) this.togglePlay();
     const T = this.scene.contour.stepSize;
@@ -343,6 +312,19 @@ export class App implements PanelHost {
 
   private regenerate(): void {
     if (this.loop.update(this.store.document)) this.showLoop();
+    else if (this.loop.pending) {
+      // A large loop in the worker: the readout says so if it takes a while.
+      clearTimeout(this.computing);
+      this.computing = setTimeout(() => this.updateReadout(), 150);
+    }
+  }
+
+  /** The worker's loop for the newest document is in. */
+  private loopArrived(): void {
+    clearTimeout(this.computing);
+    this.showLoop();
+    this.updateReadout();
+    this.requestDraw();
   }
 
   /** The loop source has a new loop: everything that shows it follows. */
@@ -407,12 +389,14 @@ export class App implements PanelHost {
     const lap = lapDuration(this.generated, this.settings.current.tables);
     // The lap's own seconds only when they differ from n·T: the t readout already says n·T.
     const own = lap === c.period ? "" : ` · lap ${digits(lap)} s`;
-    this.el.readout.textContent = `seed ${seed} · n = ${c.viaPointCount} · t = ${digits(this.playback.t)} of ${digits(c.period)}${own} · L = ${digits(c.length)}`;
+    const computing = this.loop.pending ? " · computing…" : "";
+    this.el.readout.textContent = `seed ${seed} · n = ${c.viaPointCount} · t = ${digits(this.playback.t)} of ${digits(c.period)}${own} · L = ${digits(c.length)}${computing}`;
   }
 
   /** Stops listening to the page (tests, and a future embedding of the app). */
   dispose(): void {
     this.disposed = true;
+    clearTimeout(this.computing);
     cancelAnimationFrame(this.raf);
     this.raf = 0;
     for (const dispose of this.disposers.splice(0)) dispose();
@@ -438,6 +422,7 @@ export class App implements PanelHost {
       edit: this.edit,
       canvas: this.el.moving,
       scene: () => this.scene,
+      pending: () => this.loop.pending,
       renderNow: () => this.renderNow(),
       togglePlay: () => this.togglePlay(),
       requestDraw: () => this.requestDraw(),

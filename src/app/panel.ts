@@ -10,6 +10,7 @@ import { isDecimalNumber } from "../core/internal.ts";
 import { SPEED_RANGE, type DisplayOptions, type Pacing, type Playback } from "../render/index.ts";
 import { TableFields, type TableFieldsHost } from "./analysis/tableFields.ts";
 import type { EditMode } from "./edit/editMode.ts";
+import type { ExportActions } from "./exportActions.ts";
 import { SVG_HINT } from "./exports.ts";
 import type { ViewSettings } from "./state.ts";
 import type { DocumentStore } from "./store/index.ts";
@@ -19,6 +20,7 @@ import type { Settings } from "./store/settings.ts";
 export const PANEL_WIDTH = 300;
 
 export interface PanelHost extends TableFieldsHost {
+  readonly exports: ExportActions;
   readonly store: DocumentStore;
   readonly settings: Settings<ViewSettings>;
   /** Read for what the fields show; speed and pacing are set on it directly. */
@@ -30,10 +32,6 @@ export interface PanelHost extends TableFieldsHost {
   undo(): void;
   redo(): void;
   fit(): void;
-  exportPNG(): void;
-  exportSVG(): void;
-  exportJSON(): void;
-  exportCSV(): void;
   openJSON(): void;
   copyLink(): void;
   embed(): void;
@@ -94,10 +92,10 @@ export class Panel {
       redo: () => host.redo(),
       play: () => host.togglePlay(),
       fit: () => host.fit(),
-      png: () => host.exportPNG(),
-      svg: () => host.exportSVG(),
-      json: () => host.exportJSON(),
-      csv: () => host.exportCSV(),
+      png: () => host.exports.png(),
+      svg: () => host.exports.svg(),
+      json: () => host.exports.json(),
+      csv: () => host.exports.csv(),
       open: () => host.openJSON(),
       link: () => host.copyLink(),
       embed: () => host.embed(),

@@ -16,6 +16,8 @@ export interface AppSnapshot {
   frames: number;
   seed: string;
   period: number;
+  /** A newer document's loop is being generated in the worker (the loop drawn is the previous one). */
+  pending: boolean;
   canvas: { width: number; height: number; cssWidth: number; cssHeight: number; dpr: number };
 }
 
@@ -28,6 +30,8 @@ export interface ProbeHost {
   /** The canvas that takes input (on top of the others, the same size). */
   readonly canvas: HTMLCanvasElement;
   scene(): Scene;
+  /** Whether a newer document's loop is being generated. */
+  pending(): boolean;
   renderNow(): void;
   togglePlay(): void;
   requestDraw(): void;
@@ -48,6 +52,7 @@ export class Probe {
       frames: stage.frames,
       seed: store.document.seed,
       period: this.host.scene().contour.period,
+      pending: this.host.pending(),
       canvas: { width: canvas.width, height: canvas.height, cssWidth: vp.width, cssHeight: vp.height, dpr: vp.dpr },
     };
   }

@@ -5,6 +5,7 @@
 import type GUI from "lil-gui";
 import type { Controller } from "lil-gui";
 import { isDecimalNumber } from "../../core/internal.ts";
+import type { ExportActions } from "../exportActions.ts";
 import type { Settings } from "../store/settings.ts";
 import type { TableSettings, ViewSettings } from "../state.ts";
 
@@ -13,10 +14,7 @@ export interface TableFieldsHost {
   /** n·T of the loop shown: the lap duration's default and its range's centre. */
   period(): number;
   message(text: string): void;
-  exportTrajectoryCSV(): void;
-  exportTrajectoryJSON(): void;
-  exportCoefficientCSV(): void;
-  exportPlotterSVG(): void;
+  readonly exports: Pick<ExportActions, "trajectoryCSV" | "trajectoryJSON" | "coefficientCSV" | "plotterSVG">;
 }
 
 interface NumberRule {
@@ -65,10 +63,10 @@ export class TableFields {
     const current = host.settings.current.tables;
     this.fields = { ...current, lap: current.lapDuration ?? host.period() };
     const actions = {
-      csv: () => host.exportTrajectoryCSV(),
-      json: () => host.exportTrajectoryJSON(),
-      coefficients: () => host.exportCoefficientCSV(),
-      plotter: () => host.exportPlotterSVG(),
+      csv: () => host.exports.trajectoryCSV(),
+      json: () => host.exports.trajectoryJSON(),
+      coefficients: () => host.exports.coefficientCSV(),
+      plotter: () => host.exports.plotterSVG(),
       ownLap: () => this.set({ lapDuration: null }),
     };
     this.number(

@@ -1,0 +1,122 @@
+// The page's side of the generator worker: numbered requests, latest wins (a reply to anything
+// but the newest request is dropped, and a request that has not started yet is replaced), the
+// result's buffers taken over as they arrive (transferred, not copied). When no worker can be
+// made, or the one made fails to load, the same job runs here instead: the loop still comes,
+// only the page waits for it.
+
+import { generate, generatedFromData, type Generated } from "../../core/index.ts";
+import { LatestWins } from "./latest.ts";
+import type { GenerateReply, GenerateRequest } from "./protocol.ts";
+
+export type GenerateJob = Omit<GenerateRequest, "id">;
+
+export interface BridgeEvents<J extends GenerateJob> {
+  /** The newest request's loop, and that request. */
+  result(generated: Generated, job: J): void;
+  /** The newest request failed: the message says why. */
+  failed(message: string, job: J): void;
+}
+
+/** The worker, bundled by Vite as a module worker next to the page's scripts (any sub-path). */
+function makeGeneratorWorker(): Worker {
+  return new Worker(new URL("./generator.worker.ts", import.meta.url), { type: "module" });
+}
+
+export class GeneratorBridge<J extends GenerateJob> {
+  private worker: Worker | null = null;
+  private readonly latest = new LatestWins<J>();
+  /** A job to run in the page (the worker was lost), until it runs or is cancelled. */
+  private here: J | null = null;
+  private disposed = false;
+
+  constructor(
+    private readonly events: BridgeEvents<J>,
+    make: () => Worker = makeGeneratorWorker,
+  ) {
+    try {
+      const worker = make();
+      worker.addEventListener("message", (event: MessageEvent<GenerateReply>) => this.reply(event.data));
+      worker.addEventListener("error", (event) => {
+        event.preventDefault();
+        this.lost();
+      });
+      worker.addEventListener("messageerror", () => this.lost());
+      this.worker = worker;
+    } catch {
+      this.worker = null;
+    }
+  }
+
+  /** Whether requests go to a worker (otherwise the caller generates in the page). */
+  get available(): boolean {
+    return this.worker !== null;
+  }
+
+  /** Whether the newest request's reply is awaited. */
+  get pending(): boolean {
+    return this.latest.pending || this.here !== null;
+  }
+
+  request(job: J): void {
+    if (this.worker === null) return this.runHere(job);
+    const send = this.latest.submit(job);
+    if (send !== null) this.post(send.id, send.job);
+  }
+
+  /** The reply to the requests so far is no longer wanted (the caller has its loop). */
+  cancel(): void {
+    this.latest.cancel();
+    this.here = null;
+  }
+
+  dispose(): void {
+    this.disposed = true;
+    this.cancel();
+    this.worker?.terminate();
+    this.worker = null;
+  }
+
+  private post(id: number, job: J): void {
+    const request: GenerateRequest = { id, params: job.params, seed: job.seed, viaPoints: job.viaPoints };
+    try {
+      this.worker!.postMessage(request);
+    } catch {
+      this.lost();
+    }
+  }
+
+  private reply(reply: GenerateReply): void {
+    const { accept, job, send } = this.latest.settle(reply.id);
+    if (send !== null) this.post(send.id, send.job);
+    if (!accept || job === null || this.disposed) return;
+    if (!reply.ok) return this.events.failed(reply.message, job);
+    let generated: Generated;
+    try {
+      generated = generatedFromData(reply.data);
+    } catch (error) {
+      return this.events.failed((error as Error).message, job);
+    }
+    this.events.result(generated, job);
+  }
+
+  /** The worker died or never loaded: from now on, generate here. */
+  private lost(): void {
+    this.worker?.terminate();
+    this.worker = null;
+    const job = this.latest.abandon();
+    if (job !== null) this.runHere(job);
+  }
+
+  private runHere(job: J): void {
+    this.here = job;
+    setTimeout(() => {
+      if (this.here !== job || this.disposed) return;
+      this.here = null;
+      try {
+        this.events.result(generate(job.params, job.seed, job.viaPoints), job);
+      } catch (error) {
+        this.events.failed((error as Error).message, job);
+      }
+    }, 0);
+  }
+}
