@@ -2,6 +2,7 @@
 // where the scroll box shows them: 10^4 segments make 2·10^4 rows.
 
 import type { Contour } from "../core/index.ts";
+import { scrollTable } from "./scrollTable.ts";
 
 const ROW_HEIGHT = 18;
 const OVERSCAN = 8;
@@ -22,24 +23,12 @@ export class CoefficientTable {
   private shown = "";
 
   constructor(root: HTMLElement) {
-    this.summary = document.createElement("p");
-    this.summary.className = "coef-summary";
-    const header = document.createElement("div");
-    header.className = "coef-row coef-head";
-    for (const name of COLUMNS) {
-      const cell = document.createElement("span");
-      cell.textContent = name;
-      header.append(cell);
-    }
-    this.scroller = document.createElement("div");
-    this.scroller.className = "coef-scroll";
-    this.spacer = document.createElement("div");
-    this.spacer.className = "coef-spacer";
-    this.rows = document.createElement("div");
-    this.rows.className = "coef-rows";
-    this.spacer.append(this.rows);
-    this.scroller.append(this.spacer);
-    root.append(this.summary, header, this.scroller);
+    ({
+      summary: this.summary,
+      scroller: this.scroller,
+      spacer: this.spacer,
+      rows: this.rows,
+    } = scrollTable(root, "coef-row", COLUMNS));
     this.scroller.addEventListener("scroll", () => this.render());
   }
 

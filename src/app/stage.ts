@@ -16,20 +16,14 @@ import {
   type View,
   type Viewport,
 } from "../render/index.ts";
-import { PlotsPanel } from "./plotsPanel.ts";
+import { PlotsPanel, type PlotsElements } from "./plotsPanel.ts";
 import type { ViewControl } from "./pointer/panZoom.ts";
 
-export interface StageElements {
+export interface StageElements extends PlotsElements {
   /** Stacked canvases: the curve (opaque), the marks, the moving parts (on top, takes input). */
   stage: HTMLCanvasElement;
   marks: HTMLCanvasElement;
   moving: HTMLCanvasElement;
-  plots: HTMLElement;
-  plotCanvas: HTMLCanvasElement;
-  analysisCanvas: HTMLCanvasElement;
-  againstLength: HTMLInputElement;
-  coefficients: HTMLElement;
-  stats: HTMLElement;
 }
 
 /** What the view fits: a world box, inside the viewport less the room that panels take. */

@@ -5,6 +5,7 @@
 
 import type { ViaPoint } from "../../core/index.ts";
 import { isDecimalNumber } from "../../core/internal.ts";
+import { scrollTable } from "../scrollTable.ts";
 import { VIA_FIELDS, type ViaField } from "../store/index.ts";
 
 const ROW_HEIGHT = 22;
@@ -36,24 +37,12 @@ export class ViaTable {
     root: HTMLElement,
     private readonly host: ViaTableHost,
   ) {
-    this.summary = document.createElement("p");
-    this.summary.className = "coef-summary";
-    const header = document.createElement("div");
-    header.className = "via-row coef-head";
-    for (const name of ["#", ...VIA_FIELDS]) {
-      const cell = document.createElement("span");
-      cell.textContent = name;
-      header.append(cell);
-    }
-    this.scroller = document.createElement("div");
-    this.scroller.className = "coef-scroll";
-    this.spacer = document.createElement("div");
-    this.spacer.className = "coef-spacer";
-    this.rowBox = document.createElement("div");
-    this.rowBox.className = "coef-rows";
-    this.spacer.append(this.rowBox);
-    this.scroller.append(this.spacer);
-    root.append(this.summary, header, this.scroller);
+    ({
+      summary: this.summary,
+      scroller: this.scroller,
+      spacer: this.spacer,
+      rows: this.rowBox,
+    } = scrollTable(root, "via-row", ["#", ...VIA_FIELDS]));
     this.scroller.addEventListener("scroll", () => this.render());
   }
 
