@@ -12,7 +12,7 @@ import { LoopDescription } from "./describe.ts";
 import { ExportActions } from "./exportActions.ts";
 import { buildHelp } from "./help.ts";
 import { bindKeys } from "./keyboard.ts";
-import { stageInsets } from "./layout.ts";
+import { compactInsets, isCompact, stageInsets } from "./layout.ts";
 import { Toast, hideNotice, showNotice } from "./notice.ts";
 import { PANEL_WIDTH, Panel, type PanelHost } from "./panel.ts";
 import { PanZoomTool } from "./pointer/panZoom.ts";
@@ -40,6 +40,9 @@ export interface AppElements extends StageElements {
   unshifted: HTMLInputElement;
   guiHost: HTMLElement;
   viaTable: HTMLElement;
+  /** The status line and the compact layout's bar of buttons: what a phone-sized view keeps clear. */
+  status?: HTMLElement;
+  compactBar?: HTMLElement;
 }
 
 /**
@@ -346,6 +349,11 @@ export class App implements PanelHost {
   }
 
   private insets(viewport: Viewport): Insets {
+    // Phone sizes: the drawer and the plots open over the loop (the view stays when they do).
+    if (isCompact()) {
+      const rect = (el?: HTMLElement) => el?.getBoundingClientRect() ?? null;
+      return compactInsets(viewport, rect(this.el.status), rect(this.el.compactBar));
+    }
     // Before the panel exists: where it is going to be (fixed at the top right, PANEL_WIDTH wide).
     const panel = this.panel?.gui.domElement.getBoundingClientRect() ?? {
       width: PANEL_WIDTH,

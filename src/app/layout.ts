@@ -25,3 +25,32 @@ export function stageInsets(viewport: Viewport, panel: EdgeRect, plots: EdgeRect
   if (viewport.width - insets.left - insets.right < 0.45 * viewport.width) insets.left = insets.right = 0;
   return insets;
 }
+
+/**
+ * Phones, landscape phones and small tablets: below 720 CSS px wide or 560 high the loop gets the
+ * screen; the panel and the plots are overlays that open on demand (drawer.ts). The same query
+ * as the stylesheet's.
+ */
+export const COMPACT_QUERY = "(max-width: 719.98px), (max-height: 559.98px)";
+
+export function isCompact(): boolean {
+  return typeof matchMedia === "function" && matchMedia(COMPACT_QUERY).matches;
+}
+
+export interface EdgeBand {
+  readonly top: number;
+  readonly bottom: number;
+}
+
+/**
+ * On a compact screen: the panel and the plots open over the loop, so they take no room (opening
+ * them leaves the view where it is); only the status line across the top (`status`, one or two
+ * lines) and the bar of buttons at the bottom (`bar`) are kept clear. Null: not shown.
+ */
+export function compactInsets(viewport: Viewport, status: EdgeBand | null, bar: EdgeBand | null): Insets {
+  const top =
+    status !== null && status.bottom > status.top ? Math.min(status.bottom + GAP / 2, viewport.height / 3) : 0;
+  const bottom =
+    bar !== null && bar.bottom > bar.top ? Math.min(viewport.height - bar.top + GAP / 2, viewport.height / 3) : 0;
+  return { top: Math.max(0, top), right: 0, bottom: Math.max(0, bottom), left: 0 };
+}

@@ -3,6 +3,7 @@
 import "lil-gui/style.css";
 import "./styles.css";
 import { App, type AppElements } from "./app.ts";
+import { CompactToggles } from "./drawer.ts";
 import { readUrl } from "./url.ts";
 
 function element<T extends HTMLElement>(id: string): T {
@@ -32,6 +33,8 @@ const elements: AppElements = {
   coefficients: element("coefficients-body"),
   guiHost: element("gui-host"),
   viaTable: element("via-body"),
+  status: element("status"),
+  compactBar: element("compact-bar"),
 };
 
 const dark = window.matchMedia("(prefers-color-scheme: dark)");
@@ -40,6 +43,13 @@ const applyScheme = () => {
   document.documentElement.dataset.theme = dark.matches ? "dark" : "light";
 };
 applyScheme();
+
+// Phone sizes: the panel is a drawer and the plots fold (both closed at first; see drawer.ts).
+new CompactToggles({
+  root: document.documentElement,
+  controlsButton: element("controls-button"),
+  plotsButton: element("plots-button"),
+});
 
 const app = new App(elements, readUrl(location.search), reducedMotion, dark.matches);
 dark.addEventListener("change", () => {

@@ -19,6 +19,8 @@ function button(label: string, title: string, onClick: () => void): HTMLButtonEl
 }
 
 export class Controls {
+  /** The bottom strip holding both: the link wraps above the bar when a narrow frame has no room. */
+  readonly dock: HTMLDivElement;
   readonly bar: HTMLDivElement;
   readonly link: HTMLAnchorElement;
   private readonly play: HTMLButtonElement;
@@ -47,6 +49,10 @@ export class Controls {
     this.link.textContent = "Open in app";
     this.link.target = "_blank";
     this.link.rel = "noopener";
+
+    this.dock = document.createElement("div");
+    this.dock.className = "dock";
+    this.dock.append(this.bar, this.link);
   }
 
   show(controls: boolean, playing: boolean, speed: number): void {

@@ -25,6 +25,7 @@ import { OBSERVED_ATTRIBUTES, readAttributes, type ThemeChoice, type WidgetConfi
 import { ConsoleOnce } from "./consoleOnce.ts";
 import { contourChangeDetail, type ContourChangeDetail } from "./contourChange.ts";
 import { Controls, type ControlsHost } from "./controls.ts";
+import { WidgetDescription } from "./describe.ts";
 import { LEGEND_HEIGHT, Legend } from "./legend.ts";
 import { installReflectedProperties } from "./properties.ts";
 import { applyStyles } from "./styles.ts";
@@ -74,6 +75,8 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   /** The play / new seed / speed bar and the app link (not `controls`: that is the attribute). */
   private readonly controlBar: Controls;
   private readonly legend = new Legend();
+  /** The canvas's name, hidden description and live region. */
+  private readonly a11y: WidgetDescription;
   private readonly visibility: Visibility;
   private resizeObserver: ResizeObserver | null = null;
   private darkQuery: MediaQueryList | null = null;
@@ -102,22 +105,17 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     applyStyles(root);
     this.frameEl = document.createElement("div");
     this.frameEl.className = "frame";
-    const canvas = (label?: string) => {
-      const c = document.createElement("canvas");
-      if (label === undefined) c.setAttribute("aria-hidden", "true");
-      else {
-        c.setAttribute("role", "img");
-        c.setAttribute("aria-label", label);
-      }
-      this.frameEl.append(c);
-      return c;
-    };
-    // Three stacked layers, as in the app: a frame repaints only the moving point's area.
+    const canvas = () => this.frameEl.appendChild(document.createElement("canvas"));
+    // Three stacked layers, as in the app: a frame repaints only the moving point's area. The top
+    // one is the image a screen reader meets; the others are hidden from it.
     const curve = canvas(),
       marks = canvas(),
-      moving = canvas("A closed quintic loop, traced by a moving point");
+      moving = canvas();
+    curve.setAttribute("aria-hidden", "true");
+    marks.setAttribute("aria-hidden", "true");
+    this.a11y = new WidgetDescription(moving, (run) => this.guard(run));
     this.controlBar = new Controls(this);
-    this.frameEl.append(this.legend.element, this.controlBar.bar, this.controlBar.link);
+    this.frameEl.append(this.legend.element, this.controlBar.dock, this.a11y.description, this.a11y.live);
     root.append(this.frameEl);
     this.visibility = new Visibility(this, (visible) => this.guard(() => this.visibilityChanged(visible)));
     const layers = findLayerContexts(curve, marks, moving);
@@ -155,6 +153,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
       this.resizeObserver = null;
       this.darkQuery?.removeEventListener("change", this.schemeChanged);
       this.darkQuery = null;
+      this.a11y.cancel();
     });
   }
 
@@ -277,6 +276,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     this.controlBar.show(d.controls, this.playback.playing, d.speed);
     this.controlBar.setLink(this.appHref(config, key));
     this.requestFrame();
+    this.a11y.changed(changed ? this.generated : null, reading.problems);
     if (changed && this.generated !== null) {
       const detail = contourChangeDetail(this.generated, key);
       this.dispatchEvent(

@@ -33,6 +33,13 @@ describe("accessibility (axe-core, wcag2a/2aa/21aa/22aa)", () => {
         });
         try {
           const { page } = app;
+          // Phone size: the panel is a drawer, closed at first; checked closed, then opened.
+          const controls = page.locator("#controls-button");
+          if (await controls.isVisible()) {
+            await page.waitForSelector(".lil-gui.lil-root", { state: "attached" });
+            expect(await axeViolations(page)).toEqual([]);
+            await controls.click();
+          }
           await page.waitForSelector(".lil-gui.lil-root");
           expect(await axeViolations(page)).toEqual([]);
           await page.locator(".lil-gui.lil-root > .lil-title").click();

@@ -1,5 +1,7 @@
-// The view tool: wheel zoom (a trackpad pinch arrives as a ctrl-wheel), drag to pan, two-finger
-// pinch about the fingers' midpoint, double-click to reset. It takes every pointer offered.
+// The view tool: wheel zoom (a trackpad pinch arrives as a ctrl-wheel), drag (or one finger) to
+// pan, two fingers to pinch-zoom about their midpoint (which also pans as it moves), double-click
+// or double tap (tools.ts tells a double tap) to reset. It takes every pointer offered; a third
+// finger is held but moves nothing until only two are left.
 
 import { panBy, zoomAt, type View, type Viewport } from "../../render/index.ts";
 import type { CanvasPoint, PointerTool } from "./tools.ts";
@@ -63,7 +65,8 @@ export class PanZoomTool implements PointerTool {
 
   up(event: PointerEvent): void {
     this.pointers.delete(event.pointerId);
-    if (this.pointers.size < 2) this.pinchDistance = null;
+    // Two left (a third finger lifted): the pinch goes on from where these two are now.
+    this.pinchDistance = this.pointers.size === 2 ? this.spread() : null;
   }
 
   doubleClick(): boolean {
