@@ -110,6 +110,7 @@ export class App implements PanelHost {
       whenSettled: (then) => this.loop.whenSettled(then),
       canvases: () => {
         this.drawNow(); // the file shows this very moment
+        this.stage.painter.finish(); // a large loop's curve may still be stroking over frames
         return this.stage.painter.canvases();
       },
       message: (text) => this.message(text),

@@ -2,10 +2,11 @@
 // points, then prepared for drawing. A hand edit that keeps the count and the parameters rebuilds
 // only the segments next to the via points that moved (core's withViaPoints, bit-identical to a
 // full build), so a drag at n = 10 000 costs a few segments, not the loop. A full generation
-// of a large loop runs in a worker (./worker/): the loop shown stays until the new one arrives,
-// and only the newest document's loop is taken.
+// of a large loop runs in a worker (./worker/), which flattens it for drawing too: the loop shown
+// stays until the new one arrives, and only the newest document's loop is taken.
 
 import { generate, withViaPoints, type Generated, type ParamName } from "../core/index.ts";
+import { seedAnalysisTable } from "../render/analysisSeries.ts";
 import { prepareScene, type Scene } from "../render/index.ts";
 import type { LoopDocument } from "./store/index.ts";
 import { GeneratorBridge, type GenerateJob } from "./worker/bridge.ts";
@@ -112,9 +113,10 @@ export class LoopSource {
   /** The bridge, made on first use; null when no worker can run here. */
   private worker(): GeneratorBridge<Job> | null {
     this.bridge ??= new GeneratorBridge<Job>({
-      result: (generated, job) => {
+      result: (generated, job, seeds) => {
         this.result = generated;
-        this.prepared = prepareScene(generated);
+        this.prepared = prepareScene(generated, undefined, seeds.polylines);
+        if (seeds.analysis !== null) seedAnalysisTable(this.prepared, seeds.analysis);
         this.doc = job.doc;
         this.settle();
         this.events!.loop();

@@ -103,6 +103,8 @@ export class Stage implements ViewControl {
     edit: EditOverlay | null = null,
   ): void {
     this.painter.draw({ scene, view: this.view, t, options, theme: this.theme, edit });
+    // A large loop's curve takes a few frames to stroke (so that none of them blocks the page).
+    if (this.painter.unfinished) this.requestDraw();
     if (plots) {
       const shown = this.plotScene(scene, edit);
       const started = performance.now();

@@ -2,7 +2,7 @@
 // from one dense trajectory table per scene (core's sampleTrajectory, by time, which carries s
 // too, so the same samples plot against t or against arc length).
 
-import { sampleTrajectory, type Trajectory } from "../core/index.ts";
+import { sampleTrajectory, type Contour, type Trajectory } from "../core/index.ts";
 import type { PlotSeries, SeriesSamples } from "./plots.ts";
 import type { Scene } from "./scene.ts";
 
@@ -14,15 +14,26 @@ const MAX_ROWS = 200_000;
 
 const tables = new WeakMap<Scene, Trajectory>();
 
+/** The dense table of a contour (what analysisTable keeps; the generator worker makes it too). */
+export function sampleAnalysisTable(contour: Contour): Trajectory {
+  const count = Math.min(MAX_ROWS, Math.max(MIN_ROWS, ROWS_PER_SEGMENT * contour.viaPointCount));
+  return sampleTrajectory(contour, { count, by: "time" });
+}
+
 /** The scene's dense table, sampled once and kept with the scene. */
 export function analysisTable(scene: Scene): Trajectory {
   let table = tables.get(scene);
   if (table === undefined) {
-    const count = Math.min(MAX_ROWS, Math.max(MIN_ROWS, ROWS_PER_SEGMENT * scene.contour.viaPointCount));
-    table = sampleTrajectory(scene.contour, { count, by: "time" });
+    table = sampleAnalysisTable(scene.contour);
     tables.set(scene, table);
   }
   return table;
+}
+
+/** `table`, sampleAnalysisTable of this scene's loop made elsewhere, is the scene's table. */
+export function seedAnalysisTable(scene: Scene, table: Trajectory): void {
+  if (table.by !== "time" || table.t.length !== table.count || table.speed.length !== table.count) return;
+  tables.set(scene, Object.freeze(table));
 }
 
 /** Smallest and largest value of a column, NaN (no value) left out; 0, 0 when none has one. */

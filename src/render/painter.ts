@@ -2,7 +2,10 @@
 // (curve, marks, moving parts) it redraws the curve and the marks only when what they show
 // changes, the pen-mode curve grows incrementally, and a frame clears and redraws only the
 // moving parts' own area: software rasterizers (no GPU) fill a 4K canvas in milliseconds,
-// so a frame must not touch every pixel. Given one canvas, it draws everything every frame
+// so a frame must not touch every pixel. A curve of very many points (n = 10 000: over half a
+// million) is stroked into its layer over several frames, CURVE_POINTS_PER_FRAME at a time, so
+// that no frame blocks the page; `unfinished` says when another frame is needed, and finish()
+// draws the rest at once (what a PNG export should call before it reads the canvases). Given one canvas, it draws everything every frame
 // (small pictures, e.g. an embedded widget).
 
 import { colourAtIndex, strokeColoured } from "./colourRuns.ts";
@@ -33,6 +36,11 @@ export interface Frame {
 /** Flattening tolerance in CSS pixels. */
 export const TOLERANCE_PX = 0.3;
 const TRAIL_CHUNKS = 8;
+/**
+ * Curve points stroked into the cached curve layer per frame, at most: about 25 ms in a
+ * software rasterizer. Loops of up to about n = 1000 have fewer and are drawn in one frame.
+ */
+export const CURVE_POINTS_PER_FRAME = 65_536;
 
 const CURVE_OPTIONS = layerOptions("curve");
 const MARKS_OPTIONS = layerOptions("marks");
@@ -120,6 +128,9 @@ export class ContourPainter {
   private marks = blank();
   private readonly dirty = new Float64Array(4);
   private readonly point = new Float64Array(2);
+  /** The curve layer still lacks part of the curve (or, pen mode, of the trace so far). */
+  private partial = false;
+  private lastFrame: Frame | null = null;
 
   constructor(target: Ctx2D | PainterLayers) {
     this.single = !("curve" in target);
@@ -135,6 +146,34 @@ export class ContourPainter {
   /** The canvases it draws on, bottom to top (one when it was given one): what a PNG composites. */
   canvases(): LayerCanvas[] {
     return this.contexts().map((ctx) => ctx.canvas);
+  }
+
+  /** Whether the last frame left part of the curve to the next ones: draw another frame. */
+  get unfinished(): boolean {
+    return this.partial;
+  }
+
+  /** Draws the last frame again until the curve layer holds all of it. */
+  finish(): void {
+    for (let guard = 0; this.partial && this.lastFrame !== null && guard < 10_000; guard++) this.draw(this.lastFrame);
+  }
+
+  /**
+   * Strokes points from..to of the curve into its layer, or (a layered painter, a long run)
+   * the first CURVE_POINTS_PER_FRAME of them; returns the index it got to.
+   */
+  private strokeCurve(
+    s: Surface,
+    scene: Scene,
+    line: ScenePolyline,
+    from: number,
+    to: number,
+    options: DisplayOptions,
+    theme: Theme,
+  ): number {
+    const end = this.single ? to : Math.min(to, from + CURVE_POINTS_PER_FRAME);
+    strokeRange(s, scene, line, from, end, options, theme, theme.curve);
+    return end;
   }
 
   /** Sizes the canvases to the viewport at device resolution. */
@@ -157,6 +196,7 @@ export class ContourPainter {
   invalidate(): void {
     this.curve = blank();
     this.marks = blank();
+    this.partial = false;
     this.dirty[0] = this.dirty[1] = -Infinity;
     this.dirty[2] = this.dirty[3] = Infinity;
   }
@@ -200,22 +240,36 @@ export class ContourPainter {
       curveCtx.fillStyle = theme.background;
       curveCtx.fillRect(0, 0, width, height);
     };
+    // drawnTo: how far the layer holds the curve (all of it but for a large loop's first frames).
+    const wanted = pen ? tracerIndex : line.count - 1;
     if (pen) {
       if (curveValid && tracerIndex >= drawnCurve.drawnTo) {
         if (tracerIndex > drawnCurve.drawnTo)
-          strokeRange(surface(curveCtx), scene, line, drawnCurve.drawnTo, tracerIndex, options, theme, theme.curve);
-        drawnCurve.drawnTo = tracerIndex;
+          drawnCurve.drawnTo = this.strokeCurve(
+            surface(curveCtx),
+            scene,
+            line,
+            drawnCurve.drawnTo,
+            tracerIndex,
+            options,
+            theme,
+          );
       } else {
         paintBackground();
-        strokeRange(surface(curveCtx), scene, line, 0, tracerIndex, options, theme, theme.curve);
-        this.curve = drawnFrom(frame, width, height, line, tracerIndex);
+        const to = this.strokeCurve(surface(curveCtx), scene, line, 0, tracerIndex, options, theme);
+        this.curve = drawnFrom(frame, width, height, line, to);
       }
     } else if (!curveValid) {
       paintBackground();
+      let to = wanted;
       if (live !== null) strokeStill(surface(curveCtx), scene, line, live, options, theme);
-      else strokeRange(surface(curveCtx), scene, line, 0, line.count - 1, options, theme, theme.curve);
-      this.curve = drawnFrom(frame, width, height, line, 0, live);
+      else to = this.strokeCurve(surface(curveCtx), scene, line, 0, wanted, options, theme);
+      this.curve = drawnFrom(frame, width, height, line, to, live);
+    } else if (live === null && drawnCurve.drawnTo < wanted) {
+      drawnCurve.drawnTo = this.strokeCurve(surface(curveCtx), scene, line, drawnCurve.drawnTo, wanted, options, theme);
     }
+    this.partial = !this.single && this.curve.drawnTo < wanted;
+    this.lastFrame = frame;
 
     // Marks: via-point box, via points and numbers, random points (a drag: the still ones).
     if (

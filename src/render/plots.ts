@@ -5,7 +5,7 @@
 // are drawn once into a layer; a frame adds only the cursor.
 
 import { createLayer, type Ctx2D, type Layer } from "./layer.ts";
-import type { Scene } from "./scene.ts";
+import { plotTolerance, type Scene } from "./scene.ts";
 import type { Theme } from "./theme.ts";
 import type { Viewport } from "./view.ts";
 
@@ -55,9 +55,8 @@ function coordinateSeries(axis: 0 | 1, label: string, colour: (theme: Theme) => 
       return scratch[axis];
     },
     samples(scene) {
-      const b = scene.contour.bounds;
       // Far finer than a pixel column of any plot: the envelope is then the curve's own.
-      const line = scene.polyline(Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-9) / 4000);
+      const line = scene.polyline(plotTolerance(scene.contour));
       return { count: line.count, t: line.t, data: line.xy, offset: axis, stride: 2 };
     },
   };

@@ -36,6 +36,40 @@ export interface Scene {
   polylines(): ReadonlyMap<number, ScenePolyline>;
 }
 
+/** The exponent of the power-of-two tolerance a scene flattens `tolerance` to. */
+export function toleranceExponent(tolerance: number): number {
+  return Math.floor(Math.log2(Math.max(tolerance, 1e-12)));
+}
+
+/**
+ * A tolerance far finer than a pixel column of any plot of x(t) or y(t): the plots' samples
+ * (plots.ts), which depend on the loop alone, so that a worker can flatten them in advance.
+ */
+export function plotTolerance(contour: Contour): number {
+  const b = contour.bounds;
+  return Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-9) / 4000;
+}
+
+/**
+ * The tolerances worth flattening before a large loop reaches the page (the generator worker
+ * does): the plots' samples and one step coarser, which is what a view fitted to a window
+ * about 1300 CSS pixels across asks for; a fitted view a little larger or smaller uses one of
+ * them meanwhile (Scene.polyline).
+ */
+export function seedTolerances(contour: Contour): number[] {
+  const e = toleranceExponent(plotTolerance(contour));
+  return [2 ** e, 2 ** (e + 1)];
+}
+
+/** `contour` flattened for a scene to `tolerance` (a power of two); RangeError past the cap. */
+export function scenePolyline(contour: Contour, tolerance: number): ScenePolyline {
+  return withStarts(flattenContour(contour, tolerance, MAX_POLYLINE_POINTS), contour, tolerance);
+}
+
+function withStarts(line: Polyline, contour: Contour, tolerance: number): ScenePolyline {
+  return { ...line, tolerance, segmentStart: segmentStarts(line, contour.viaPointCount, contour.stepSize) };
+}
+
 // A polyline much above this many points is not worth it: screens show no more detail.
 const MAX_POLYLINE_POINTS = 3_000_000;
 const CACHE_SIZE = 3;
@@ -73,11 +107,22 @@ function meanAcceleration(contour: Contour): number {
 
 /**
  * `generated` ready to draw. `previous`: the scene of the same loop before an edit; its
- * polylines are rebuilt segment by segment instead of flattened anew (reflatten.ts).
+ * polylines are rebuilt segment by segment instead of flattened anew (reflatten.ts). `seeds`:
+ * polylines of this very loop flattened elsewhere (scenePolyline in the generator worker); a
+ * tolerance none of them has exactly is then served by a seed up to four times finer or two
+ * times coarser (within the "never coarser than twice" promise) rather than by flattening the
+ * whole loop on the page's thread.
  */
-export function prepareScene(generated: Generated, previous?: Scene): Scene {
+export function prepareScene(generated: Generated, previous?: Scene, seeds: readonly ScenePolyline[] = []): Scene {
   const { contour } = generated;
   const cache = new Map<number, ScenePolyline>();
+  const seeded = new Map<number, ScenePolyline>();
+  for (const seed of seeds) {
+    const exponent = toleranceExponent(seed.tolerance);
+    if (seed.tolerance !== 2 ** exponent || seed.segmentStart.length !== contour.viaPointCount + 1) continue;
+    seeded.set(exponent, seed);
+    cache.set(exponent, seed);
+  }
   // Only the old polylines are kept, not the old scene: a drag must not chain every scene it made.
   const inherited = new Map(previous?.polylines() ?? []);
   const before = previous?.contour ?? null;
@@ -90,7 +135,7 @@ export function prepareScene(generated: Generated, previous?: Scene): Scene {
 
   const polyline = (tolerance: number): ScenePolyline => {
     // Powers of two: zooming by less than 2x reuses the polyline.
-    let exponent = Math.floor(Math.log2(Math.max(tolerance, 1e-12)));
+    let exponent = toleranceExponent(tolerance);
     for (;;) {
       const hit = cache.get(exponent);
       if (hit) {
@@ -98,6 +143,9 @@ export function prepareScene(generated: Generated, previous?: Scene): Scene {
         cache.set(exponent, hit); // most recently used last
         return hit;
       }
+      const stand =
+        seeded.get(exponent) ?? seeded.get(exponent - 1) ?? seeded.get(exponent + 1) ?? seeded.get(exponent - 2);
+      if (stand) return stand;
       const tol = 2 ** exponent;
       const base = inherited.get(exponent);
       inherited.delete(exponent);
@@ -106,11 +154,7 @@ export function prepareScene(generated: Generated, previous?: Scene): Scene {
         base !== undefined && changed ? reflatten(base, contour, tol, changed, MAX_POLYLINE_POINTS) : null;
       try {
         const line = rebuilt ?? flattenContour(contour, tol, MAX_POLYLINE_POINTS);
-        const entry: ScenePolyline = {
-          ...line,
-          tolerance: tol,
-          segmentStart: segmentStarts(line, contour.viaPointCount, contour.stepSize),
-        };
+        const entry = withStarts(line, contour, tol);
         cache.set(exponent, entry);
         if (cache.size > CACHE_SIZE) cache.delete(cache.keys().next().value as number);
         return entry;

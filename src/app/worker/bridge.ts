@@ -5,14 +5,22 @@
 // only the page waits for it.
 
 import { generate, generatedFromData, type Generated } from "../../core/index.ts";
+import type { Trajectory } from "../../core/index.ts";
+import type { ScenePolyline } from "../../render/scene.ts";
 import { LatestWins } from "./latest.ts";
-import type { GenerateReply, GenerateRequest } from "./protocol.ts";
+import type { GenerateReply, GenerateRequest, PolylineData } from "./protocol.ts";
 
 export type GenerateJob = Omit<GenerateRequest, "id">;
 
+/** What the worker made for drawing besides the loop (nothing when the page generated it). */
+export interface Seeds {
+  readonly polylines: readonly ScenePolyline[];
+  readonly analysis: Trajectory | null;
+}
+
 export interface BridgeEvents<J extends GenerateJob> {
-  /** The newest request's loop, and that request. */
-  result(generated: Generated, job: J): void;
+  /** The newest request's loop, that request, and the loop's polylines when the worker flattened them. */
+  result(generated: Generated, job: J, seeds: Seeds): void;
   /** The newest request failed: the message says why. */
   failed(message: string, job: J): void;
 }
@@ -20,6 +28,18 @@ export interface BridgeEvents<J extends GenerateJob> {
 /** The worker, bundled by Vite as a module worker next to the page's scripts (any sub-path). */
 function makeGeneratorWorker(): Worker {
   return new Worker(new URL("./generator.worker.ts", import.meta.url), { type: "module" });
+}
+
+/** A polyline from the worker whose arrays fit together (anything else is flattened here again). */
+function wellFormed(line: PolylineData): boolean {
+  return (
+    line.count >= 2 &&
+    line.xy instanceof Float64Array &&
+    line.xy.length === 2 * line.count &&
+    line.t instanceof Float64Array &&
+    line.t.length === line.count &&
+    line.segmentStart instanceof Int32Array
+  );
 }
 
 export class GeneratorBridge<J extends GenerateJob> {
@@ -96,7 +116,10 @@ export class GeneratorBridge<J extends GenerateJob> {
     } catch (error) {
       return this.events.failed((error as Error).message, job);
     }
-    this.events.result(generated, job);
+    this.events.result(generated, job, {
+      polylines: reply.polylines.filter(wellFormed),
+      analysis: reply.analysis,
+    });
   }
 
   /** The worker died or never loaded: from now on, generate here. */
@@ -113,7 +136,7 @@ export class GeneratorBridge<J extends GenerateJob> {
       if (this.here !== job || this.disposed) return;
       this.here = null;
       try {
-        this.events.result(generate(job.params, job.seed, job.viaPoints), job);
+        this.events.result(generate(job.params, job.seed, job.viaPoints), job, { polylines: [], analysis: null });
       } catch (error) {
         this.events.failed((error as Error).message, job);
       }

@@ -1,8 +1,9 @@
 // What the page and the generator worker say to each other: a numbered request for one loop,
-// and a reply with the same number carrying the result as transferable data (or the error's
-// message). The page keeps the numbers; the worker only echoes them.
+// and a reply with the same number carrying the result as transferable data, with the loop's
+// polylines flattened for drawing (or the error's message). The page keeps the numbers; the
+// worker only echoes them.
 
-import type { ContourParams, GeneratedData, ViaPoint } from "../../core/index.ts";
+import type { ContourParams, GeneratedData, Trajectory, ViaPoint } from "../../core/index.ts";
 
 export interface GenerateRequest {
   readonly id: number;
@@ -11,6 +12,23 @@ export interface GenerateRequest {
   readonly viaPoints: readonly Readonly<ViaPoint>[] | null;
 }
 
+/** A polyline of the loop flattened in the worker (render/scene.ts's scenePolyline). */
+export interface PolylineData {
+  readonly tolerance: number;
+  readonly count: number;
+  readonly xy: Float64Array;
+  readonly t: Float64Array;
+  readonly segmentStart: Int32Array;
+}
+
 export type GenerateReply =
-  | { readonly id: number; readonly ok: true; readonly data: GeneratedData }
+  | {
+      readonly id: number;
+      readonly ok: true;
+      readonly data: GeneratedData;
+      /** The scene's polylines, flattened here too (a large loop's slowest step after generating). */
+      readonly polylines: readonly PolylineData[];
+      /** The analysis plots' table (render/analysisSeries.ts), sampled here too. */
+      readonly analysis: Trajectory | null;
+    }
   | { readonly id: number; readonly ok: false; readonly message: string };
