@@ -105,9 +105,9 @@ describe("arc length of via points set by hand", () => {
         fc.array(fc.oneof(viaPoint, modestViaPoint), { minLength: 1, maxLength: 6 }),
         fc.constantFrom(0.001, 1, 10, 1000),
         (via, T) => {
-          const started = performance.now();
           const contour = generate({ stepSize: T }, "s", via).contour;
-          expect(performance.now() - started).toBeLessThan(2000);
+          // Bounded work, counted rather than timed: a runaway halving makes millions of pieces.
+          expect(arcLengthPieceCount(contour)).toBeLessThan(10_000);
           expectAccurate(contour);
         },
       ),

@@ -277,11 +277,10 @@ describe.concurrent("bad input", () => {
   it("an --out that cannot be written stops before any work", async () => {
     const file = join(dir, "a-file");
     writeFileSync(file, "");
-    const started = performance.now();
+    // 10^8 loops: had it started the work, the test's own timeout would end it.
     const result = await run(cli, ["batch", "-c", "100000000", "-o", join(file, "out.jsonl")]);
     expect(result.status).toBe(2);
     expect(result.stderr).toMatch(/^quintic-loops: --out ".*a-file\/out\.jsonl" cannot be written \(ENOTDIR\)\n$/);
-    expect(performance.now() - started).toBeLessThan(5000);
     const missing = await run(cli, ["generate", "-s", "s", "-o", join(dir, "no/such/folder.json")]);
     expect(missing.stderr).toMatch(/cannot be written \(its folder does not exist\)/);
     const full = join(dir, "full");

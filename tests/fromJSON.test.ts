@@ -81,12 +81,11 @@ describe("fromJSON against files that are not exports", () => {
     refused(fromJSON(null as never), /must be text/);
     refused(fromJSON(""), /^the file is empty$/);
     refused(fromJSON("   \n"), /empty/);
-    const started = performance.now();
+    // Refused by its length, before any parse: the message says which.
     refused(
       fromJSON("x".repeat(50 * 1024 * 1024)),
       /^the file is 52428800 characters long, more than the 33554432 read/,
     );
-    expect(performance.now() - started).toBeLessThan(500);
     refused(fromJSON("{"), /^the file is not JSON \(it does not parse\)$/);
     refused(fromJSON("junk"), /not JSON/);
     refused(fromJSON(`${toJSON(generate({}, "s")).slice(0, -20)}`), /not JSON/);

@@ -136,11 +136,9 @@ describe("parseQuery's via", () => {
     expect(parsed.problems).toEqual(['"via" is given more than once; using the first']);
   });
 
-  it("reads a long run of digits in linear time (the grammar does not backtrack)", () => {
-    const started = performance.now();
+  it("reads a long run of digits (a backtracking grammar would not end within the test's timeout)", () => {
     expect(withVia(`${"1".repeat(100_000)}x,0,0,0,0,0`).viaPoints).toBeNull();
     expect(parseQuery(`seed=s&n=${"1".repeat(100_000)}x`).params.viaPointCount).toBe(5);
-    expect(performance.now() - started).toBeLessThan(1000);
   });
 });
 
