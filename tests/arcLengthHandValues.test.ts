@@ -106,8 +106,9 @@ describe("arc length of via points set by hand", () => {
         fc.constantFrom(0.001, 1, 10, 1000),
         (via, T) => {
           const contour = generate({ stepSize: T }, "s", via).contour;
-          // Bounded work, counted rather than timed: a runaway halving makes millions of pieces.
-          expect(arcLengthPieceCount(contour)).toBeLessThan(10_000);
+          // Bounded work, counted rather than timed: a runaway halving makes millions of pieces
+          // (2^52 at worst), while a subnormal value next to ordinary ones can take some 2·10^4.
+          expect(arcLengthPieceCount(contour)).toBeLessThan(100_000);
           expectAccurate(contour);
         },
       ),

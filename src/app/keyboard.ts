@@ -133,9 +133,9 @@ const CONTROL_KEYS = new Set([" ", "Enter"]);
 /**
  * Whether the focused element needs this key itself. A text field or a select needs every key
  * (its own Ctrl+Z included). A panel control (lil-gui's `.lil-controller`: a button, a checkbox)
- * needs Space and Enter; every other key is the app's, so Delete or Ctrl+Z work right after
- * clicking "Export JSON". Anywhere else (the canvas, a folder title, the help button) the
- * shortcut wins, as it did before keys were caught on the way in.
+ * needs Space and Enter, and so do the page's own buttons and folds; every other key is the
+ * app's, so Delete or Ctrl+Z work right after clicking "Export JSON". Anywhere else (the canvas,
+ * a lil-gui folder title) the shortcut wins, as it did before keys were caught on the way in.
  */
 function focusNeedsKey(target: EventTarget | null, event: KeyState): boolean {
   if (!(target instanceof HTMLElement)) return false;
@@ -147,7 +147,12 @@ function focusNeedsKey(target: EventTarget | null, event: KeyState): boolean {
     (tag === "INPUT" && !NON_TEXT_INPUTS.has((target as HTMLInputElement).type));
   if (textEntry) return true;
   if (event.ctrlKey || event.metaKey) return false;
-  return CONTROL_KEYS.has(event.key) && target.closest(".lil-controller") !== null;
+  if (!CONTROL_KEYS.has(event.key)) return false;
+  if (target.closest(".lil-controller") !== null) return true;
+  // The page's own buttons and folds (Controls, Plots, a figure's button, the tables' folds):
+  // Space and Enter press them, as a keyboard user expects. lil-gui's folder titles stay the
+  // shortcut's, as before.
+  return target.closest(".lil-gui") === null && (tag === "BUTTON" || tag === "SUMMARY" || tag === "A");
 }
 
 /** Listens for the shortcuts on `target`; returns the function that stops listening. */

@@ -151,6 +151,16 @@ describe("the app page", () => {
     await app.page.keyboard.press("Space"); // back as it was
   });
 
+  it("Space on a focused page button presses it, not play/pause (keyboard use)", async () => {
+    const before = (await snapshot(app.page)).playing;
+    await app.page.locator("#help-button").focus();
+    await app.page.keyboard.press("Space");
+    await expect.poll(() => app.page.locator("#help").isVisible()).toBe(true);
+    expect((await snapshot(app.page)).playing).toBe(before);
+    await app.page.keyboard.press("Escape");
+    await expect.poll(() => app.page.locator("#help").isVisible()).toBe(false);
+  });
+
   it("sizes the canvas for devicePixelRatio 2 and starts paused for reduced motion", async () => {
     const hidpi = await openApp(browser, `${base}?seed=hidpi`, {
       viewport: { width: 800, height: 600 },
