@@ -2,7 +2,7 @@
 // query, the app's Export JSON (window.quinticLoops.json()) and the JSON of a <quintic-loop>'s
 // contour-change event, in Chromium, Firefox and WebKit, against Node's toJSON(generate(...)) of
 // parseQuery of the same query. The table of queries × engines is printed and, after a run of all
-// three engines, written to bench/results/engines.json.
+// three engines with RECORD_ENGINES=1, written to bench/results/engines.json.
 //
 // ENGINES=chromium,firefox (a comma-separated subset) limits the run; CI runs all three.
 
@@ -190,8 +190,9 @@ afterAll(async () => {
     })),
     table: markdown.split("\n"),
   };
-  // Only a run of all three engines replaces the recorded table.
-  if (engines.length === ENGINE_NAMES.length) {
+  // Only a run of all three engines, and only when asked (RECORD_ENGINES=1): a plain npm test
+  // leaves the working tree as it found it.
+  if (engines.length === ENGINE_NAMES.length && process.env.RECORD_ENGINES === "1") {
     const dir = join(ROOT, "bench/results");
     await mkdir(dir, { recursive: true });
     await writeFile(join(dir, "engines.json"), `${JSON.stringify(results, null, 2)}\n`);
