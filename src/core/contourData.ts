@@ -10,7 +10,7 @@
 import { buildArcLengthTable, claimStarts, type ArcLengthTable } from "./arcLength.ts";
 import { segmentBoxes, unionOfBoxes, type Box } from "./bounds.ts";
 import { show } from "./params.ts";
-import { buildSegments, SEGMENT_STRIDE, VIA_STRIDE, type Segments, type ViaPoint } from "./segments.ts";
+import { buildSegments, SEGMENT_STRIDE, VIA_STRIDE, viaPointAt, type Segments, type ViaPoint } from "./segments.ts";
 
 /**
  * All of a contour's state as plain data: typed arrays, numbers and a box. What contourTransfer
@@ -101,7 +101,7 @@ export function packViaPoints(viaPoints: readonly ViaPoint[]): Float64Array {
 export function unpackViaPoints(v: Float64Array): readonly ViaPoint[] {
   const points: ViaPoint[] = [];
   for (let o = 0; o < v.length; o += VIA_STRIDE) {
-    points.push(Object.freeze({ x: v[o], y: v[o + 1], vx: v[o + 2], vy: v[o + 3], ax: v[o + 4], ay: v[o + 5] }));
+    points.push(Object.freeze(viaPointAt(v, o)));
   }
   return Object.freeze(points);
 }

@@ -8,7 +8,7 @@ import { generate, generatedOf, type Generated } from "./generate.ts";
 import { checkHandViaPoints, packHandViaPoints, VIA_FIELDS } from "./handViaPoints.ts";
 import { checkSeed, LIMITS, resolveParams, show } from "./params.ts";
 import { movedViaPoints, rebuildContourData } from "./rebuild.ts";
-import { VIA_STRIDE, type ViaPoint } from "./segments.ts";
+import { VIA_STRIDE, viaPointAt, type ViaPoint } from "./segments.ts";
 
 /** One via point replaced: which (0 … n − 1) and by what. */
 export interface ViaPointChange {
@@ -44,17 +44,7 @@ function viaPointObjects(old: readonly ViaPoint[], via: Float64Array, moved: rea
   // A loop, not old.slice(): slicing a frozen array of 10^4 costs seven times as much.
   const points = new Array<ViaPoint>(old.length);
   for (let i = 0; i < old.length; i++) points[i] = old[i];
-  for (const i of moved) {
-    const o = i * VIA_STRIDE;
-    points[i] = Object.freeze({
-      x: via[o],
-      y: via[o + 1],
-      vx: via[o + 2],
-      vy: via[o + 3],
-      ax: via[o + 4],
-      ay: via[o + 5],
-    });
-  }
+  for (const i of moved) points[i] = Object.freeze(viaPointAt(via, i * VIA_STRIDE));
   return Object.freeze(points);
 }
 

@@ -26,6 +26,11 @@ export interface Segments {
 /** Via points packed 6 doubles a point: x, y, vx, vy, ax, ay. */
 export const VIA_STRIDE = 6;
 
+/** The via point packed at v[o … o + 5] (x, y, vx, vy, ax, ay), as a new plain object. */
+export function viaPointAt(v: ArrayLike<number>, o: number): ViaPoint {
+  return { x: v[o], y: v[o + 1], vx: v[o + 2], vy: v[o + 3], ax: v[o + 4], ay: v[o + 5] };
+}
+
 /** The normalised polynomials of the closed contour through the packed via points `via`. */
 export function buildSegments(via: Float64Array, T: number): Segments {
   const n = via.length / VIA_STRIDE;

@@ -5,7 +5,7 @@
 import { isDecimal } from "./decimal.ts";
 import { VIA_FIELDS } from "./handViaPoints.ts";
 import { LIMITS, show, type ContourParams } from "./params.ts";
-import type { ViaPoint } from "./segments.ts";
+import { VIA_STRIDE, viaPointAt, type ViaPoint } from "./segments.ts";
 
 /** The share link's key of the via points set by hand. */
 export const VIA_KEY = "via";
@@ -89,16 +89,7 @@ export function readVia(text: string): ViaReading {
   }
   if (clamped > 1) problems[0] += ` (and ${clamped - 1} more values out of range, clamped alike)`;
   const viaPoints: ViaPoint[] = [];
-  for (let o = 0; o < values.length; o += 6) {
-    viaPoints.push({
-      x: values[o],
-      y: values[o + 1],
-      vx: values[o + 2],
-      vy: values[o + 3],
-      ax: values[o + 4],
-      ay: values[o + 5],
-    });
-  }
+  for (let o = 0; o < values.length; o += VIA_STRIDE) viaPoints.push(viaPointAt(values, o));
   return { viaPoints, problems };
 }
 
