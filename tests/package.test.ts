@@ -29,9 +29,11 @@ const npm = (args: string[], cwd: string) =>
 
 beforeAll(async () => {
   dir = mkdtempSync(join(tmpdir(), "quintic-package-"));
-  // prepack builds lib/ (JavaScript and declarations) first: the tarball is never stale.
-  const { stdout } = await npm(["pack", "--json", "--pack-destination", dir], ROOT);
-  const report = JSON.parse(stdout.slice(stdout.indexOf("["))) as { files: { path: string }[] }[];
+  // What prepack does for a real `npm pack`, done apart, so that the pack's stdout is its JSON
+  // report alone: a build's log (coloured where the CI forces colour) has brackets of its own.
+  await npm(["run", "build:lib"], ROOT);
+  const { stdout } = await npm(["pack", "--json", "--ignore-scripts", "--pack-destination", dir], ROOT);
+  const report = JSON.parse(stdout) as { files: { path: string }[] }[];
   packed = report[0].files.map((f) => f.path).sort();
 
   // The install is offline: the lock pins seedrandom as the repository's does, so npm takes it
