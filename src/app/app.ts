@@ -12,6 +12,7 @@ import { LoopDescription } from "./describe.ts";
 import { ExportActions } from "./exportActions.ts";
 import { buildHelp } from "./help.ts";
 import { bindKeys } from "./keyboard.ts";
+import { whenPanelShown } from "./drawer.ts";
 import { compactInsets, isCompact, stageInsets } from "./layout.ts";
 import { Toast, hideNotice, showNotice } from "./notice.ts";
 import { PANEL_WIDTH, Panel, type PanelHost } from "./panel.ts";
@@ -178,9 +179,15 @@ export class App implements PanelHost {
     this.drawNow(false);
     this.requestDraw();
     this.updateReadout();
-    // The panel once that frame is painted (the animation frame, then a task after its paint).
+    // The panel once that frame is painted (the animation frame, then a task after its paint),
+    // and on a phone only once its drawer opens.
     const panelFrame = requestAnimationFrame(() => {
-      const panelTask = setTimeout(() => this.buildPanel(), 0);
+      const panelTask = setTimeout(() => {
+        // The status line has its text now: the view fits around it as it is.
+        this.stage.refit();
+        this.requestDraw();
+        this.disposers.push(whenPanelShown(document.documentElement, () => this.buildPanel()));
+      }, 0);
       this.disposers.push(() => clearTimeout(panelTask));
     });
     this.disposers.push(() => cancelAnimationFrame(panelFrame));
@@ -190,6 +197,8 @@ export class App implements PanelHost {
     this.panel = new Panel(this.el.guiHost, this);
     this.panel.setPeriod(this.scene.contour.period);
     // Fitted to where the panel was expected; refit to where it is (the same view, normally).
+    // A drawer opens over the loop: the view stays.
+    if (isCompact()) return;
     this.stage.refit();
     this.requestDraw();
   }

@@ -4,6 +4,8 @@
 // the stylesheet reads inside its compact media query: at desktop sizes nothing changes, and
 // opening or closing either touches neither the view nor the animation.
 
+import { COMPACT_QUERY } from "./layout.ts";
+
 export interface DrawerElements {
   /** Where the state is written: data-drawer, data-plots ("open" or absent). */
   root: HTMLElement;
@@ -57,4 +59,32 @@ export class CompactToggles {
     this.el.plotsButton.removeEventListener("click", this.onPlots);
     window.removeEventListener("keydown", this.onKey, true);
   }
+}
+
+/**
+ * Runs `then` once the panel can be seen: at once at desktop sizes, else when the drawer first
+ * opens or the layout stops being compact. A phone then spends nothing on a panel it has not
+ * asked for (building lil-gui's controllers is the biggest task after the first frame).
+ * Returns a function that stops waiting.
+ */
+export function whenPanelShown(root: HTMLElement, then: () => void): () => void {
+  const compact = matchMedia(COMPACT_QUERY);
+  const shown = () => !compact.matches || root.dataset.drawer === "open";
+  if (shown()) {
+    then();
+    return () => {};
+  }
+  const observer = new MutationObserver(() => check());
+  const stop = () => {
+    observer.disconnect();
+    compact.removeEventListener("change", check);
+  };
+  const check = () => {
+    if (!shown()) return;
+    stop();
+    then();
+  };
+  observer.observe(root, { attributes: true, attributeFilter: ["data-drawer"] });
+  compact.addEventListener("change", check);
+  return stop;
 }

@@ -128,6 +128,7 @@ export function prepareScene(generated: Generated, previous?: Scene, seeds: read
   const before = previous?.contour ?? null;
   let changed: Uint8Array | null | undefined;
   let naive: Float64Array | null = null;
+  let acceleration: number | undefined;
   const b = contour.bounds;
   const size = Math.max(b.maxX - b.minX, b.maxY - b.minY);
   // Coarsest useful tolerance: below it the loop is a blob anyway; it also bounds the fallback.
@@ -176,7 +177,10 @@ export function prepareScene(generated: Generated, previous?: Scene, seeds: read
       return naive;
     },
     meanSpeed: contour.period > 0 ? contour.length / contour.period : 0,
-    meanAcceleration: meanAcceleration(contour),
+    // Only edit mode's handles ask; 256 evaluations are not worth a first frame's time.
+    get meanAcceleration() {
+      return (acceleration ??= meanAcceleration(contour));
+    },
     polyline,
     polylines: () => cache,
   };

@@ -36,7 +36,6 @@ describe("accessibility (axe-core, wcag2a/2aa/21aa/22aa)", () => {
           // Phone size: the panel is a drawer, closed at first; checked closed, then opened.
           const controls = page.locator("#controls-button");
           if (await controls.isVisible()) {
-            await page.waitForSelector(".lil-gui.lil-root", { state: "attached" });
             expect(await axeViolations(page)).toEqual([]);
             await controls.click();
           }

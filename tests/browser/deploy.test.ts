@@ -13,9 +13,9 @@ import { counters, instrument, watchConsole } from "./support/widget.ts";
 
 const PREFIX = "/some/sub/path/";
 const QUERY = "seed=tidal-comet-31&n=7&r=9&T=12.5&x0=-100";
-const EMBEDDING = new Set(["embed.html", "embed-demo.html"]);
-// The app too: lil-gui's stylesheet is bundled, not injected; it carries its icon font inline.
-const APP_CSP = `${STRICT_CSP}; font-src 'self' data:`;
+// Every page under the same strict policy: the app's lil-gui stylesheet is bundled, not
+// injected, and its icon font is a file of the site (vite.config.ts).
+const PAGES = new Set(["index.html", "embed.html", "embed-demo.html"]);
 
 let browser: Browser;
 let site: SubpathServer;
@@ -27,12 +27,7 @@ beforeAll(async () => {
   browser = await launchChromium();
   site = await serveUnder({
     prefix: PREFIX,
-    headers: (file) =>
-      EMBEDDING.has(file)
-        ? { "content-security-policy": STRICT_CSP }
-        : file === "index.html"
-          ? { "content-security-policy": APP_CSP }
-          : {},
+    headers: (file): Record<string, string> => (PAGES.has(file) ? { "content-security-policy": STRICT_CSP } : {}),
   });
   context = await browser.newContext({ viewport: { width: 1200, height: 1000 } });
   await context.addInitScript(instrument);
@@ -69,6 +64,13 @@ describe("static deployment under a sub-path", () => {
         (window as unknown as { quinticLoops?: { snapshot(): { frames: number } } }).quinticLoops?.snapshot().frames,
     );
 
+    // lil-gui's icons (folder arrows, check marks) come from the site's own font file.
+    const icons = await app.page.evaluate(async () => {
+      const faces = await document.fonts.load('12px "lil-gui"', "▾");
+      return faces.map((f) => f.status);
+    });
+    expect(icons).toEqual(["loaded"]);
+
     const embed = await open(`embed.html?${QUERY}`);
     await loopsDrawn(embed.page, 1);
 
@@ -78,7 +80,7 @@ describe("static deployment under a sub-path", () => {
     expect(frame).toBeDefined();
     await loopsDrawn(frame as unknown as Page, 1);
 
-    for (const { page } of [embed, demo]) expect((await counters(page)).violations).toEqual([]);
+    for (const { page } of [app, embed, demo]) expect((await counters(page)).violations).toEqual([]);
     expect(await frame!.evaluate(() => (window as unknown as { __violations: string[] }).__violations)).toEqual([]);
     for (const { errors, warnings } of [app, embed, demo]) {
       expect(errors).toEqual([]);
@@ -93,6 +95,7 @@ describe("static deployment under a sub-path", () => {
       `${PREFIX}widget/quintic-loop.js`,
     ])
       expect(paths).toContain(path);
+    expect([...paths].some((path) => path.startsWith(`${PREFIX}assets/`) && path.endsWith(".woff2"))).toBe(true);
     expect(site.log.filter((l) => l.status !== 200)).toEqual([]);
     expect(foreign).toEqual([]);
     expect(failed).toEqual([]);

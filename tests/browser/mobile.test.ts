@@ -93,10 +93,10 @@ function rectOf(page: Page, selector: string) {
 /** t keeps advancing: two snapshots apart differ and more frames were drawn. */
 async function expectAnimating(page: Page): Promise<void> {
   const a = await snapshot(page);
-  await page.waitForTimeout(300);
+  // Frames keep coming, however slowly a busy machine draws them.
+  await expect.poll(async () => (await snapshot(page)).frames, { timeout: 10_000 }).toBeGreaterThan(a.frames + 2);
   const b = await snapshot(page);
   expect(b.playing).toBe(true);
-  expect(b.frames).toBeGreaterThan(a.frames);
   expect(b.t).not.toBe(a.t);
 }
 
@@ -140,12 +140,12 @@ describe("phone and tablet layout", () => {
       const app = await openApp(browser, `${base}?seed=mobile-layout-1`, options);
       try {
         const { page } = app;
-        await page.waitForSelector(".lil-gui.lil-root", { state: "attached" });
-        await page.waitForTimeout(100);
+        await page.waitForTimeout(300);
         const controls = page.getByRole("button", { name: "Controls", exact: true });
         await expect.poll(() => controls.isVisible()).toBe(true);
         expect(await controls.getAttribute("aria-expanded")).toBe("false");
-        expect(await page.locator(".lil-gui.lil-root").isVisible()).toBe(false);
+        // The panel is built when its drawer first opens: a phone spends nothing on it before.
+        expect(await page.locator(".lil-gui.lil-root").count()).toBe(0);
         expect(await page.locator("#plots").isVisible()).toBe(false);
         expect(await page.locator("#plots-button").getAttribute("aria-expanded")).toBe("false");
 
@@ -183,7 +183,6 @@ describe("phone and tablet layout", () => {
       const app = await openApp(browser, `${base}?seed=mobile-drawer-1`, options);
       try {
         const { page } = app;
-        await page.waitForSelector(".lil-gui.lil-root", { state: "attached" });
         await page.waitForTimeout(100);
         const view = await viewMarks(page);
         await expectAnimating(page);
@@ -249,7 +248,6 @@ describe("phone and tablet layout", () => {
     const app = await openApp(browser, `${base}?seed=mobile-touch-1`, { ...PORTRAIT, reducedMotion: "reduce" });
     try {
       const { page } = app;
-      await page.waitForSelector(".lil-gui.lil-root", { state: "attached" });
       await page.waitForTimeout(100);
       const fitted = await viewMarks(page);
 

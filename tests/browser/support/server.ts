@@ -5,6 +5,7 @@ import { createReadStream } from "node:fs";
 import { stat } from "node:fs/promises";
 import { createServer, type OutgoingHttpHeaders, type Server } from "node:http";
 import { extname, join, normalize, resolve, sep } from "node:path";
+import { createGzip } from "node:zlib";
 import { build } from "vite";
 
 export const ROOT = resolve(import.meta.dirname, "../../..");
@@ -46,6 +47,8 @@ export interface ServeOptions {
   dir?: string;
   /** Extra headers for a file (path relative to dist/, e.g. "embed.html"). */
   headers?: (file: string) => OutgoingHttpHeaders;
+  /** gzip text files for clients that accept it, as static hosts do (the Lighthouse audit). */
+  compress?: boolean;
 }
 
 /** dist/ (or `dir`) served under `prefix`; anything outside it is a 404, logged like the rest. */
@@ -53,6 +56,7 @@ export function serveUnder({
   prefix = "/",
   dir = DIST,
   headers = () => ({}),
+  compress = false,
 }: ServeOptions = {}): Promise<LoggedServer> {
   const log: { path: string; status: number }[] = [];
   const server: Server = createServer(async (request, response) => {
@@ -74,12 +78,19 @@ export function serveUnder({
     } catch {
       return (reply(404, { "content-type": "text/plain" }), response.end("not found"));
     }
+    const type = TYPES[extname(file)] ?? "application/octet-stream";
+    const gzip =
+      compress &&
+      /^(text\/|application\/json|image\/svg)/.test(type) &&
+      /\bgzip\b/.test(String(request.headers["accept-encoding"] ?? ""));
     reply(200, {
-      "content-type": TYPES[extname(file)] ?? "application/octet-stream",
+      "content-type": type,
       "cache-control": "no-cache",
+      ...(gzip ? { "content-encoding": "gzip", vary: "accept-encoding" } : {}),
       ...headers(relative),
     });
-    createReadStream(file).pipe(response);
+    if (gzip) createReadStream(file).pipe(createGzip()).pipe(response);
+    else createReadStream(file).pipe(response);
   });
   return new Promise((done, fail) => {
     server.once("error", fail);
