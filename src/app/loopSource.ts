@@ -8,7 +8,7 @@
 import { generate, withViaPoints, type Generated, type ParamName } from "../core/index.ts";
 import { seedAnalysisTable } from "../render/analysisSeries.ts";
 import { prepareScene, type Scene } from "../render/index.ts";
-import type { LoopDocument } from "./store/index.ts";
+import { makeDocument, type LoopDocument } from "./store/index.ts";
 import { GeneratorBridge, type GenerateJob } from "./worker/bridge.ts";
 
 /** Whether `next` differs from `previous` in its via points only. */
@@ -56,9 +56,16 @@ export class LoopSource {
     doc: LoopDocument,
     private readonly events?: LoopEvents,
   ) {
-    this.doc = this.wanted = doc;
-    this.result = generate(doc.params, doc.seed, doc.viaPoints);
+    // A first loop heavy with random points: the curve at once, its points from the worker. (A
+    // loop heavy with via points has no cheaper stand-in: it is built here, as before.)
+    const first =
+      events !== undefined && offThread(doc) && doc.params.randPointCount > 0
+        ? makeDocument({ ...doc.params, randPointCount: 0 }, doc.seed, doc.viaPoints)
+        : doc;
+    this.doc = this.wanted = first;
+    this.result = generate(first.params, first.seed, first.viaPoints);
     this.prepared = prepareScene(this.result);
+    if (first !== doc) this.update(doc);
   }
 
   get generated(): Generated {

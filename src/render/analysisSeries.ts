@@ -5,6 +5,7 @@
 import { sampleTrajectory, type Contour, type Trajectory } from "../core/index.ts";
 import type { PlotSeries, SeriesSamples } from "./plots.ts";
 import type { Scene } from "./scene.ts";
+import { selectKth } from "./select.ts";
 
 // Far more rows than pixel columns; more for long loops, where each segment still needs a few
 // dozen, up to a cap that keeps one table to a few tens of milliseconds.
@@ -57,8 +58,7 @@ function quantileOfMagnitude(values: Float64Array, q: number): number {
   let count = 0;
   for (let k = 0; k < values.length; k++) if (!Number.isNaN(values[k])) magnitudes[count++] = Math.abs(values[k]);
   if (count === 0) return 0;
-  const sorted = magnitudes.subarray(0, count).sort();
-  return sorted[Math.min(count - 1, Math.floor(q * count))];
+  return selectKth(magnitudes.subarray(0, count), Math.min(count - 1, Math.floor(q * count)));
 }
 
 function columnSamples(table: Trajectory, column: Float64Array): SeriesSamples {

@@ -6,7 +6,7 @@ import type { Ctx2D } from "./layer.ts";
 import { MAX_NUMBERED_VIA_POINTS, type DisplayOptions } from "./options.ts";
 import type { Scene, ScenePolyline } from "./scene.ts";
 import type { Theme } from "./theme.ts";
-import { traceDots, tracePolyline, type DeviceTransform, type DirtyBox } from "./trace.ts";
+import { PixelSet, traceDots, tracePolyline, type DeviceTransform, type DirtyBox } from "./trace.ts";
 
 export interface Surface {
   readonly ctx: Ctx2D;
@@ -145,6 +145,9 @@ export function drawViaPoints(
   }
 }
 
+/** Pixels taken by the squares of a large sample (drawing is synchronous: one set serves all). */
+const taken = new PixelSet();
+
 /** Random points as the seed's figure draws them (red dots); the naive sample beside them. */
 export function drawSamples(s: Surface, scene: Scene, options: DisplayOptions, theme: Theme): void {
   const { ctx, dpr } = s;
@@ -152,7 +155,16 @@ export function drawSamples(s: Surface, scene: Scene, options: DisplayOptions, t
     const count = xy.length / 2;
     const round = count <= 5000;
     ctx.beginPath();
-    traceDots(ctx, xy, s.toDevice, s.width, s.height, (round ? 3.5 * scale : 1.25) * dpr, round);
+    traceDots(
+      ctx,
+      xy,
+      s.toDevice,
+      s.width,
+      s.height,
+      (round ? 3.5 * scale : 1.25) * dpr,
+      round,
+      round ? undefined : taken,
+    );
     ctx.fillStyle = colour;
     ctx.fill();
   };

@@ -76,7 +76,48 @@ export function tracePolyline(
   }
 }
 
-/** Adds a dot (a small square, cheap to fill by the thousand) for every pair of `xy`. */
+/**
+ * Device pixels already holding a dot's centre, over one w×h surface: a second dot centred in
+ * the same pixel adds nothing a viewer can see, and 10⁵ random points along a loop a few thousand
+ * pixels long land mostly on pixels taken. Skipping them makes their cost that of the pixels
+ * covered instead of the points. A stamp per pixel, so starting over clears nothing.
+ */
+export class PixelSet {
+  private cells = new Uint8Array(0);
+  private width = 0;
+  private height = 0;
+  private stamp = 0;
+
+  /** Starts an empty set over a w×h grid of device pixels. */
+  reset(w: number, h: number): void {
+    const width = Math.max(0, Math.ceil(w));
+    const height = Math.max(0, Math.ceil(h));
+    if (width * height !== this.cells.length) {
+      this.cells = new Uint8Array(width * height);
+      this.stamp = 0;
+    }
+    this.width = width;
+    this.height = height;
+    if (++this.stamp === 256) {
+      this.cells.fill(0);
+      this.stamp = 1;
+    }
+  }
+
+  /** Takes the pixel holding (x, y); false when it was taken already. Outside the grid: true. */
+  take(x: number, y: number): boolean {
+    if (!(x >= 0 && y >= 0 && x < this.width && y < this.height)) return true;
+    const i = Math.floor(y) * this.width + Math.floor(x);
+    if (this.cells[i] === this.stamp) return false;
+    this.cells[i] = this.stamp;
+    return true;
+  }
+}
+
+/**
+ * Adds a dot (a small square, cheap to fill by the thousand) for every pair of `xy`; with
+ * `distinct`, only the first dot centred in each device pixel.
+ */
 export function traceDots(
   ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D,
   xy: Float64Array,
@@ -85,13 +126,16 @@ export function traceDots(
   h: number,
   radius: number,
   round: boolean,
+  distinct?: PixelSet,
 ): void {
   const [a, d, e, f] = toDevice;
   const n = xy.length >> 1;
+  distinct?.reset(w, h);
   for (let k = 0; k < n; k++) {
     const x = a * xy[2 * k] + e;
     const y = d * xy[2 * k + 1] + f;
     if (x < -radius || y < -radius || x > w + radius || y > h + radius) continue;
+    if (distinct !== undefined && !distinct.take(x, y)) continue;
     if (round) {
       ctx.moveTo(x + radius, y);
       ctx.arc(x, y, radius, 0, 2 * Math.PI);

@@ -172,6 +172,21 @@ describe("the generator worker", () => {
     }
   });
 
+  it("a first loop heavy with random points: the curve in the page at once, its points from the worker", async () => {
+    const { page, context, errors } = await open(`seed=${SEED}&n=5&r=100000`);
+    try {
+      await settled(page, 50);
+      // The page drew the curve alone first; the 10^5 points came back from the worker.
+      expect(await page.evaluate(() => (window as unknown as { __replies: number[] }).__replies.length)).toBe(1);
+      await expect.poll(() => page.locator("#stage-description").textContent()).toContain("100000 random points");
+      const json = (await download(page, "Export JSON")).text;
+      expect(json).toBe(toJSON(generate({ viaPointCount: 5, randPointCount: 100_000 }, SEED)));
+      expect(errors).toEqual([]);
+    } finally {
+      await context.close();
+    }
+  });
+
   it("the newest request wins: a count typed over a pending one gives that count's loop", async () => {
     const { page, context, errors } = await open(`seed=${SEED}&n=5&r=3`);
     try {
