@@ -21,6 +21,8 @@ function actionOf(event: KeyState): string | null {
     newSeed: record("newSeed"),
     step: (direction, big) => called.push(`step ${direction}${big ? " big" : ""}`),
     fit: record("fit"),
+    zoom: (factor) => called.push(`zoom ${factor}`),
+    pan: (dx, dy) => called.push(`pan ${dx} ${dy}`),
     toggleHelp: record("toggleHelp"),
     escape: record("escape"),
     undo: record("undo"),
@@ -47,6 +49,15 @@ describe("the shortcut table", () => {
     expect(actionOf(key("Delete"))).toBe("deletePoint");
     expect(actionOf(key("Backspace"))).toBe("deletePoint");
     expect(actionOf(key("r"))).toBe("rerandomisePoint");
+    // The view without a pointer: zoom about the middle, pan by a tenth of the view.
+    expect(actionOf(key("+", { shiftKey: true }))).toBe("zoom 1.25");
+    expect(actionOf(key("="))).toBe("zoom 1.25");
+    expect(actionOf(key("-"))).toBe("zoom 0.8");
+    expect(actionOf(key("w"))).toBe("pan 0 0.1");
+    expect(actionOf(key("A", { shiftKey: true }))).toBe("pan -0.1 0");
+    expect(actionOf(key("s"))).toBe("pan 0 -0.1");
+    expect(actionOf(key("d"))).toBe("pan 0.1 0");
+    expect(actionOf(key("s", { ctrlKey: true }))).toBeNull(); // Ctrl+S: the browser's save
   });
 
   it("has Ctrl and ⌘ shortcuts for undo and redo", () => {

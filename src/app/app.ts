@@ -154,6 +154,8 @@ export class App implements PanelHost {
         newSeed: () => this.newSeed(),
         step: (direction, big) => this.step(direction, big),
         fit: () => this.fit(),
+        zoom: (factor) => this.stage.zoomBy(factor),
+        pan: (dx, dy) => this.stage.panByFraction(dx, dy),
         toggleHelp: () => this.toggleHelp(),
         undo: () => this.undo(),
         redo: () => this.redo(),

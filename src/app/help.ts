@@ -4,7 +4,7 @@ import { POINTER_HELP, SHORTCUTS } from "./keyboard.ts";
 
 export function buildHelp(root: HTMLElement, onClose: () => void): void {
   const title = document.createElement("h2");
-  title.textContent = "Keyboard and mouse";
+  title.textContent = "Keyboard, mouse and touch";
   const list = document.createElement("dl");
   const rows: (readonly [string, string])[] = [
     ...SHORTCUTS.map((s) => [s.label, s.description] as const),

@@ -7,6 +7,10 @@ export interface KeyActions {
   newSeed(): void;
   step(direction: -1 | 1, big: boolean): void;
   fit(): void;
+  /** Zooms about the middle of the view by `factor` (> 1: closer). */
+  zoom(factor: number): void;
+  /** Moves the view by a fraction of its width and height (+x: to the right, +y: up). */
+  pan(dx: number, dy: number): void;
   toggleHelp(): void;
   escape(): void;
   undo(): void;
@@ -37,6 +41,11 @@ export interface Shortcut {
   readonly whileTyping?: boolean;
 }
 
+/** One key press: a zoom step and a pan step (a fraction of the view). */
+const KEY_ZOOM = 1.25;
+const KEY_PAN = 0.1;
+const PAN_KEYS = { w: [0, 1], a: [-1, 0], s: [0, -1], d: [1, 0] } as const;
+
 export const SHORTCUTS: readonly Shortcut[] = [
   { label: "Space", description: "play / pause", bindings: [{ key: " " }], run: (a) => a.togglePlay() },
   { label: "N", description: "new seed", bindings: [{ key: "n" }], run: (a) => a.newSeed() },
@@ -47,6 +56,21 @@ export const SHORTCUTS: readonly Shortcut[] = [
     run: (a, e) => a.step(e.key === "ArrowLeft" ? -1 : 1, e.shiftKey),
   },
   { label: "F", description: "fit the view", bindings: [{ key: "f" }], run: (a) => a.fit() },
+  {
+    label: "+ / −",
+    description: "zoom in / out about the middle of the view",
+    bindings: [{ key: "+" }, { key: "=" }, { key: "-" }, { key: "_" }],
+    run: (a, e) => a.zoom(e.key === "+" || e.key === "=" ? KEY_ZOOM : 1 / KEY_ZOOM),
+  },
+  {
+    label: "W A S D",
+    description: "pan the view up, left, down, right",
+    bindings: [{ key: "w" }, { key: "a" }, { key: "s" }, { key: "d" }],
+    run: (a, e) => {
+      const [dx, dy] = PAN_KEYS[e.key.toLowerCase() as keyof typeof PAN_KEYS];
+      a.pan(dx * KEY_PAN, dy * KEY_PAN);
+    },
+  },
   {
     label: "E",
     description: "edit mode: drag via points and their arrows",
@@ -96,6 +120,9 @@ export const POINTER_HELP: readonly (readonly [string, string])[] = [
   ["Drag", "pan (edit mode: on a via point or an arrow's square, move it)"],
   ["Shift / Alt while dragging", "keep it horizontal or vertical / steps of 0.001 instead of whole numbers"],
   ["Double-click", "reset the view (edit mode: on the curve, insert a via point)"],
+  ["One finger", "pan (edit mode: on a via point or an arrow's square, move it)"],
+  ["Two fingers", "pinch to zoom about their midpoint, and pan"],
+  ["Double tap", "reset the view (edit mode: on the curve, insert a via point)"],
 ];
 
 function sameKey(a: string, b: string): boolean {

@@ -7,7 +7,9 @@ import {
   ContourPainter,
   fitView,
   layerContexts,
+  panBy,
   themeFor,
+  zoomAt,
   type DisplayOptions,
   type EditOverlay,
   type Insets,
@@ -152,5 +154,19 @@ export class Stage implements ViewControl {
     this.followLoop();
     this.refit();
     this.requestDraw();
+  }
+
+  // ---- the keys' zoom and pan ----
+
+  /** Zooms about the middle of the view (> 1: closer). */
+  zoomBy(factor: number): void {
+    const viewport = this.getViewport();
+    this.setView(zoomAt(this.view, viewport, factor, viewport.width / 2, viewport.height / 2));
+  }
+
+  /** Looks further right (dx > 0) or up (dy > 0) by fractions of the view's width and height. */
+  panByFraction(dx: number, dy: number): void {
+    const viewport = this.getViewport();
+    this.setView(panBy(this.view, -dx * viewport.width, dy * viewport.height));
   }
 }

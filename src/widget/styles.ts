@@ -45,7 +45,7 @@ input[type="range"] { width: 72px; min-width: 0; margin: 0 2px; accent-color: #2
   clip-path: inset(50%); white-space: nowrap; border: 0; }
 .legend { position: absolute; left: 6px; top: 4px; display: flex; gap: 3px; align-items: center; max-width: calc(100% - 12px);
   box-sizing: border-box; padding: 1px 4px; border-radius: 4px; background: var(--panel); border: 1px solid var(--border);
-  color: var(--fg); font-size: 10px; line-height: 14px; white-space: nowrap; pointer-events: none; }
+  color: var(--fg); font-size: 12px; line-height: 16px; white-space: nowrap; pointer-events: none; }
 .legend[hidden] { display: none; }
 .legend-label { font-weight: 600; }
 .legend-min, .legend-max { font-variant-numeric: tabular-nums; }
