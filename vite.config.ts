@@ -39,6 +39,7 @@ export default defineConfig({
       input: {
         app: resolve(import.meta.dirname, "index.html"),
         embed: resolve(import.meta.dirname, "embed.html"),
+        gallery: resolve(import.meta.dirname, "gallery.html"),
       },
     },
   },

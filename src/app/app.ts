@@ -27,6 +27,7 @@ import { initialViewSettings, type ViewSettings } from "./state.ts";
 import { DocumentStore, makeDocument, sameDocument, type Change } from "./store/index.ts";
 import { Settings } from "./store/settings.ts";
 import { UrlWriter, type UrlState } from "./url.ts";
+import { updateGalleryLink } from "./galleryLink.ts";
 
 export interface AppElements extends StageElements {
   readout: HTMLElement;
@@ -313,6 +314,7 @@ export class App implements PanelHost {
   /** The address bar follows the document, when it fits in a link; says once when it does not. */
   private writeUrl(): void {
     const linkable = this.url.schedule(this.store.document);
+    updateGalleryLink(this.store.document.params);
     if (!linkable && !this.unlinkable) this.message(unlinkableReason(this.store.document) ?? "");
     this.unlinkable = !linkable;
   }

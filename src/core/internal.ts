@@ -10,7 +10,7 @@ import type { Segments } from "./segments.ts";
 /** @internal */
 export { wrapModulo } from "./wrap.ts";
 /** @internal */
-export { isDecimalNumber, orderPairs, truncateSeed } from "./query.ts";
+export { isDecimalNumber, orderPairs, paramsQuery, truncateSeed } from "./query.ts";
 /** @internal */
 export { escapeAttribute } from "./embed.ts";
 /** @internal */

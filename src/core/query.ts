@@ -69,14 +69,24 @@ export function toQuery(params: Partial<ContourParams>, seed: string, viaPoints?
     checkHandViaPoints(viaPoints, "viaPoints", max, why);
     p.viaPointCount = viaPoints.length;
   }
+  const rest = paramsQuery(p);
+  const out = `${new URLSearchParams({ [SEED_KEY]: seed }).toString()}${rest === "" ? "" : `&${rest}`}`;
+  // Written by hand, not through URLSearchParams: SPEC lets `,` and `;` stay unescaped, and its
+  // digits, ".", "-" and "e" need no escaping either (no "+": |v| ≤ 1e6 never takes "e+").
+  return edited ? `${out}&${VIA_KEY}=${writeVia(viaPoints)}` : out;
+}
+
+/**
+ * The parameters alone, as a link writes them (no seed, no via points; "" at the defaults): for
+ * links that stand for many loops, such as the gallery's.
+ */
+export function paramsQuery(params: Partial<ContourParams>): string {
+  const p = resolveParams(params);
   const out = new URLSearchParams();
-  out.set(SEED_KEY, seed);
   for (const spec of PARAM_SPECS) {
     if (p[spec.name] !== DEFAULT_PARAMS[spec.name]) out.set(spec.key, String(p[spec.name]));
   }
-  // Written by hand, not through URLSearchParams: SPEC lets `,` and `;` stay unescaped, and its
-  // digits, ".", "-" and "e" need no escaping either (no "+": |v| ≤ 1e6 never takes "e+").
-  return edited ? `${out.toString()}&${VIA_KEY}=${writeVia(viaPoints)}` : out.toString();
+  return out.toString();
 }
 
 /** Plain decimal notation, as the URL reader accepts it (no hex, no "Infinity", no blanks). */

@@ -1,0 +1,21 @@
+// Large loops off the page's thread: n = 10⁴ takes about half a second to generate, which on
+// the page would be a long task blocking scrolling and input. The same idea as the app's
+// generator worker (src/app/worker/), not shared with it: the gallery uses core and render only,
+// and it needs only the tile's flattened polyline back, transferred rather than copied.
+
+import { tileLine, tileLineBuffers } from "./loopLine.ts";
+import type { TileReply, TileRequest } from "./tileProtocol.ts";
+
+addEventListener("message", (event: MessageEvent<TileRequest>) => {
+  const { id, params, seed, viewport } = event.data;
+  let reply: TileReply;
+  let transfer: Transferable[] = [];
+  try {
+    const line = tileLine(params, seed, viewport);
+    reply = { id, ok: true, line };
+    transfer = tileLineBuffers(line);
+  } catch (error) {
+    reply = { id, ok: false, message: error instanceof Error ? error.message : String(error) };
+  }
+  postMessage(reply, { transfer });
+});
