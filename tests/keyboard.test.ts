@@ -19,6 +19,7 @@ function actionOf(event: KeyState): string | null {
   const actions: KeyActions = {
     togglePlay: record("togglePlay"),
     newSeed: record("newSeed"),
+    morph: record("morph"),
     step: (direction, big) => called.push(`step ${direction}${big ? " big" : ""}`),
     fit: record("fit"),
     zoom: (factor) => called.push(`zoom ${factor}`),
@@ -40,6 +41,7 @@ describe("the shortcut table", () => {
     expect(actionOf(key(" "))).toBe("togglePlay");
     expect(actionOf(key("n"))).toBe("newSeed");
     expect(actionOf(key("N", { shiftKey: true }))).toBe("newSeed");
+    expect(actionOf(key("m"))).toBe("morph");
     expect(actionOf(key("ArrowLeft"))).toBe("step -1");
     expect(actionOf(key("ArrowRight", { shiftKey: true }))).toBe("step 1 big");
     expect(actionOf(key("f"))).toBe("fit");

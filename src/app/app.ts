@@ -19,6 +19,7 @@ import { PANEL_WIDTH, Panel, type PanelHost } from "./panel.ts";
 import { PanZoomTool } from "./pointer/panZoom.ts";
 import { bindPointer } from "./pointer/tools.ts";
 import { LoopSource } from "./loopSource.ts";
+import { MorphController } from "./morph/morph.ts";
 import { bindDrop, pickFile, readExport } from "./openFile.ts";
 import { Probe } from "./probe.ts";
 import { copyEmbed, copyLink, unlinkableReason } from "./share.ts";
@@ -28,6 +29,7 @@ import { DocumentStore, makeDocument, sameDocument, type Change } from "./store/
 import { Settings } from "./store/settings.ts";
 import { UrlWriter, type UrlState } from "./url.ts";
 import { updateGalleryLink } from "./galleryLink.ts";
+import type { Seeds } from "./worker/bridge.ts";
 
 export interface AppElements extends StageElements {
   readout: HTMLElement;
@@ -76,6 +78,7 @@ export class App implements PanelHost {
   private readonly toast: Toast;
   private readonly legend: LegendView;
   readonly exports: ExportActions;
+  readonly morphs: MorphController;
   private readonly description: LoopDescription;
   private raf = 0;
   private regeneratePending = false;
@@ -117,6 +120,13 @@ export class App implements PanelHost {
       },
       message: (text) => this.message(text),
     });
+    this.morphs = new MorphController({
+      store: this.store,
+      shownViaPoints: () => this.scene.contour.viaPoints,
+      showFrame: (generated, seeds, retime) => this.showFrame(generated, seeds, retime),
+      requestDraw: () => this.requestDraw(),
+    });
+    this.disposers.push(() => this.morphs.dispose());
     this.description = new LoopDescription(el.description, el.announce);
     this.disposers.push(() => this.description.dispose());
     this.toast = new Toast(el.toast);
@@ -153,6 +163,7 @@ export class App implements PanelHost {
       bindKeys({
         togglePlay: () => this.togglePlay(),
         newSeed: () => this.newSeed(),
+        morph: () => this.morph(),
         step: (direction, big) => this.step(direction, big),
         fit: () => this.fit(),
         zoom: (factor) => this.stage.zoomBy(factor),
@@ -214,6 +225,7 @@ export class App implements PanelHost {
 
   private documentChanged(change: Change): void {
     if (sameDocument(change.document, change.previous)) return;
+    this.morphs.cancel(); // any other change of the loop ends a morph under way
     if (movesTheLoop(change)) this.stage.followLoop();
     this.editing.documentChanged(change.document);
     this.writeUrl();
@@ -223,6 +235,7 @@ export class App implements PanelHost {
 
   private settingsChanged(next: Readonly<ViewSettings>, previous: Readonly<ViewSettings>): void {
     if (next.framing !== previous.framing) this.stage.followLoop();
+    if (next.editing && !previous.editing && this.morphs.cancel()) this.regeneratePending = true; // edit the document's loop
     if (next.showPlots !== previous.showPlots) this.stage.plots.setVisible(next.showPlots);
     if (this.el.unshifted.checked !== next.unshifted) this.el.unshifted.checked = next.unshifted;
     this.editing.settingsChanged(next, previous);
@@ -235,6 +248,13 @@ export class App implements PanelHost {
 
   newSeed(): void {
     this.store.dispatch({ type: "setSeed", seed: randomSeedWord(Math.random) });
+  }
+
+  morph(): void {
+    let seed: string;
+    do seed = randomSeedWord(Math.random);
+    while (seed === this.store.document.seed); // the end must change the document
+    this.morphs.start(seed);
   }
 
   undo(): void {
@@ -355,6 +375,16 @@ export class App implements PanelHost {
     this.lastReadout = -Infinity;
   }
 
+  /** A morph's frame: shown, not a document (see morph/morph.ts). */
+  private showFrame(generated: Generated, seeds: Seeds | null, retime: ((t: number) => number) | null): void {
+    const t = this.playback.t;
+    this.loop.showFrame(generated, seeds);
+    this.playback.rebase(this.scene.contour);
+    if (retime !== null) this.playback.seek(retime(t));
+    this.stage.setScene(this.scene);
+    this.editing.sceneChanged();
+  }
+
   /** The world box the view fits: the loop's own, or the box its via points are drawn from. */
   private framedBox(): Box {
     const p = this.store.document.params;
@@ -388,6 +418,7 @@ export class App implements PanelHost {
       this.regeneratePending = false;
       this.regenerate();
     }
+    this.morphs.frame(now);
     this.playback.tick(now);
     this.drawNow();
     if (now - this.lastReadout > 100) {
@@ -445,6 +476,7 @@ export class App implements PanelHost {
       canvas: this.el.moving,
       scene: () => this.scene,
       pending: () => this.loop.pending,
+      morphs: this.morphs,
       renderNow: () => this.renderNow(),
       togglePlay: () => this.togglePlay(),
       requestDraw: () => this.requestDraw(),

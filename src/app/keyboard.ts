@@ -5,6 +5,7 @@
 export interface KeyActions {
   togglePlay(): void;
   newSeed(): void;
+  morph(): void;
   step(direction: -1 | 1, big: boolean): void;
   fit(): void;
   /** Zooms about the middle of the view by `factor` (> 1: closer). */
@@ -49,6 +50,7 @@ const PAN_KEYS = { w: [0, 1], a: [-1, 0], s: [0, -1], d: [1, 0] } as const;
 export const SHORTCUTS: readonly Shortcut[] = [
   { label: "Space", description: "play / pause", bindings: [{ key: " " }], run: (a) => a.togglePlay() },
   { label: "N", description: "new seed", bindings: [{ key: "n" }], run: (a) => a.newSeed() },
+  { label: "M", description: "morph to the next seed", bindings: [{ key: "m" }], run: (a) => a.morph() },
   {
     label: "← / →",
     description: "step t back / forward (Shift: a whole segment)",

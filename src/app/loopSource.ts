@@ -9,7 +9,7 @@ import { generate, withViaPoints, type Generated, type ParamName } from "../core
 import { seedAnalysisTable } from "../render/analysisSeries.ts";
 import { prepareScene, type Scene } from "../render/index.ts";
 import { makeDocument, type LoopDocument } from "./store/index.ts";
-import { GeneratorBridge, type GenerateJob } from "./worker/bridge.ts";
+import { GeneratorBridge, type GenerateJob, type Seeds } from "./worker/bridge.ts";
 
 /** Whether `next` differs from `previous` in its via points only. */
 function onlyViaPointsMoved(previous: LoopDocument, next: LoopDocument): boolean {
@@ -50,6 +50,8 @@ export class LoopSource {
   private prepared: Scene;
   private bridge: GeneratorBridge<Job> | null = null;
   private waiters: (() => void)[] = [];
+  /** The loop shown is a passing frame (a morph's), not the document's: the next update rebuilds. */
+  private framed = false;
 
   /** Without `events`, every generation is done in the page (update returns when it is done). */
   constructor(
@@ -92,13 +94,15 @@ export class LoopSource {
    * already shown or it is being generated (events.loop says when it arrives).
    */
   update(doc: LoopDocument): boolean {
-    if (doc === this.wanted) return false;
+    if (doc === this.wanted && !this.framed) return false;
     this.wanted = doc;
-    if (doc === this.doc) {
+    if (doc === this.doc && !this.framed) {
       this.settle();
       return false;
     }
-    if (!this.pending && onlyViaPointsMoved(this.doc, doc)) {
+    const framed = this.framed;
+    this.framed = false;
+    if (!framed && !this.pending && onlyViaPointsMoved(this.doc, doc)) {
       this.result = withViaPoints(this.result, doc.viaPoints!);
       this.prepared = prepareScene(this.result, this.prepared);
     } else if (this.events !== undefined && offThread(doc) && this.worker() !== null) {
@@ -113,6 +117,18 @@ export class LoopSource {
     return true;
   }
 
+  /**
+   * Shows `generated`, a loop that is no document's (a morph's frame), until the next update; a
+   * document's loop still being generated is dropped (update asks for it again).
+   */
+  showFrame(generated: Generated, seeds: Seeds | null): void {
+    this.result = generated;
+    this.prepared = prepareScene(generated, undefined, seeds?.polylines);
+    if (seeds?.analysis) seedAnalysisTable(this.prepared, seeds.analysis);
+    this.framed = true;
+    this.settle();
+  }
+
   dispose(): void {
     this.bridge?.dispose();
   }
@@ -125,6 +141,7 @@ export class LoopSource {
         this.prepared = prepareScene(generated, undefined, seeds.polylines);
         if (seeds.analysis !== null) seedAnalysisTable(this.prepared, seeds.analysis);
         this.doc = job.doc;
+        this.framed = false;
         this.settle();
         this.events!.loop();
       },

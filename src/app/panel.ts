@@ -11,6 +11,7 @@ import { SPEED_RANGE, type DisplayOptions, type Pacing, type Playback } from "..
 import { TableFields, type TableFieldsHost } from "./analysis/tableFields.ts";
 import type { EditMode } from "./edit/editMode.ts";
 import type { ExportActions } from "./exportActions.ts";
+import { addMorphFields, type MorphFieldsHost } from "./morph/morphFields.ts";
 import { SVG_HINT } from "./exports.ts";
 import type { ViewSettings } from "./state.ts";
 import type { DocumentStore } from "./store/index.ts";
@@ -19,7 +20,7 @@ import type { Settings } from "./store/settings.ts";
 /** The panel's width in CSS pixels. */
 export const PANEL_WIDTH = 300;
 
-export interface PanelHost extends TableFieldsHost {
+export interface PanelHost extends TableFieldsHost, MorphFieldsHost {
   readonly exports: ExportActions;
   readonly store: DocumentStore;
   readonly settings: Settings<ViewSettings>;
@@ -29,6 +30,8 @@ export interface PanelHost extends TableFieldsHost {
   togglePlay(): void;
   scrub(t: number): void;
   newSeed(): void;
+  /** Morphs the loop on screen into the next seed's. */
+  morph(): void;
   undo(): void;
   redo(): void;
   fit(): void;
@@ -134,6 +137,7 @@ export class Panel {
     seedController.domElement.title = `any text of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters`;
     this.controllers.push(seedController);
     seed.add(buttons, "newSeed").name("New seed (N)");
+    addMorphFields(seed, host);
     this.undoController = seed.add(buttons, "undo").name("Undo (Ctrl+Z)");
     this.redoController = seed.add(buttons, "redo").name("Redo (Ctrl+Shift+Z)");
     seed.add(buttons, "link").name("Copy link");

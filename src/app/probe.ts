@@ -18,6 +18,9 @@ export interface AppSnapshot {
   period: number;
   /** A newer document's loop is being generated in the worker (the loop drawn is the previous one). */
   pending: boolean;
+  /** A morph is under way, and how many morph frames have been shown since the page opened. */
+  morphing: boolean;
+  morphFrames: number;
   canvas: { width: number; height: number; cssWidth: number; cssHeight: number; dpr: number };
 }
 
@@ -32,6 +35,7 @@ export interface ProbeHost {
   scene(): Scene;
   /** Whether a newer document's loop is being generated. */
   pending(): boolean;
+  readonly morphs: { readonly running: boolean; readonly frames: number };
   renderNow(): void;
   togglePlay(): void;
   requestDraw(): void;
@@ -53,6 +57,8 @@ export class Probe {
       seed: store.document.seed,
       period: this.host.scene().contour.period,
       pending: this.host.pending(),
+      morphing: this.host.morphs.running,
+      morphFrames: this.host.morphs.frames,
       canvas: { width: canvas.width, height: canvas.height, cssWidth: vp.width, cssHeight: vp.height, dpr: vp.dpr },
     };
   }

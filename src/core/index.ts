@@ -24,6 +24,7 @@ export { randomSeedWord, type Random } from "./random.ts";
 export { generate, FORMAT_VERSION, type Generated } from "./generate.ts";
 export { withViaPoints, replaceViaPoints, type ViaPointChange, type RebuildOptions } from "./edit.ts";
 export { drawViaPoints } from "./viaPoints.ts";
+export { interpolateViaPoints, subdivideViaPoints } from "./morph.ts";
 export { quinticCoefficients, type Sextuple } from "./quintic.ts";
 export { buildContour, type Contour, type ViaPoint, type Vec2, type Box, type SegmentCoefficients } from "./contour.ts";
 

@@ -5,7 +5,8 @@
 
 import type { Contour } from "./contour.ts";
 import { checkContour } from "./contourData.ts";
-import type { Segments } from "./segments.ts";
+import { viaPointAtTime } from "./morph.ts";
+import type { Segments, ViaPoint } from "./segments.ts";
 
 /** @internal */
 export { wrapModulo } from "./wrap.ts";
@@ -26,4 +27,20 @@ export function contourSegments(contour: Contour): Segments {
 /** Pieces in the contour's arc-length table: a measure of its size and build cost. @internal */
 export function arcLengthPieceCount(contour: Contour): number {
   return checkContour(contour).arcLength.pieceLength.length;
+}
+
+/** @internal */
+export {
+  planMorph,
+  morphSeedAt,
+  smootherstep,
+  bestCyclicShift,
+  rotateViaPoints,
+  commonCount,
+  type MorphPlan,
+} from "./morph.ts";
+
+/** The via point where the curve is at time t, with its own velocity and acceleration (unclamped). @internal */
+export function curveViaPoint(contour: Contour, t: number): ViaPoint {
+  return viaPointAtTime(checkContour(contour), t);
 }

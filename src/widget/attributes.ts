@@ -35,6 +35,8 @@ export interface WidgetDisplay {
   appLink: boolean;
   /** Where the app lives, when the embedder says so (else next to the module). */
   appUrl: string | null;
+  /** Seconds each morph to the next seed takes, cycling forever (morphCycle.ts); null: off. */
+  morph: number | null;
 }
 
 export interface WidgetConfig {
@@ -75,6 +77,7 @@ export const DISPLAY_ATTRIBUTES = [
   "app-link",
   "no-app-link",
   "app-url",
+  "morph",
 ] as const;
 
 export const OBSERVED_ATTRIBUTES: readonly string[] = [
@@ -135,6 +138,24 @@ function readSpeed(get: Get, problems: string[]): number {
   return used;
 }
 
+/** The `morph` attribute's range, in seconds, and what a bare `morph` means. */
+export const MORPH_SECONDS = { min: 0.5, max: 3600, default: 8 } as const;
+
+/** `morph="8s"` (or "8", "1500ms"): seconds per morph; off, absent or bad: null. */
+function readMorph(get: Get, problems: string[]): number | null {
+  const raw = get("morph");
+  if (raw === null) return null;
+  const text = raw.trim().toLowerCase();
+  if (text === "" || text === "morph" || text === "on") return MORPH_SECONDS.default;
+  if (FALSE.has(text) || text === "none") return null;
+  const match = /^(\d+(?:\.\d+)?|\.\d+)(ms|s)?$/.exec(text);
+  const seconds = match === null ? NaN : Number(match[1]) / (match[2] === "ms" ? 1000 : 1);
+  if (seconds >= MORPH_SECONDS.min && seconds <= MORPH_SECONDS.max) return seconds;
+  const allowed = `allowed: a time from ${MORPH_SECONDS.min}s to ${MORPH_SECONDS.max}s such as "8s", or off`;
+  problems.push(`morph=${quote(raw)} is not a morph time; using off (${allowed})`);
+  return null;
+}
+
 function readSeed(get: Get, freshSeed: () => string, problems: string[]): string {
   const raw = get("seed");
   if (raw === null) return freshSeed();
@@ -190,6 +211,7 @@ export function readAttributes(get: Get, freshSeed: () => string): AttributeRead
     colourBy: readChoice(get, "colour-by", CHOICES.colourBy, problems),
     appLink: readSwitch(get, "app-link", true, problems) && !readSwitch(get, "no-app-link", false, problems),
     appUrl: appUrl === null || appUrl.trim() === "" ? null : appUrl.trim(),
+    morph: readMorph(get, problems),
   };
   return { config: { params, seed, viaPoints, display }, problems };
 }

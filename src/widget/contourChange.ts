@@ -20,3 +20,11 @@ export function contourChangeDetail(generated: Generated, query: string): Contou
     },
   };
 }
+
+/** Dispatches `contour-change` (bubbling, composed) from `target` for the loop now shown. */
+export function dispatchContourChange(target: EventTarget, generated: Generated, query: string): void {
+  const detail = contourChangeDetail(generated, query);
+  target.dispatchEvent(
+    new CustomEvent<ContourChangeDetail>("contour-change", { bubbles: true, composed: true, detail }),
+  );
+}

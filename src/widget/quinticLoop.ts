@@ -23,10 +23,11 @@ import {
 import { appHref } from "./appLink.ts";
 import { OBSERVED_ATTRIBUTES, readAttributes, type ThemeChoice, type WidgetConfig } from "./attributes.ts";
 import { ConsoleOnce } from "./consoleOnce.ts";
-import { contourChangeDetail, type ContourChangeDetail } from "./contourChange.ts";
+import { dispatchContourChange } from "./contourChange.ts";
 import { Controls, type ControlsHost } from "./controls.ts";
 import { WidgetDescription } from "./describe.ts";
 import { LEGEND_HEIGHT, Legend } from "./legend.ts";
+import { MorphCycle } from "./morphCycle.ts";
 import { installReflectedProperties } from "./properties.ts";
 import { applyStyles } from "./styles.ts";
 import { Visibility } from "./visibility.ts";
@@ -98,6 +99,10 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   private frames = 0;
   private randomSeed: string | null = null;
   private readonly log = new ConsoleOnce(`<${TAG}>:`);
+  private readonly morphCycle = new MorphCycle({
+    show: (generated, retime, query) => this.showMorphed(generated, retime, query),
+    warn: (message) => this.log.warn(message),
+  });
 
   constructor() {
     super();
@@ -266,23 +271,20 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     this.dark = d.theme === "dark" || (d.theme === "auto" && this.darkQuery !== null && this.darkQuery.matches);
     this.frameEl.classList.toggle("dark", this.dark);
     const key = queryOf(config);
-    const changed = key !== this.key;
+    // A morph turned off leaves a passing loop on screen: the attributes' own comes back.
+    const changed = key !== this.key || (this.morphCycle.active && d.morph === null);
     if (changed) this.regenerate(config, key);
     else if (
       previous !== null &&
       (previous.display.controls !== d.controls || previous.display.colourBy !== d.colourBy)
     )
       this.fit();
+    if (this.generated !== null) this.morphCycle.configure(d.morph, config, this.generated, changed);
     this.controlBar.show(d.controls, this.playback.playing, d.speed);
     this.controlBar.setLink(this.appHref(config, key));
     this.requestFrame();
     this.a11y.changed(changed ? this.generated : null, reading.problems);
-    if (changed && this.generated !== null) {
-      const detail = contourChangeDetail(this.generated, key);
-      this.dispatchEvent(
-        new CustomEvent<ContourChangeDetail>("contour-change", { bubbles: true, composed: true, detail }),
-      );
-    }
+    if (changed && this.generated !== null) dispatchContourChange(this, this.generated, key);
   }
 
   private regenerate(config: WidgetConfig, key: string): void {
@@ -292,6 +294,17 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     // Same phase of the lap, as in the app: the point keeps its place when the loop changes.
     this.playback.rebase(this.scene.contour);
     this.fit();
+  }
+
+  /** A loop of the morph cycle; `query` when it is a seed's loop reached (then contour-change says so). */
+  private showMorphed(generated: Generated, retime: ((t: number) => number) | null, query: string | null): void {
+    const t = this.playback.t;
+    this.generated = generated;
+    this.scene = prepareScene(generated);
+    this.playback.rebase(this.scene.contour);
+    if (retime !== null) this.playback.seek(retime(t));
+    this.fit();
+    if (query !== null) dispatchContourChange(this, generated, query);
   }
 
   private appHref(config: WidgetConfig, key: string): string | null {
@@ -355,11 +368,13 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     if (this.raf !== 0) cancelAnimationFrame(this.raf);
     this.raf = 0;
     this.playback.resetClock(); // back on screen, it resumes where it was, without a jump
+    this.morphCycle.resetClock();
   }
 
   private readonly frame = (now: number): void => {
     this.raf = 0;
     this.guard(() => {
+      if (this.playback.playing) this.morphCycle.frame(now);
       const scene = this.scene;
       if (scene === null || this.painter === null) return;
       const t = this.playback.tick(now);

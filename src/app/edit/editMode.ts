@@ -4,6 +4,7 @@
 
 import type { ViaPoint } from "../../core/index.ts";
 import { handleScales, type EditOverlay, type LiveEdit, type Scene, type View } from "../../render/index.ts";
+import { curveViaPoint } from "../../core/internal.ts";
 import type { ViewSettings } from "../state.ts";
 import { randomViaPoint, viaPointsOf, type DocumentStore } from "../store/index.ts";
 import type { Settings } from "../store/settings.ts";
@@ -92,10 +93,7 @@ export class EditMode {
   insertAt(t: number): void {
     const { contour } = this.host.scene();
     const index = (Math.floor(t / contour.stepSize) % contour.viaPointCount) + 1;
-    const p = contour.pointAt(t),
-      v = contour.velocityAt(t),
-      a = contour.accelerationAt(t);
-    const point = { x: p.x, y: p.y, vx: v.x, vy: v.y, ax: a.x, ay: a.y };
+    const point = curveViaPoint(contour, t);
     const before = this.host.store.document;
     this.say(this.host.store.dispatch({ type: "insertViaPoint", index, point }));
     if (this.host.store.document !== before) this.select(index);
