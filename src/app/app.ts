@@ -22,6 +22,7 @@ import { LoopSource } from "./loopSource.ts";
 import { MorphController } from "./morph/morph.ts";
 import { bindDrop, pickFile, readExport } from "./openFile.ts";
 import { Probe } from "./probe.ts";
+import { RecordActions } from "./record/actions.ts";
 import { copyEmbed, copyLink, unlinkableReason } from "./share.ts";
 import { Stage, type StageElements } from "./stage.ts";
 import { initialViewSettings, type ViewSettings } from "./state.ts";
@@ -79,6 +80,7 @@ export class App implements PanelHost {
   private readonly legend: LegendView;
   readonly exports: ExportActions;
   readonly morphs: MorphController;
+  readonly record: RecordActions;
   private readonly description: LoopDescription;
   private raf = 0;
   private regeneratePending = false;
@@ -127,6 +129,16 @@ export class App implements PanelHost {
       requestDraw: () => this.requestDraw(),
     });
     this.disposers.push(() => this.morphs.dispose());
+    this.record = new RecordActions({
+      stage: this.stage,
+      playback: this.playback,
+      scene: () => this.scene,
+      box: () => this.framedBox(),
+      display: () => this.settings.current.display,
+      whenSettled: (then) => this.loop.whenSettled(then),
+      message: (text) => this.message(text),
+    });
+    this.disposers.push(() => this.record.cancel());
     this.description = new LoopDescription(el.description, el.announce);
     this.disposers.push(() => this.description.dispose());
     this.toast = new Toast(el.toast);

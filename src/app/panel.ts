@@ -12,6 +12,8 @@ import { TableFields, type TableFieldsHost } from "./analysis/tableFields.ts";
 import type { EditMode } from "./edit/editMode.ts";
 import type { ExportActions } from "./exportActions.ts";
 import { addMorphFields, type MorphFieldsHost } from "./morph/morphFields.ts";
+import type { RecordActions } from "./record/actions.ts";
+import { addRecordFolder } from "./record/folder.ts";
 import { SVG_HINT } from "./exports.ts";
 import type { ViewSettings } from "./state.ts";
 import type { DocumentStore } from "./store/index.ts";
@@ -22,6 +24,7 @@ export const PANEL_WIDTH = 300;
 
 export interface PanelHost extends TableFieldsHost, MorphFieldsHost {
   readonly exports: ExportActions;
+  readonly record: RecordActions;
   readonly store: DocumentStore;
   readonly settings: Settings<ViewSettings>;
   /** Read for what the fields show; speed and pacing are set on it directly. */
@@ -233,6 +236,7 @@ export class Panel {
         .name("evenly spaced m")
         .onChange((csvCount: number) => settings.update({ csvCount })),
     );
+    addRecordFolder(this.gui.addFolder("Record").close(), host.record);
     const analysis = this.gui.addFolder("Analysis").close();
     this.tables = new TableFields(analysis, exp, host);
     hint(

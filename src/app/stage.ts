@@ -45,7 +45,7 @@ export class Stage implements ViewControl {
   readonly plots: PlotsPanel;
   private view: View = { cx: 0, cy: 0, scale: 1 };
   private followsLoop = true;
-  private theme: Theme;
+  private currentTheme: Theme;
   private framesDrawn = 0;
   private plotted: Scene | null = null;
   private plottedAt = -Infinity;
@@ -58,7 +58,7 @@ export class Stage implements ViewControl {
     private readonly framing: Framing,
     private readonly requestDraw: () => void,
   ) {
-    this.theme = themeFor(dark);
+    this.currentTheme = themeFor(dark);
     this.painter = new ContourPainter(layerContexts(el.stage, el.marks, el.moving));
     this.plots = new PlotsPanel(el, requestDraw);
   }
@@ -67,8 +67,13 @@ export class Stage implements ViewControl {
     return this.framesDrawn;
   }
 
+  /** The colours the stage draws with now. */
+  get theme(): Theme {
+    return this.currentTheme;
+  }
+
   setTheme(dark: boolean): void {
-    this.theme = themeFor(dark);
+    this.currentTheme = themeFor(dark);
     this.requestDraw();
   }
 
@@ -104,13 +109,13 @@ export class Stage implements ViewControl {
     plots = true,
     edit: EditOverlay | null = null,
   ): void {
-    this.painter.draw({ scene, view: this.view, t, options, theme: this.theme, edit });
+    this.painter.draw({ scene, view: this.view, t, options, theme: this.currentTheme, edit });
     // A large loop's curve takes a few frames to stroke (so that none of them blocks the page).
     if (this.painter.unfinished) this.requestDraw();
     if (plots) {
       const shown = this.plotScene(scene, edit);
       const started = performance.now();
-      this.plots.draw(shown.scene, t, unshifted, this.theme);
+      this.plots.draw(shown.scene, t, unshifted, this.currentTheme);
       if (shown.fresh) this.plotCost = performance.now() - started;
     }
     if (this.framesDrawn++ === 0) performance.mark("quintic:first-frame");

@@ -43,3 +43,4 @@ export {
   type ColourLegend,
 } from "./colourBy.ts";
 export { viridis, writeViridis, VIRIDIS_STOPS, BUCKET_COLOURS, COLOUR_BUCKETS } from "./colourMap.ts";
+export { lapTimes, OffscreenFrames } from "./frameAt.ts";

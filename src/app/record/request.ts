@@ -1,0 +1,21 @@
+// What a recording is made from: the loop and how it is shown at the moment Record is pressed.
+// Taken once, so that changing the panel during a recording does not change the file.
+
+import type { Box } from "../../core/index.ts";
+import type { DisplayOptions, Pacing, Scene, Theme, View, Viewport } from "../../render/index.ts";
+import type { RecordFps, RecordSize } from "./plan.ts";
+
+export interface RecordRequest {
+  scene: Scene;
+  /** The view on screen and the screen's viewport (CSS px, dpr). */
+  view: View;
+  viewport: Viewport;
+  /** What a fitted view frames: the loop's box, or the via-point box (the Display "frame" choice). */
+  box: Box;
+  options: Readonly<DisplayOptions>;
+  theme: Theme;
+  speed: number;
+  pacing: Pacing;
+  size: RecordSize;
+  fps: RecordFps;
+}
