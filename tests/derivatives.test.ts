@@ -11,6 +11,7 @@ import {
   fromDouble,
   mul,
   polynomialDerivative,
+  rational,
   sub,
   toNumber,
   type Rational,
@@ -69,24 +70,61 @@ describe("velocityAt, accelerationAt, jerkAt, curvatureAt against exact arithmet
           polynomialDerivative(cx, local, 2),
           polynomialDerivative(cy, local, 2),
         ];
-        const C = toNumber(sub(mul(dx, ddy), mul(dy, ddx)));
-        const S = toNumber(add(mul(dx, dx), mul(dy, dy)));
         const k = contour.curvatureAt(t);
-        // The code works in w = u/T, where |P'|³ is (S·T²)^(3/2); below 1e-290 it gives null
-        // (derivatives.ts) rather than a quotient that could overflow. Within rounding of that
-        // threshold either answer is right.
-        const cubeInW = (S * contour.stepSize ** 2) ** 1.5;
-        if (cubeInW < 1e-290 * (1 - 1e-9)) {
+        // The reference in doubles from derivatives scaled by a power of two λ to about 1: near a
+        // stall S^2.5 would underflow to 0 (and 0/0 is NaN). κ = λ·Cλ / Sλ^1.5, exactly.
+        const e = -Math.floor(Math.log2(Math.max(Math.abs(toNumber(dx)), Math.abs(toNumber(dy)), 2 ** -1000)));
+        const lambda = e >= 0 ? rational(2n ** BigInt(e)) : rational(1n, 2n ** BigInt(-e));
+        const [sx, sy, sxx, syy] = [dx, dy, ddx, ddy].map((d) => mul(d, lambda));
+        const Cs = toNumber(sub(mul(sx, syy), mul(sy, sxx)));
+        const Ss = toNumber(add(mul(sx, sx), mul(sy, sy)));
+        const l = 2 ** e;
+        // The code works in w = u/T, where |P'|³ is (|v|·T)³; below 1e-290 it gives null
+        // (derivatives.ts) rather than a quotient that could overflow. Its |v| is the one checked
+        // above, within √2·δv of the exact speed: where that band straddles the threshold, either
+        // answer is right; where δv is not small against the speed, κ is ill-conditioned (any
+        // finite value is within rounding) and only finiteness is asked.
+        const speed = Math.sqrt(Ss) / l;
+        const dv = Math.SQRT2 * 1e-12 * 120 * scale(contour, i, 1);
+        const T = contour.stepSize;
+        const cube = (v: number) => (Math.max(0, v) * T) ** 3;
+        if (cube(speed + dv) < 1e-290 * (1 - 1e-9)) {
           expect(k).toBeNull();
           return;
         }
-        if (cubeInW <= 1e-290 * (1 + 1e-9) && k === null) return;
+        if (cube(speed - dv) <= 1e-290 * (1 + 1e-9) && k === null) return;
         expect(k).not.toBeNull();
-        const terms = (Math.abs(toNumber(dx)) + Math.abs(toNumber(dy))) * scale(contour, i, 2) * 4;
-        const slack = 1e-11 * (terms / S ** 1.5 + (Math.abs(C) * scale(contour, i, 1) ** 2) / S ** 2.5);
-        expect(Math.abs(k! - C / S ** 1.5)).toBeLessThanOrEqual(slack + 1e-15 * Math.abs(C / S ** 1.5));
+        if (speed <= 1000 * dv) {
+          expect(Number.isFinite(k)).toBe(true);
+          return;
+        }
+        const reference = (l * Cs) / Ss ** 1.5;
+        const terms = (Math.abs(toNumber(sx)) + Math.abs(toNumber(sy))) * scale(contour, i, 2) * 4;
+        const slack =
+          1e-11 * ((terms * l * l) / Ss ** 1.5 + (Math.abs(Cs) * scale(contour, i, 1) ** 2 * l ** 3) / Ss ** 2.5);
+        expect(Math.abs(k! - reference)).toBeLessThanOrEqual(slack + 1e-15 * Math.abs(reference));
       }),
-      { numRuns: 150 },
+      {
+        numRuns: 150,
+        // Starting from a stall (no velocity at the via point): S ~ (a·t)² is ~1e-190 here.
+        examples: [
+          [
+            {
+              viaPointCount: 1,
+              randPointCount: 0,
+              stepSize: 1000,
+              minX: 0,
+              maxX: 0,
+              minY: 0,
+              maxY: 0,
+              velThresh: 0,
+              accThresh: 200,
+            },
+            "stall",
+            1e-100,
+          ],
+        ],
+      },
     );
   });
 
