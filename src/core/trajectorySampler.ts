@@ -8,15 +8,27 @@
 // whose f, f', f'' come from P', P'', P''' that the row computes anyway. It is accepted where it
 // agrees with the cubic Hermite rule h(f0+f1)/2 + h²(f0'−f1')/12 to 1e-11 of itself (the cubic's
 // error estimates it, and the quintic's is smaller by h²·f⁽⁶⁾/f⁽⁴⁾), and where the step is at most
-// an eighth of the arc-length piece (so the estimate is in its asymptotic regime); elsewhere,
-// as near a stall or with few rows, the adaptive Gauss–Kronrod rule of lengthAt integrates the
-// step. The sum restarts at each piece's start s, so s keeps lengthAt's 1e-10 accuracy.
+// an eighth of the arc-length piece (so the estimate is in its asymptotic regime). A longer step
+// (few rows a piece, as at 10^6 rows on 10^4 segments) is cut into up to 8 equal substeps that
+// short. A (sub)step the cubic test rejects takes the rule on its two halves (one node more)
+// if that agrees with the whole to 1e-10 (the quintic's error falls 64-fold a halving, so the
+// halves are off by about 1/63 of that; measured: within 2e-13 of lengthAt at 10^6 rows on 10^4
+// segments). Where that fails too, as near a stall, the adaptive Gauss–Kronrod rule of lengthAt
+// integrates the step. The sum restarts at each piece's start s, so s keeps lengthAt's 1e-10
+// accuracy.
 
 import { RECORD } from "./arcLength.ts";
 import type { ContourData } from "./contourData.ts";
 import { SEGMENT_STRIDE } from "./segments.ts";
 import { integrateAdaptively, SpeedIntegrand } from "./speed.ts";
 import type { CheckedTrajectoryOptions, TrajectoryColumns } from "./trajectory.ts";
+
+/** A step up to this many times the rule's longest is integrated in substeps, a longer one adaptively. */
+const MAX_SUBSTEPS = 8;
+/** Agreement of the cubic rule with the quintic that lets the quintic stand (relative). */
+const AGREEMENT = 1e-11;
+/** Agreement of the quintic rule with its two halves' that lets the halves stand (relative). */
+const HALVING_AGREEMENT = 1e-10;
 
 /**
  * Fills a trajectory's rows in order, a batch at a time, keeping s's running integral between
@@ -173,14 +185,68 @@ export class TrajectorySampler {
           const d = (dx * ddx + dy * ddy) * inverse;
           const e = (ddx * ddx + ddy * ddy + dx * dddx + dy * dddy - d * d) * inverse;
           const h = w - w0;
-          const trapezoid = 0.5 * h * (f0 + f);
-          const slopes = h * h * (d0 - d);
-          const cubic = trapezoid + slopes / 12;
-          const quintic = trapezoid + slopes / 10 + (h * h * h * (e0 + e)) / 120;
-          const x =
-            h <= 0.125 * pieceEnd && Math.abs(quintic - cubic) <= 1e-11 * quintic
-              ? quintic
-              : integrateAdaptively(this.f, w0, w, 0);
+          // A step longer than the rule's longest (few rows a piece) is taken in equal substeps.
+          const limit = 0.125 * pieceEnd;
+          const parts = h <= limit ? 1 : Math.ceil(h / limit);
+          let x = NaN;
+          if (parts <= MAX_SUBSTEPS) {
+            x = 0;
+            let wa = w0,
+              fa = f0,
+              da = d0,
+              ea = e0;
+            for (let part = 1; part <= parts; part++) {
+              let wb = w,
+                fb = f,
+                db = d,
+                eb = e;
+              if (part < parts) {
+                wb = w0 + part * (h / parts);
+                const bx1 = x1 + wb * (x2d + wb * (x3d + wb * (x4d + wb * 5 * x5)));
+                const by1 = y1 + wb * (y2d + wb * (y3d + wb * (y4d + wb * 5 * y5)));
+                const bx2 = x2d + wb * (x3e + wb * (x4e + wb * 20 * x5));
+                const by2 = y2d + wb * (y3e + wb * (y4e + wb * 20 * y5));
+                const bx3 = x3e + wb * (x4j + wb * 60 * x5);
+                const by3 = y3e + wb * (y4j + wb * 60 * y5);
+                fb = Math.sqrt(bx1 * bx1 + by1 * by1);
+                db = (bx1 * bx2 + by1 * by2) / fb;
+                eb = (bx2 * bx2 + by2 * by2 + bx1 * bx3 + by1 * by3 - db * db) / fb;
+              }
+              const g = wb - wa;
+              const trapezoid = 0.5 * g * (fa + fb);
+              const slopes = g * g * (da - db);
+              const cubic = trapezoid + slopes / 12;
+              let step = trapezoid + slopes / 10 + (g * g * g * (ea + eb)) / 120;
+              if (!(Math.abs(step - cubic) <= AGREEMENT * step)) {
+                // The rule on the two halves (one node more): its error is about 1/63 of the change.
+                const m = wa + 0.5 * g;
+                const mx1 = x1 + m * (x2d + m * (x3d + m * (x4d + m * 5 * x5)));
+                const my1 = y1 + m * (y2d + m * (y3d + m * (y4d + m * 5 * y5)));
+                const mx2 = x2d + m * (x3e + m * (x4e + m * 20 * x5));
+                const my2 = y2d + m * (y3e + m * (y4e + m * 20 * y5));
+                const mx3 = x3e + m * (x4j + m * 60 * x5);
+                const my3 = y3e + m * (y4j + m * 60 * y5);
+                const fm = Math.sqrt(mx1 * mx1 + my1 * my1);
+                const dm = (mx1 * mx2 + my1 * my2) / fm;
+                const em = (mx2 * mx2 + my2 * my2 + mx1 * mx3 + my1 * my3 - dm * dm) / fm;
+                const g1 = m - wa;
+                const g2 = wb - m;
+                const halves =
+                  0.5 * g1 * (fa + fm) +
+                  (g1 * g1 * (da - dm)) / 10 +
+                  (g1 * g1 * g1 * (ea + em)) / 120 +
+                  (0.5 * g2 * (fm + fb) + (g2 * g2 * (dm - db)) / 10 + (g2 * g2 * g2 * (em + eb)) / 120);
+                step = Math.abs(halves - step) <= HALVING_AGREEMENT * halves ? halves : NaN;
+              }
+              x += step;
+              if (!(x >= 0)) break;
+              wa = wb;
+              fa = fb;
+              da = db;
+              ea = eb;
+            }
+          }
+          if (!(x >= 0)) x = integrateAdaptively(this.f, w0, w, 0);
           // Neumaier's compensated sum: 10^7 steps would otherwise lose digits.
           const total = sum + x;
           carry += Math.abs(sum) >= Math.abs(x) ? sum - total + x : x - total + sum;
