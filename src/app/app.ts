@@ -2,7 +2,7 @@
 // panel, the keys, the pointer, the URL and the exports. Changes arrive through the stores; this
 // class reacts to them and draws. Drawing itself is src/render's job.
 
-import { randomSeedWord, type Box, type Generated, type ParamName } from "../core/index.ts";
+import { randomSeedWord, type Box, type Generated } from "../core/index.ts";
 import { Playback, type Insets, type Scene, type Viewport } from "../render/index.ts";
 import type { EditMode } from "./edit/editMode.ts";
 import { Editing } from "./edit/editing.ts";
@@ -10,23 +10,24 @@ import { lapDuration } from "./analysis/tableExports.ts";
 import { LegendView } from "./analysis/legendView.ts";
 import { LoopDescription } from "./describe.ts";
 import { ExportActions } from "./exportActions.ts";
-import { buildHelp } from "./help.ts";
 import { bindKeys } from "./keyboard.ts";
 import { whenPanelShown } from "./drawer.ts";
-import { compactInsets, isCompact, stageInsets } from "./layout.ts";
+import { appInsets, isCompact } from "./layout.ts";
 import { Toast, hideNotice, showNotice } from "./notice.ts";
-import { PANEL_WIDTH, Panel, type PanelHost } from "./panel.ts";
+import { Panel, type PanelHost } from "./panel.ts";
+import { Readout } from "./readout.ts";
+import { bindChrome } from "./chrome.ts";
 import { PanZoomTool } from "./pointer/panZoom.ts";
 import { bindPointer } from "./pointer/tools.ts";
 import { LoopSource } from "./loopSource.ts";
 import { MorphController } from "./morph/morph.ts";
-import { bindDrop, pickFile, readExport } from "./openFile.ts";
+import { openExport, pickFile } from "./openFile.ts";
 import { Probe } from "./probe.ts";
 import { RecordActions } from "./record/actions.ts";
 import { copyEmbed, copyLink, unlinkableReason } from "./share.ts";
 import { Stage, type StageElements } from "./stage.ts";
 import { initialViewSettings, type ViewSettings } from "./state.ts";
-import { DocumentStore, makeDocument, sameDocument, type Change } from "./store/index.ts";
+import { DocumentStore, makeDocument, movesTheLoop, sameDocument, type Change } from "./store/index.ts";
 import { Settings } from "./store/settings.ts";
 import { UrlWriter, type UrlState } from "./url.ts";
 import { updateGalleryLink } from "./galleryLink.ts";
@@ -50,23 +51,6 @@ export interface AppElements extends StageElements {
   compactBar?: HTMLElement;
 }
 
-/**
- * Whether an automatic view should refit: a new seed or parameter gives another loop; r only
- * adds points, and a hand edit is made in the view the user is looking at.
- */
-function movesTheLoop(change: Change): boolean {
-  const { document: next, previous } = change;
-  if (next.seed !== previous.seed) return true;
-  const edit = next.viaPoints !== null && next.viaPoints !== previous.viaPoints;
-  return (
-    (Object.keys(next.params) as ParamName[]).some(
-      (name) =>
-        name !== "randPointCount" && !(edit && name === "viaPointCount") && next.params[name] !== previous.params[name],
-    ) ||
-    (next.viaPoints === null && previous.viaPoints !== null)
-  );
-}
-
 export class App implements PanelHost {
   readonly store: DocumentStore;
   readonly settings = new Settings<ViewSettings>(initialViewSettings());
@@ -84,8 +68,7 @@ export class App implements PanelHost {
   private readonly description: LoopDescription;
   private raf = 0;
   private regeneratePending = false;
-  private computing: ReturnType<typeof setTimeout> | undefined;
-  private lastReadout = -Infinity;
+  private readonly readout: Readout;
   private readonly editing: Editing;
   readonly edit: EditMode;
   /** The document could not be a link last time it changed (said once until it can again). */
@@ -152,14 +135,21 @@ export class App implements PanelHost {
       message: (text) => this.message(text),
     });
     this.edit = this.editing.mode;
-    const onUnshifted = () => this.settings.update({ unshifted: el.unshifted.checked });
-    el.unshifted.addEventListener("change", onUnshifted);
-    buildHelp(el.help, () => this.toggleHelp(false));
-    const onHelp = () => this.toggleHelp();
-    el.helpButton.addEventListener("click", onHelp);
+    this.readout = new Readout(el.readout, () => ({
+      seed: this.store.document.seed,
+      contour: this.scene.contour,
+      t: this.playback.t,
+      lap: lapDuration(this.generated, this.settings.current.tables),
+      pending: this.loop.pending,
+    }));
     this.disposers.push(
-      () => el.unshifted.removeEventListener("change", onUnshifted),
-      () => el.helpButton.removeEventListener("click", onHelp),
+      bindChrome(el, {
+        toggleHelp: (show) => this.toggleHelp(show),
+        unshifted: (checked) => this.settings.update({ unshifted: checked }),
+        openFile: (file) => void this.openFile(file),
+        resize: () => this.stage.resize(),
+      }),
+      () => this.readout.dispose(),
       () => this.stage.plots.dispose(),
       () => this.url.cancel(),
     );
@@ -194,17 +184,13 @@ export class App implements PanelHost {
       }),
       bindPointer(el.moving, [this.editing.tool, new PanZoomTool(this.stage)]),
     );
-    this.disposers.push(bindDrop(document.body, (file) => void this.openFile(file)));
-    const onResize = () => this.stage.resize();
-    window.addEventListener("resize", onResize);
-    this.disposers.push(() => window.removeEventListener("resize", onResize));
     this.stage.resize();
     // The first frame now rather than at the next animation frame. The plots wait for that
     // animation frame (it runs before the first paint, so they appear together); its redraw of
     // the canvas is cheap (cached layers) and it starts the loop.
     this.drawNow(false);
     this.requestDraw();
-    this.updateReadout();
+    this.readout.update();
     // The panel once that frame is painted (the animation frame, then a task after its paint),
     // and on a phone only once its drawer opens.
     const panelFrame = requestAnimationFrame(() => {
@@ -251,7 +237,7 @@ export class App implements PanelHost {
     if (next.showPlots !== previous.showPlots) this.stage.plots.setVisible(next.showPlots);
     if (this.el.unshifted.checked !== next.unshifted) this.el.unshifted.checked = next.unshifted;
     this.editing.settingsChanged(next, previous);
-    if (next.tables !== previous.tables) this.updateReadout();
+    if (next.tables !== previous.tables) this.readout.update();
     this.stage.refit();
     this.requestDraw();
   }
@@ -303,16 +289,10 @@ export class App implements PanelHost {
 
   /** The state of an exported JSON, whole, or a notice and nothing changed. */
   async openFile(file: File): Promise<void> {
-    const parsed = await readExport(file);
-    if (parsed.params === null || parsed.seed === null) {
-      showNotice(this.el.notice, `${file.name} was not opened:`, parsed.problems);
-      return;
-    }
-    const doc = makeDocument(parsed.params, parsed.seed, parsed.viaPoints);
-    this.store.dispatch({ type: "replace", document: doc });
-    if (parsed.problems.length > 0)
-      showNotice(this.el.notice, `${file.name} had values that were corrected:`, parsed.problems);
-    else this.message(`Opened ${file.name}`);
+    const doc = await openExport(file, (heading, problems) => showNotice(this.el.notice, heading, problems));
+    if (doc === null) return;
+    this.store.dispatch({ type: "replace", document: doc.document });
+    if (!doc.corrected) this.message(`Opened ${file.name}`);
   }
 
   copyLink(): void {
@@ -361,18 +341,13 @@ export class App implements PanelHost {
 
   private regenerate(): void {
     if (this.loop.update(this.store.document)) this.showLoop();
-    else if (this.loop.pending) {
-      // A large loop in the worker: the readout says so if it takes a while.
-      clearTimeout(this.computing);
-      this.computing = setTimeout(() => this.updateReadout(), 150);
-    }
+    else if (this.loop.pending) this.readout.computingSoon();
   }
 
   /** The worker's loop for the newest document is in. */
   private loopArrived(): void {
-    clearTimeout(this.computing);
     this.showLoop();
-    this.updateReadout();
+    this.readout.arrived();
     this.requestDraw();
   }
 
@@ -384,7 +359,7 @@ export class App implements PanelHost {
     this.stage.setScene(this.scene);
     this.description.update(this.scene.generated);
     this.editing.sceneChanged();
-    this.lastReadout = -Infinity;
+    this.readout.invalidate();
   }
 
   /** A morph's frame: shown, not a document (see morph/morph.ts). */
@@ -405,19 +380,8 @@ export class App implements PanelHost {
   }
 
   private insets(viewport: Viewport): Insets {
-    // Phone sizes: the drawer and the plots open over the loop (the view stays when they do).
-    if (isCompact()) {
-      const rect = (el?: HTMLElement) => el?.getBoundingClientRect() ?? null;
-      return compactInsets(viewport, rect(this.el.status), rect(this.el.compactBar));
-    }
-    // Before the panel exists: where it is going to be (fixed at the top right, PANEL_WIDTH wide).
-    const panel = this.panel?.gui.domElement.getBoundingClientRect() ?? {
-      width: PANEL_WIDTH,
-      left: viewport.width - PANEL_WIDTH,
-      right: viewport.width,
-    };
     const showPlots = this.settings.current.showPlots && !this.el.plots.hidden;
-    return stageInsets(viewport, panel, showPlots ? this.el.plots.getBoundingClientRect() : null);
+    return appInsets(viewport, this.el, this.panel?.gui.domElement ?? null, showPlots);
   }
 
   requestDraw(): void {
@@ -433,11 +397,7 @@ export class App implements PanelHost {
     this.morphs.frame(now);
     this.playback.tick(now);
     this.drawNow();
-    if (now - this.lastReadout > 100) {
-      this.lastReadout = now;
-      this.updateReadout();
-      this.panel?.updateTime();
-    }
+    if (this.readout.tick(now)) this.panel?.updateTime();
     if (this.playback.playing) this.requestDraw();
   };
 
@@ -447,21 +407,9 @@ export class App implements PanelHost {
     this.stage.draw(this.scene, this.playback.t, display, unshifted, plots, this.editing.overlay());
   }
 
-  private updateReadout(): void {
-    const c = this.scene.contour;
-    const digits = (v: number) => (Math.abs(v) >= 1e6 ? v.toExponential(3) : v.toFixed(2));
-    const { seed } = this.store.document;
-    const lap = lapDuration(this.generated, this.settings.current.tables);
-    // The lap's own seconds only when they differ from n·T: the t readout already says n·T.
-    const own = lap === c.period ? "" : ` · lap ${digits(lap)} s`;
-    const computing = this.loop.pending ? " · computing…" : "";
-    this.el.readout.textContent = `seed ${seed} · n = ${c.viaPointCount} · t = ${digits(this.playback.t)} of ${digits(c.period)}${own} · L = ${digits(c.length)}${computing}`;
-  }
-
   /** Stops listening to the page (tests, and a future embedding of the app). */
   dispose(): void {
     this.disposed = true;
-    clearTimeout(this.computing);
     cancelAnimationFrame(this.raf);
     this.raf = 0;
     for (const dispose of this.disposers.splice(0)) dispose();

@@ -3,6 +3,9 @@
 
 import type { Insets, Viewport } from "../render/index.ts";
 
+/** The panel's width in CSS pixels. */
+export const PANEL_WIDTH = 300;
+
 export interface EdgeRect {
   readonly left: number;
   readonly right: number;
@@ -53,4 +56,28 @@ export function compactInsets(viewport: Viewport, status: EdgeBand | null, bar: 
   const bottom =
     bar !== null && bar.bottom > bar.top ? Math.min(viewport.height - bar.top + GAP / 2, viewport.height / 3) : 0;
   return { top: Math.max(0, top), right: 0, bottom: Math.max(0, bottom), left: 0 };
+}
+
+export interface InsetElements {
+  plots: HTMLElement;
+  status?: HTMLElement;
+  compactBar?: HTMLElement;
+}
+
+/**
+ * What the app's view keeps clear: at phone sizes the status line and the bar of buttons (the
+ * drawer and the plots open over the loop, and the view stays when they do); else the panel,
+ * where it is or, before it exists, where it is going to be (top right, PANEL_WIDTH wide), and
+ * the plots when shown.
+ */
+export function appInsets(
+  viewport: Viewport,
+  el: InsetElements,
+  panel: HTMLElement | null,
+  showPlots: boolean,
+): Insets {
+  const rect = (e?: HTMLElement | null) => e?.getBoundingClientRect() ?? null;
+  if (isCompact()) return compactInsets(viewport, rect(el.status), rect(el.compactBar));
+  const box = rect(panel) ?? { width: PANEL_WIDTH, left: viewport.width - PANEL_WIDTH, right: viewport.width };
+  return stageInsets(viewport, box, showPlots ? rect(el.plots) : null);
 }

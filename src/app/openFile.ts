@@ -3,6 +3,7 @@
 // the whole state or nothing.
 
 import { fromJSON, type ParsedJSON } from "../core/index.ts";
+import { makeDocument, type LoopDocument } from "./store/index.ts";
 
 /** Files past this are refused unread; fromJSON bounds the text itself (an export is about 20 MB at most). */
 const MAX_FILE_BYTES = 100 * 1024 * 1024;
@@ -22,6 +23,24 @@ export async function readExport(file: File): Promise<ParsedJSON> {
 }
 
 /** Asks for a .json file; resolves with it, or null when the user cancels. */
+/**
+ * An exported JSON as a document, whole, or null with a notice of why (nothing half-applied).
+ * `corrected`: the file had values that were corrected, and the notice says which.
+ */
+export async function openExport(
+  file: File,
+  notice: (heading: string, problems: readonly string[]) => void,
+): Promise<{ document: LoopDocument; corrected: boolean } | null> {
+  const parsed = await readExport(file);
+  if (parsed.params === null || parsed.seed === null) {
+    notice(`${file.name} was not opened:`, parsed.problems);
+    return null;
+  }
+  const document = makeDocument(parsed.params, parsed.seed, parsed.viaPoints);
+  if (parsed.problems.length > 0) notice(`${file.name} had values that were corrected:`, parsed.problems);
+  return { document, corrected: parsed.problems.length > 0 };
+}
+
 export function pickFile(): Promise<File | null> {
   return new Promise((resolve) => {
     const input = document.createElement("input");

@@ -15,12 +15,10 @@ import { addMorphFields, type MorphFieldsHost } from "./morph/morphFields.ts";
 import type { RecordActions } from "./record/actions.ts";
 import { addRecordFolder } from "./record/folder.ts";
 import { SVG_HINT } from "./exports.ts";
+import { PANEL_WIDTH } from "./layout.ts";
 import type { ViewSettings } from "./state.ts";
 import type { DocumentStore } from "./store/index.ts";
 import type { Settings } from "./store/settings.ts";
-
-/** The panel's width in CSS pixels. */
-export const PANEL_WIDTH = 300;
 
 export interface PanelHost extends TableFieldsHost, MorphFieldsHost {
   readonly exports: ExportActions;

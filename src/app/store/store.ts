@@ -4,6 +4,7 @@
 // dispatched with `finished: false`: subscribers see it live, the history does not, and the
 // finished change becomes one history entry however many steps it took.
 
+import type { ParamName } from "../../core/index.ts";
 import { History } from "./history.ts";
 import { applyCommand, type Command } from "./document.ts";
 import { sameDocument, type LoopDocument } from "./snapshot.ts";
@@ -99,4 +100,21 @@ export class DocumentStore {
   private emit(change: Change): void {
     for (const listener of [...this.listeners]) listener(change);
   }
+}
+
+/**
+ * Whether an automatic view should refit: a new seed or parameter gives another loop; r only
+ * adds points, and a hand edit is made in the view the user is looking at.
+ */
+export function movesTheLoop(change: Change): boolean {
+  const { document: next, previous } = change;
+  if (next.seed !== previous.seed) return true;
+  const edit = next.viaPoints !== null && next.viaPoints !== previous.viaPoints;
+  return (
+    (Object.keys(next.params) as ParamName[]).some(
+      (name) =>
+        name !== "randPointCount" && !(edit && name === "viaPointCount") && next.params[name] !== previous.params[name],
+    ) ||
+    (next.viaPoints === null && previous.viaPoints !== null)
+  );
 }
