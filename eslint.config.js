@@ -19,7 +19,17 @@ export default tseslint.config(
     rules: {
       "no-restricted-imports": [
         "error",
-        { patterns: ["**/render/**", "**/app/**", "**/widget/**", "**/embed/**", "lil-gui"] },
+        {
+          patterns: [
+            "**/render/**",
+            "**/app/**",
+            "**/widget/**",
+            "**/embed/**",
+            "**/gallery/**",
+            "**/ui/**",
+            "lil-gui",
+          ],
+        },
       ],
       "no-restricted-globals": ["error", "window", "document", "navigator", "location", "localStorage"],
       // Output must be identical in every engine: only + − × ÷ √ are correctly rounded everywhere.
@@ -60,15 +70,34 @@ export default tseslint.config(
   {
     files: ["src/render/**/*.ts"],
     rules: {
-      "no-restricted-imports": ["error", { patterns: ["**/app/**", "**/widget/**", "**/embed/**", "lil-gui"] }],
+      "no-restricted-imports": [
+        "error",
+        { patterns: ["**/app/**", "**/widget/**", "**/embed/**", "**/gallery/**", "**/ui/**", "lil-gui"] },
+      ],
     },
   },
   {
     files: ["src/app/**/*.ts"],
-    rules: { "no-restricted-imports": ["error", { patterns: ["**/widget/**", "**/embed/**"] }] },
+    rules: { "no-restricted-imports": ["error", { patterns: ["**/widget/**", "**/embed/**", "**/gallery/**"] }] },
   },
   {
     files: ["src/widget/**/*.ts", "src/embed/**/*.ts"],
-    rules: { "no-restricted-imports": ["error", { patterns: ["**/app/**", "lil-gui"] }] },
+    rules: { "no-restricted-imports": ["error", { patterns: ["**/app/**", "**/gallery/**", "lil-gui"] }] },
+  },
+  {
+    files: ["src/gallery/**/*.ts"],
+    rules: {
+      "no-restricted-imports": ["error", { patterns: ["**/app/**", "**/widget/**", "**/embed/**", "lil-gui"] }],
+    },
+  },
+  {
+    // Plain page pieces (the notice) shared by the app and the gallery: the DOM and nothing of ours.
+    files: ["src/ui/**/*.ts"],
+    rules: {
+      "no-restricted-imports": [
+        "error",
+        { patterns: ["**/core/**", "**/render/**", "**/app/**", "**/widget/**", "**/embed/**", "**/gallery/**"] },
+      ],
+    },
   },
 );

@@ -13,7 +13,7 @@ import { ExportActions } from "./exportActions.ts";
 import { bindKeys } from "./keyboard.ts";
 import { whenPanelShown } from "./drawer.ts";
 import { appInsets, isCompact } from "./layout.ts";
-import { Toast, hideNotice, showNotice } from "./notice.ts";
+import { Toast, hideNotice, showNotice } from "../ui/notice.ts";
 import { Panel, type PanelHost } from "./panel.ts";
 import { Readout } from "./readout.ts";
 import { bindChrome } from "./chrome.ts";

@@ -6,7 +6,8 @@ import "./gallery.css";
 import { DEFAULT_PARAMS, PARAM_SPECS } from "../core/index.ts";
 import { themeFor } from "../render/index.ts";
 import { Gallery } from "./grid.ts";
-import { showNotice } from "./notice.ts";
+import { showNotice } from "../ui/notice.ts";
+import "../ui/notice.css";
 import { DEFAULT_FROM, PAGE_SIZE, appHomeHref, galleryHref, nextListName, parseGalleryQuery } from "./seeds.ts";
 
 performance.mark("gallery:start");

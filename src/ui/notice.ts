@@ -1,6 +1,7 @@
-// Messages to the user: a dismissible notice for problems found in the URL, and a short-lived
-// message for corrected panel input. Text goes in through textContent only: these strings may
-// quote whatever a link contained.
+// Messages to the user, for every page that has them (the app, the gallery): a dismissible
+// notice for problems found in the URL, and a short-lived message for corrected input. Text goes
+// in through textContent only: these strings may quote whatever a link contained. Its look is
+// notice.css; where the notice sits is each page's own stylesheet.
 
 export function showNotice(root: HTMLElement, title: string, lines: readonly string[]): void {
   root.replaceChildren();
