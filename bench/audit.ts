@@ -6,12 +6,11 @@
 //
 //   npm run audit
 
-import { mkdir, writeFile } from "node:fs/promises";
-import { join } from "node:path";
 import { launch } from "chrome-launcher";
 import lighthouse, { type Result } from "lighthouse";
-import { ROOT, buildApp, buildWidget, serveUnder } from "../tests/browser/support/server.ts";
+import { buildApp, buildWidget, serveUnder } from "../tests/browser/support/server.ts";
 import { STRICT_CSP } from "../tests/browser/support/subpath.ts";
+import { writeResults } from "./results.ts";
 
 const PAGES = ["", "embed.html", "embed-demo.html"];
 const CATEGORIES = ["performance", "accessibility", "best-practices", "seo"] as const;
@@ -104,16 +103,14 @@ async function main(): Promise<void> {
   );
   console.log(missed.length === 0 ? "Every target met." : `Missed: ${missed.join("; ")}`);
 
-  const out = join(ROOT, "bench", "results");
-  await mkdir(out, { recursive: true });
-  await writeFile(
-    join(out, "lighthouse.json"),
-    JSON.stringify(
-      { date: new Date().toISOString(), lighthouse: "12.2.3", preset: "mobile", runs: RUNS, targets: TARGETS, results },
-      null,
-      2,
-    ) + "\n",
-  );
+  writeResults("lighthouse", {
+    date: new Date().toISOString(),
+    lighthouse: "12.2.3",
+    preset: "mobile",
+    runs: RUNS,
+    targets: TARGETS,
+    results,
+  });
 }
 
 main().catch((error: unknown) => {

@@ -6,9 +6,10 @@
 // within 20% of twice 1 worker's rate.
 
 import { execFileSync } from "node:child_process";
-import { mkdirSync, mkdtempSync, rmSync, statSync, writeFileSync } from "node:fs";
+import { mkdtempSync, rmSync, statSync } from "node:fs";
 import { availableParallelism, cpus, loadavg, tmpdir } from "node:os";
 import { join, resolve } from "node:path";
+import { writeResults } from "./results.ts";
 
 const ROOT = resolve(import.meta.dirname, "..");
 const CLI = join(ROOT, "lib/cli.js");
@@ -105,7 +106,6 @@ if (loadBefore[0] > 0.5 * availableParallelism()) {
   );
 }
 
-mkdirSync(join(ROOT, "bench/results"), { recursive: true });
 const results = {
   machine: { node: process.version, platform: process.platform, arch: process.arch, cores: availableParallelism() },
   loadAverage: { before: loadBefore[0], after: loadAfter[0] },
@@ -115,4 +115,4 @@ const results = {
   speedUps,
   targets,
 };
-writeFileSync(join(ROOT, "bench/results/cli.json"), `${JSON.stringify(results, null, 2)}\n`);
+writeResults("cli", results);

@@ -1,7 +1,6 @@
 // Core benchmarks: `npm run bench`. Prints a table and writes bench/results/core.json.
 // Times are medians of repeated runs in one process, after a warm-up, on whatever machine runs it.
 
-import { mkdirSync, writeFileSync } from "node:fs";
 import seedrandom from "seedrandom";
 import {
   buildContour,
@@ -17,6 +16,7 @@ import {
 } from "../src/core/index.ts";
 import { arcLengthPieceCount } from "../src/core/internal.ts";
 import { seedAlgorithm, seedBuild, seedSample } from "./seedAlgorithm.ts";
+import { writeResults } from "./results.ts";
 
 const now = () => performance.now();
 
@@ -255,6 +255,5 @@ console.table([
   { rows: results.trajectoryCSV.rows, ms: f(results.trajectoryCSV.ms, 0), MB: f(results.trajectoryCSV.megabytes, 1) },
 ]);
 
-mkdirSync(new URL("./results/", import.meta.url), { recursive: true });
-writeFileSync(new URL("./results/core.json", import.meta.url), `${JSON.stringify(results, null, 2)}\n`);
+writeResults("core", results);
 console.log("wrote bench/results/core.json");

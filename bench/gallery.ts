@@ -8,12 +8,11 @@
 //
 //   npm run bench:gallery
 
-import { mkdir, writeFile } from "node:fs/promises";
 import { cpus, loadavg } from "node:os";
-import { join } from "node:path";
 import type { Browser, Page } from "playwright-core";
 import { launchChromium } from "../tests/browser/support/browser.ts";
-import { ROOT, buildApp, serve } from "../tests/browser/support/server.ts";
+import { buildApp, serve } from "../tests/browser/support/server.ts";
+import { writeResults } from "./results.ts";
 
 const VIEWPORT = { width: 1920, height: 1080 };
 const DPR = 2;
@@ -247,9 +246,7 @@ async function main(): Promise<void> {
     console.log(
       `  main-thread tasks while scrolling: ${tasks.length}, CPU per task median ${report.scrolling.mainThreadTasks.cpuMs.median} ms, max ${report.scrolling.mainThreadTasks.cpuMs.max} ms; over ${LONG_TASK_MS} ms of CPU: ${report.scrolling.mainThreadTasks.overLimitByCpu}\n`,
     );
-    const dir = join(ROOT, "bench", "results");
-    await mkdir(dir, { recursive: true });
-    await writeFile(join(dir, "gallery.json"), `${JSON.stringify(report, null, 2)}\n`);
+    writeResults("gallery", report);
   } finally {
     await browser.close();
     await served.close();

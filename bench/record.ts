@@ -5,12 +5,11 @@
 //
 //   npm run bench:record
 
-import { mkdir, writeFile } from "node:fs/promises";
-import { join } from "node:path";
 import type { Page } from "playwright-core";
 import { LAP_SECONDS } from "../src/render/pacing.ts";
 import { launchChromium } from "../tests/browser/support/browser.ts";
-import { ROOT, buildApp, serve } from "../tests/browser/support/server.ts";
+import { buildApp, serve } from "../tests/browser/support/server.ts";
+import { writeResults } from "./results.ts";
 
 const VIEWPORT = { width: 1280, height: 800 };
 const SEED = "bench-loop-42";
@@ -105,9 +104,7 @@ async function main(): Promise<void> {
           `${r.format.padEnd(6)} | ${r.medianSeconds!.toFixed(2).padStart(7)} s | ${r.seconds!.join(", ").padEnd(30)} | ${r.realTimeFactor!.toFixed(2).padStart(11)} | ${r.bytes} B`,
         );
     }
-    const dir = join(ROOT, "bench", "results");
-    await mkdir(dir, { recursive: true });
-    await writeFile(join(dir, "record.json"), `${JSON.stringify(report, null, 2)}\n`);
+    writeResults("record", report);
   } finally {
     await browser.close();
     await served.close();

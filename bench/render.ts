@@ -4,10 +4,9 @@
 //
 //   npm run bench:render
 
-import { mkdir, writeFile } from "node:fs/promises";
-import { join } from "node:path";
 import { launchChromium } from "../tests/browser/support/browser.ts";
-import { ROOT, buildApp, serve } from "../tests/browser/support/server.ts";
+import { buildApp, serve } from "../tests/browser/support/server.ts";
+import { writeResults } from "./results.ts";
 
 const VIEWPORT = { width: 1920, height: 1080 };
 const DPR = 2;
@@ -179,9 +178,7 @@ async function main(): Promise<void> {
       `\nfirst frame after navigation: median ${report.firstFrameMs.median} ms, max ${report.firstFrameMs.max} ms (target ${FIRST_FRAME_TARGET} ms) ${report.firstFrameMs.meetsTarget ? "ok" : "NOT MET"}\n`,
     );
 
-    const dir = join(ROOT, "bench", "results");
-    await mkdir(dir, { recursive: true });
-    await writeFile(join(dir, "render.json"), `${JSON.stringify(report, null, 2)}\n`);
+    writeResults("render", report);
   } finally {
     await browser.close();
     await served.close();

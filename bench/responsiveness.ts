@@ -7,11 +7,10 @@
 //
 //   npm run bench:responsiveness
 
-import { mkdir, writeFile } from "node:fs/promises";
-import { join } from "node:path";
 import type { Page } from "playwright-core";
 import { launchChromium } from "../tests/browser/support/browser.ts";
-import { ROOT, buildApp, buildWidget, serve } from "../tests/browser/support/server.ts";
+import { buildApp, buildWidget, serve } from "../tests/browser/support/server.ts";
+import { writeResults } from "./results.ts";
 
 const CASES = [5, 1000, 10_000];
 const RANDOM_POINTS = 100_000;
@@ -142,23 +141,14 @@ async function main(): Promise<void> {
       ? "Every target met."
       : `Targets: no task over ${LONG_TASK_TARGET_MS} ms, input latency ≤ ${INPUT_TARGET_MS} ms.`,
   );
-  const out = join(ROOT, "bench", "results");
-  await mkdir(out, { recursive: true });
-  await writeFile(
-    join(out, "responsiveness.json"),
-    JSON.stringify(
-      {
-        date: new Date().toISOString(),
-        browser: "chromium (headless)",
-        viewport: "1280x800",
-        runs: RUNS,
-        rows,
-        latency,
-      },
-      null,
-      2,
-    ) + "\n",
-  );
+  writeResults("responsiveness", {
+    date: new Date().toISOString(),
+    browser: "chromium (headless)",
+    viewport: "1280x800",
+    runs: RUNS,
+    rows,
+    latency,
+  });
 }
 
 main().catch((error: unknown) => {
