@@ -41,7 +41,10 @@ function declarations(): Plugin {
         rootDir: resolve(root, "src"),
         declarationDir: resolve(out, "types"),
       };
-      const entries = ["src/core/index.ts", "src/widget/index.ts"].map((file) => resolve(root, file));
+      // gifenc ships no types: the widget's recorder (loaded with import()) reaches it.
+      const entries = ["src/core/index.ts", "src/widget/index.ts", "src/render/record/gifenc.d.ts"].map((file) =>
+        resolve(root, file),
+      );
       const program = ts.createProgram(entries, options);
       const result = program.emit(undefined, (file, text) => {
         mkdirSync(dirname(file), { recursive: true });

@@ -177,10 +177,15 @@ generate({});
     );
     await node([join(ROOT, "node_modules/vite/bin/vite.js"), "build", "--logLevel", "error"], site);
     const assets = readdirSync(join(site, "dist/assets")).filter((f) => f.endsWith(".js"));
-    expect(assets).toHaveLength(1);
-    const bundle = readFileSync(join(site, "dist/assets", assets[0]), "utf8");
+    const html = readFileSync(join(site, "dist/index.html"), "utf8");
+    expect(html).toContain("<quintic-loop");
+    // One file loads with the page; the others are the Record button's recorder and encoders,
+    // which that file reaches only through import(), on the first recording.
+    const entry = assets.filter((f) => html.includes(f));
+    expect(entry).toHaveLength(1);
+    const bundle = readFileSync(join(site, "dist/assets", entry[0]), "utf8");
     expect(bundle).toContain("quintic-loop");
     expect(bundle).toContain("customElements");
-    expect(readFileSync(join(site, "dist/index.html"), "utf8")).toContain("<quintic-loop");
+    expect(bundle).not.toMatch(/(\bfrom|\bimport)\s*["'`]\.{1,2}\//);
   });
 });

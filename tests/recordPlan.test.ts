@@ -4,7 +4,7 @@
 import { describe, expect, it } from "vitest";
 import { generate } from "../src/core/index.ts";
 import { advanceTime, lapTimes } from "../src/render/index.ts";
-import { lapPalette } from "../src/app/record/gif.ts";
+import { lapPalette } from "../src/render/record/gif.ts";
 import {
   framePlan,
   frameTimestamp,
@@ -13,8 +13,8 @@ import {
   GIF_MAX_SIDE,
   lapSeconds,
   recordViewport,
-} from "../src/app/record/plan.ts";
-import { setWebMDuration, webMDuration } from "../src/app/record/webmDuration.ts";
+} from "../src/render/record/plan.ts";
+import { setWebMDuration, webMDuration } from "../src/render/record/webmDuration.ts";
 
 const screen = { width: 901, height: 641, dpr: 2 };
 

@@ -1,28 +1,9 @@
-// Saving a file from the page: an object URL on a transient link.
+// Saving a file from the page. Blobs and file names are the renderer's (the widget saves too).
 
-export function saveBlob(name: string, blob: Blob): void {
-  const url = URL.createObjectURL(blob);
-  const link = document.createElement("a");
-  link.href = url;
-  link.download = name;
-  link.rel = "noopener";
-  document.body.append(link);
-  link.click();
-  link.remove();
-  // Revoke later: some browsers read the URL after click() returns.
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
-}
+import { saveBlob } from "../render/download.ts";
+
+export { fileBase, saveBlob } from "../render/download.ts";
 
 export function saveText(name: string, text: string, type: string): void {
   saveBlob(name, new Blob([text], { type }));
-}
-
-/** A file name from a seed, which may hold anything a link carried. */
-export function fileBase(seed: string): string {
-  const safe = seed
-    .normalize("NFKD")
-    .replace(/[^A-Za-z0-9_-]+/g, "_")
-    .replace(/^_+|_+$/g, "")
-    .slice(0, 48);
-  return `quintic-loop-${safe || "seed"}`;
 }

@@ -1,7 +1,9 @@
-// The optional small panel (play/pause, new seed, speed) and the "Open in app" link: plain DOM
-// in the shadow root, so the widget needs no GUI library. Text only ever goes in as textContent.
+// The optional small panel (play/pause, new seed, speed, record) and the "Open in app" link:
+// plain DOM in the shadow root, so the widget needs no GUI library. Text only ever goes in as
+// textContent.
 
 import { SPEED_RANGE } from "../render/index.ts";
+import { RecordLapControl, type WidgetLap } from "./recordLap.ts";
 
 export interface ControlsHost {
   togglePlay(): void;
@@ -25,8 +27,10 @@ export class Controls {
   readonly link: HTMLAnchorElement;
   private readonly play: HTMLButtonElement;
   private readonly speed: HTMLInputElement;
+  readonly record: RecordLapControl;
 
-  constructor(host: ControlsHost) {
+  /** `lap()`: the loop as shown now, for Record. */
+  constructor(host: ControlsHost, lap: () => WidgetLap | null) {
     this.bar = document.createElement("div");
     this.bar.className = "bar";
     this.bar.setAttribute("part", "controls");
@@ -41,7 +45,8 @@ export class Controls {
     this.speed.title = "Speed (laps per 12 s)";
     this.speed.setAttribute("aria-label", "Speed");
     this.speed.addEventListener("input", () => host.setSpeed(Number(this.speed.value)));
-    this.bar.append(this.play, seed, this.speed);
+    this.record = new RecordLapControl(lap, () => [this.bar, this.link]);
+    this.bar.append(this.play, seed, this.speed, this.record.button);
 
     this.link = document.createElement("a");
     this.link.className = "app-link";
@@ -52,11 +57,12 @@ export class Controls {
 
     this.dock = document.createElement("div");
     this.dock.className = "dock";
-    this.dock.append(this.bar, this.link);
+    this.dock.append(this.bar, this.link, ...this.record.elements);
   }
 
   show(controls: boolean, playing: boolean, speed: number): void {
     this.bar.hidden = !controls;
+    if (!controls) this.record.cancel();
     this.play.textContent = playing ? "Pause" : "Play";
     this.play.setAttribute("aria-pressed", String(playing));
     if (Number(this.speed.value) !== speed) this.speed.value = String(speed);

@@ -29,6 +29,7 @@ import { WidgetDescription } from "./describe.ts";
 import { LEGEND_HEIGHT, Legend } from "./legend.ts";
 import { MorphCycle } from "./morphCycle.ts";
 import { installReflectedProperties } from "./properties.ts";
+import type { WidgetLap } from "./recordLap.ts";
 import { applyStyles } from "./styles.ts";
 import { Visibility } from "./visibility.ts";
 
@@ -119,7 +120,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     curve.setAttribute("aria-hidden", "true");
     marks.setAttribute("aria-hidden", "true");
     this.a11y = new WidgetDescription(moving, (run) => this.guard(run));
-    this.controlBar = new Controls(this);
+    this.controlBar = new Controls(this, () => this.lap());
     this.frameEl.append(this.legend.element, this.controlBar.dock, this.a11y.description, this.a11y.live);
     root.append(this.frameEl);
     this.visibility = new Visibility(this, (visible) => this.guard(() => this.visibilityChanged(visible)));
@@ -305,6 +306,12 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     if (retime !== null) this.playback.seek(retime(t));
     this.fit();
     if (query !== null) dispatchContourChange(this, generated, query);
+  }
+
+  /** The loop as shown now, for the Record button (null before the first). */
+  private lap(): WidgetLap | null {
+    const { scene, viewport, display: options, playback: p } = this;
+    return scene && { scene, viewport, options, theme: themeFor(this.dark), speed: p.speed, pacing: p.pacing };
   }
 
   private appHref(config: WidgetConfig, key: string): string | null {

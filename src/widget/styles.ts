@@ -18,9 +18,9 @@ const CSS = `
 }
 :host([hidden]) { display: none; }
 .frame { position: absolute; inset: 0; container-type: size; --fg: #1f2937; --panel: rgba(255, 255, 255, 0.82);
-  --border: rgba(17, 24, 39, 0.18); --control-border: #6b7280; --focus: #1d4ed8; --focus-halo: #ffffff; }
+  --border: rgba(17, 24, 39, 0.18); --control-border: #6b7280; --focus: #1d4ed8; --focus-halo: #ffffff; --panel-solid: #ffffff; }
 .frame.dark { --fg: #e5e7eb; --panel: rgba(24, 26, 32, 0.82); --border: rgba(243, 244, 246, 0.2);
-  --control-border: #9ca3af; --focus: #93c5fd; --focus-halo: #111827; }
+  --control-border: #9ca3af; --focus: #93c5fd; --focus-halo: #111827; --panel-solid: #181a20; }
 canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
 /* The bar at the left, the link at the right; when both do not fit one row the link goes above. */
 .dock { position: absolute; left: 6px; right: 6px; bottom: 6px; display: flex; flex-wrap: wrap-reverse;
@@ -41,7 +41,17 @@ input[type="range"] { width: 72px; min-width: 0; margin: 0 2px; accent-color: #2
   border-radius: 4px; background: var(--panel); color: var(--fg); text-decoration: none; border: 1px solid var(--border);
   white-space: nowrap; }
 .app-link:hover { text-decoration: underline; }
-.visually-hidden { position: absolute; width: 1px; height: 1px; margin: -1px; padding: 0; overflow: hidden;
+/* The Record panel (recordLap.ts): in place of the bar and the link (inert meanwhile), growing upwards. */
+.record { position: absolute; left: 0; right: 0; bottom: 0; display: flex; flex-direction: column; gap: 4px;
+  box-sizing: border-box; padding: 5px 6px; border-radius: 6px; background: var(--panel-solid); border: 1px solid var(--border);
+  color: var(--fg); }
+.bar[inert], .app-link[inert] { visibility: hidden; }
+.record[hidden], .record [hidden] { display: none; }
+.record-title { font-weight: 600; }
+.record-row { display: flex; flex-wrap: wrap; gap: 4px; align-items: center; }
+.record-status { flex: 1 1 auto; font-variant-numeric: tabular-nums; }
+.record-progress { display: block; width: 100%; height: 8px; margin: 0; accent-color: var(--focus); }
+.visually-hidden, .record-live { position: absolute; width: 1px; height: 1px; margin: -1px; padding: 0; overflow: hidden;
   clip-path: inset(50%); white-space: nowrap; border: 0; }
 .legend { position: absolute; left: 6px; top: 4px; display: flex; gap: 3px; align-items: center; max-width: calc(100% - 12px);
   box-sizing: border-box; padding: 1px 4px; border-radius: 4px; background: var(--panel); border: 1px solid var(--border);
@@ -67,8 +77,9 @@ input[type="range"] { width: 72px; min-width: 0; margin: 0 2px; accent-color: #2
 }
 @media (prefers-contrast: more) {
   .frame { --fg: #000000; --panel: #ffffff; --border: #000000; --control-border: #000000; --focus: #0000cc; }
-  .frame.dark { --fg: #ffffff; --panel: #000000; --border: #ffffff; --control-border: #ffffff; --focus: #ffff00; --focus-halo: #000000; }
-  .bar, .app-link, .legend { border-width: 2px; }
+  .frame.dark { --fg: #ffffff; --panel: #000000; --border: #ffffff; --control-border: #ffffff; --focus: #ffff00; --focus-halo: #000000;
+    --panel-solid: #000000; }
+  .bar, .app-link, .legend, .record { border-width: 2px; }
   button:focus-visible, a:focus-visible, input:focus-visible { outline-width: 3px; }
   .app-link { text-decoration: underline; }
 }

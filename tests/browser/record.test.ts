@@ -207,6 +207,7 @@ describe("record a lap", () => {
 
   it("Record MP4 is offered exactly where VideoEncoder encodes H.264, and then gives an ftyp file", async () => {
     const supported = (await encodes(app.page, ["avc1.640033", "avc1.640028", "avc1.42E028"])).some(Boolean);
+    await openRecordFolder(app.page); // the encoder is asked when the folder first opens
     await app.page.waitForSelector(".lil-gui [data-record-formats]", { state: "attached" });
     const formats = await app.page.locator(".lil-gui [data-record-formats]").getAttribute("data-record-formats");
     expect(formats).toBe(supported ? "webm mp4 gif" : "webm gif");

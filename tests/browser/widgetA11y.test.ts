@@ -57,6 +57,8 @@ function overflow(page: Page, selector: string) {
       bar: rect(".bar"),
       link: rect(".app-link"),
       slider: rect('input[type="range"]'),
+      /** The bar's last control, Record: past the bar's edge if the bar's contents overflow it. */
+      record: rect(".bar > button:last-child"),
     };
   });
 }
@@ -68,13 +70,14 @@ function expectInside(state: Overflow): void {
   expect(state.host.scroll[0]).toBeLessThanOrEqual(state.host.client[0]);
   expect(state.host.scroll[1]).toBeLessThanOrEqual(state.host.client[1]);
   expect(state.body.scroll[0]).toBeLessThanOrEqual(state.body.client[0]);
-  for (const r of [state.bar, state.link]) {
+  for (const r of [state.bar, state.link, state.record]) {
     if (r === null) continue;
     expect(r.left).toBeGreaterThanOrEqual(0);
     expect(r.top).toBeGreaterThanOrEqual(0);
     expect(r.right).toBeLessThanOrEqual(state.box[0]);
     expect(r.bottom).toBeLessThanOrEqual(state.box[1]);
   }
+  if (state.bar !== null && state.record !== null) expect(state.record.right).toBeLessThanOrEqual(state.bar.right);
 }
 
 const apart = (a: Rect, b: Rect) => a.right <= b.left || b.right <= a.left || a.bottom <= b.top || b.bottom <= a.top;
@@ -179,6 +182,7 @@ describe("<quintic-loop> accessibility", () => {
       expectInside(small);
       expect(small.slider).toBeNull(); // the slider gives way first
       expect(small.bar).not.toBeNull();
+      expect(small.record).not.toBeNull(); // Record stays, beside play and new seed
       expect(small.link).not.toBeNull();
       expect(apart(small.bar!, small.link!)).toBe(true);
       // Targets stay at least 24 CSS px high (WCAG 2.2 target size).
@@ -242,7 +246,7 @@ describe("<quintic-loop> accessibility", () => {
         () => (document.getElementById("f") as unknown as { frameCount: number }).frameCount > 0,
       );
       const rings: { tag: string; outline: string; width: number }[] = [];
-      for (let i = 0; i < 4; i++) {
+      for (let i = 0; i < 5; i++) {
         await page.keyboard.press("Tab");
         rings.push(
           await page.$eval("#f", (el) => {
@@ -252,7 +256,7 @@ describe("<quintic-loop> accessibility", () => {
           }),
         );
       }
-      expect(rings.map((r) => r.tag)).toEqual(["BUTTON", "BUTTON", "INPUT", "A"]);
+      expect(rings.map((r) => r.tag)).toEqual(["BUTTON", "BUTTON", "INPUT", "BUTTON", "A"]);
       for (const ring of rings) {
         expect(ring.outline).toBe("solid");
         expect(ring.width).toBeGreaterThanOrEqual(2);

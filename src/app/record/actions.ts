@@ -4,8 +4,8 @@
 
 import type { Box } from "../../core/index.ts";
 import type { DisplayOptions, Playback, Scene, Theme, View, Viewport } from "../../render/index.ts";
-import type { RecordFormat, RecordFps, RecordSize } from "./plan.ts";
-import type { RecordRequest } from "./request.ts";
+import type { RecordFormat, RecordFps, RecordSize } from "../../render/record/plan.ts";
+import type { RecordRequest } from "../../render/record/request.ts";
 
 export interface RecordHost {
   readonly stage: { getView(): View; getViewport(): Viewport; readonly theme: Theme };

@@ -1,10 +1,11 @@
 // The panel's Record folder: size, frame rate and the three buttons. MP4 shows only once this
-// browser is known to encode H.264; the folder's data-record-formats then lists what it offers.
+// browser is known to encode H.264 (asked when the folder first opens); the folder's
+// data-record-formats then lists what it offers.
 
 import type GUI from "lil-gui";
 import type { RecordActions } from "./actions.ts";
-import { canRecordMP4 } from "./codecs.ts";
-import { FORMAT_LABELS, RECORD_FPS, RECORD_SIZES } from "./plan.ts";
+import { canRecordMP4 } from "../../render/record/codecs.ts";
+import { FORMAT_LABELS, RECORD_FPS, RECORD_SIZES } from "../../render/record/plan.ts";
 
 export function addRecordFolder(folder: GUI, actions: RecordActions): void {
   folder.add(actions.choice, "size", RECORD_SIZES).name("size");
@@ -26,5 +27,13 @@ export function addRecordFolder(folder: GUI, actions: RecordActions): void {
     if (withMP4) mp4.show();
     folder.domElement.dataset.recordFormats = withMP4 ? "webm mp4 gif" : "webm gif";
   };
-  canRecordMP4().then(listed, () => listed(false));
+  // Asked when the folder first opens, not at start-up: a page that never records never pokes
+  // the encoder, and WebKitGTK's web process crashes on isConfigSupported for H.264 where
+  // GStreamer has no such encoder (Debian's webkit2gtk, under the engine tests).
+  let asked = false;
+  folder.onOpenClose((changed) => {
+    if (asked || changed !== folder || folder._closed) return; // _closed: lil-gui's documented state
+    asked = true;
+    canRecordMP4().then(listed, () => listed(false));
+  });
 }

@@ -3,9 +3,9 @@
 
 import { saveBlob } from "../download.ts";
 import { RecordDialog } from "./dialog.ts";
-import { FORMAT_LABELS, type RecordFormat } from "./plan.ts";
-import { recordLap } from "./recorder.ts";
-import type { RecordRequest } from "./request.ts";
+import { FORMAT_LABELS, type RecordFormat } from "../../render/record/plan.ts";
+import { recordLap } from "../../render/record/recorder.ts";
+import type { RecordRequest } from "../../render/record/request.ts";
 
 /** Runs one recording; resolves once it is saved, cancelled or failed (each said in `message`). */
 export async function runRecording(

@@ -37,7 +37,7 @@ const DIGEST = `(json, extra, started) => Object.assign({
   ms: Math.round(performance.now() - started),
 }, extra)`;
 
-/** The app page's Export JSON now (window.quinticLoops.json()), once the app has started. */
+/** The app page's Export JSON (window.quinticLoops.json()), once the app has its loop. */
 export function appScript(): string {
   return `(async () => {
   ${HASH_SOURCE}
@@ -45,6 +45,12 @@ export function appScript(): string {
   const limit = Date.now() + 60000;
   while (!(window.quinticLoops && typeof window.quinticLoops.json === "function")) {
     if (Date.now() > limit) throw new Error("window.quinticLoops never appeared");
+    await new Promise((done) => setTimeout(done, 25));
+  }
+  // A loop heavy with random points shows its curve first and takes the points from the
+  // worker: the export is the document's loop once that has arrived (as Export JSON waits).
+  while (window.quinticLoops.snapshot().pending) {
+    if (Date.now() > limit) throw new Error("the app's loop never arrived from its worker");
     await new Promise((done) => setTimeout(done, 25));
   }
   return (${DIGEST})(window.quinticLoops.json(), {}, started);

@@ -2,7 +2,9 @@
 // sink one at a time, yielding to the page every few frames (SLICE_MS) so that it stays
 // responsive and the progress bar moves. Loaded on the first recording, with the sinks it needs.
 
-import { fitView, lapTimes, OffscreenFrames, type Frame } from "../../render/index.ts";
+import { lapTimes, OffscreenFrames } from "../frameAt.ts";
+import type { Frame } from "../painter.ts";
+import { fitView } from "../view.ts";
 import { fileBase } from "../download.ts";
 import { EXTENSIONS, framePlan, lapSeconds, recordViewport, type FramePlan, type RecordFormat } from "./plan.ts";
 import type { RecordRequest } from "./request.ts";

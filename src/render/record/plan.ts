@@ -1,7 +1,9 @@
 // What a recording is: its size, frame rate and format, and the frames that make one lap.
-// Plain data and pure functions; the panel, the recorder and the tests share them.
+// Plain data and pure functions; the app's panel, the widget's Record button, the recorder and the
+// tests share them.
 
-import { LAP_SECONDS, type Viewport } from "../../render/index.ts";
+import { LAP_SECONDS } from "../pacing.ts";
+import type { Viewport } from "../view.ts";
 
 export type RecordSize = "view" | "720p" | "1080p" | "square";
 export type RecordFps = 30 | 60;

@@ -1,7 +1,7 @@
 // The one narrow interface every recording format sits behind: frames go in one at a time, a
 // file comes out. Each format is a module of its own, loaded only when it is used.
 
-import type { LayerCanvas } from "../../render/index.ts";
+import type { LayerCanvas } from "../layer.ts";
 import type { FramePlan, RecordFormat } from "./plan.ts";
 
 export interface SinkSpec {

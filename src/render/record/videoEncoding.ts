@@ -2,7 +2,7 @@
 // the encoder's queue is long, so memory stays bounded and the page keeps breathing. What
 // the chunks become (WebM, MP4) is the muxer's business.
 
-import type { LayerCanvas } from "../../render/index.ts";
+import type { LayerCanvas } from "../layer.ts";
 import { videoConfig } from "./codecs.ts";
 import { frameTimestamp } from "./plan.ts";
 import type { SinkSpec } from "./sink.ts";
