@@ -47,11 +47,13 @@ async function main(): Promise<void> {
     const context = await browser.newContext({ viewport: VIEWPORT, acceptDownloads: true });
     const page = await context.newPage();
     await page.goto(`${served.url}?seed=${SEED}`);
-    await page.waitForSelector(".lil-gui [data-record-formats]", { state: "attached", timeout: 120_000 });
+    await page.locator(".lil-gui.lil-root").waitFor({ timeout: 120_000 });
     const speed = page.locator(".lil-gui .lil-controller", { hasText: "speed" }).locator("input").first();
     await speed.fill(String(SPEED));
     await speed.press("Enter");
     await page.locator(".lil-gui .lil-title", { hasText: /^Record$/ }).click();
+    // The folder asks the encoder what it offers when it first opens.
+    await page.waitForSelector(".lil-gui [data-record-formats]", { state: "attached", timeout: 120_000 });
     const field = (label: string) => page.locator(".lil-gui .lil-controller", { hasText: label }).locator("select");
     await field("size").selectOption({ label: "720p (1280 × 720)" });
     await field("frame rate").selectOption({ label: `${FPS} fps` });
