@@ -339,6 +339,8 @@ function refine(data: ContourData): { polyline: CrossingPolyline; crossings: num
   let p = flattenLoop(data, INITIAL_TOLERANCE * size);
   const rootCount = p.count;
   // A stretch the loop runs along twice never settles: stop cutting when it would only grow.
+  // The budget is sized for INITIAL_TOLERANCE: from a much coarser first flattening it stops
+  // refinement early and miscounts (measured: 6518 or 6506 crossings instead of 6526).
   const budget = 4 * p.count + 1024;
   let slack = 0;
   for (let k = 0; k < p.count; k++) slack = Math.max(slack, Math.abs(p.x[k]), Math.abs(p.y[k]));
