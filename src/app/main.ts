@@ -1,6 +1,7 @@
 // Entry point: find the page's elements, read the URL, start the app.
 
 import "lil-gui/style.css";
+import "../ui/palette.css";
 import "../ui/notice.css";
 import "./styles.css";
 import { App, type AppElements } from "./app.ts";

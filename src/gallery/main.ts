@@ -2,6 +2,7 @@
 // list named `from` (seeds.ts), all with the link's parameters, each a link to the app; "More"
 // adds the next 24. A link's problems are shown as the app shows them.
 
+import "../ui/palette.css";
 import "./gallery.css";
 import { DEFAULT_PARAMS, PARAM_SPECS } from "../core/index.ts";
 import { themeFor } from "../render/index.ts";
