@@ -6,7 +6,7 @@
 //   npm run bench:record
 
 import type { Page } from "playwright-core";
-import { LAP_SECONDS } from "../src/render/pacing.ts";
+import { LAP_SECONDS } from "../src/render/time/pacing.ts";
 import { launchChromium } from "../tests/browser/support/browser.ts";
 import { buildApp, serve } from "../tests/browser/support/server.ts";
 import { writeResults } from "./results.ts";

@@ -5,8 +5,8 @@ import "../ui/palette.css";
 import "../ui/notice.css";
 import "./styles.css";
 import { App, type AppElements } from "./app.ts";
-import { CompactToggles } from "./drawer.ts";
-import { readUrl } from "./url.ts";
+import { CompactToggles } from "./page/drawer.ts";
+import { readUrl } from "./files/url.ts";
 
 function element<T extends HTMLElement>(id: string): T {
   const found = document.getElementById(id);

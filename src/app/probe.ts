@@ -5,8 +5,8 @@
 import { toJSON, type ViaPoint } from "../core/index.ts";
 import { advanceTime, handleTips, worldToScreen, type Playback, type Scene } from "../render/index.ts";
 import type { EditMode } from "./edit/editMode.ts";
-import type { Stage } from "./stage.ts";
-import type { ViewSettings } from "./state.ts";
+import type { Stage } from "./stage/stage.ts";
+import type { ViewSettings } from "./store/viewSettings.ts";
 import type { DocumentStore } from "./store/index.ts";
 import type { Settings } from "./store/settings.ts";
 

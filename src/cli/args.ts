@@ -3,8 +3,7 @@
 
 import { parseArgs, type ParseArgsConfig } from "node:util";
 import { PARAM_SPECS } from "../core/index.ts";
-import { quote } from "./contour.ts";
-import { UsageError } from "./errors.ts";
+import { quote, UsageError } from "./errors.ts";
 
 type Options = NonNullable<ParseArgsConfig["options"]>;
 

@@ -4,8 +4,8 @@
 import { availableParallelism } from "node:os";
 import { LIMITS, seedProblem } from "../core/index.ts";
 import { BATCH_OPTIONS, choice, readFlags, text, wholeNumber } from "./args.ts";
-import { quote, readContour } from "./contour.ts";
-import { EXIT, UsageError } from "./errors.ts";
+import { readContour } from "./contour.ts";
+import { EXIT, quote, UsageError } from "./errors.ts";
 import { BATCH_CSV_HEADER, BATCH_FORMATS, type Job } from "./formats.ts";
 import { readLook } from "./generate.ts";
 import { BATCH_HELP } from "./help.ts";

@@ -20,7 +20,7 @@ import {
   type ViaPoint,
 } from "../core/index.ts";
 import { text, type Values } from "./args.ts";
-import { UsageError } from "./errors.ts";
+import { quote, UsageError } from "./errors.ts";
 
 /** What to generate: the parameters, the seed (null if none was given) and any hand-set via points. */
 export interface ContourRequest {
@@ -29,12 +29,6 @@ export interface ContourRequest {
   viaPoints: ViaPoint[] | null;
   /** The share link's query of the request, for messages and `--format query`. */
   search: URLSearchParams;
-}
-
-/** A value as a message quotes it: bare when it is plain, else as a JSON string. */
-export function quote(value: string): string {
-  if (value.length > 60) return JSON.stringify(`${value.slice(0, 60)}…`);
-  return /^[\w.+-]+$/.test(value) ? value : JSON.stringify(value);
 }
 
 /** The query part of a share link, a query ("seed=…&n=…", with or without "?") or a whole URL. */

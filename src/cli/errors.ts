@@ -7,3 +7,9 @@ export const EXIT = { ok: 0, failure: 1, usage: 2, interrupted: 130 } as const;
 export class UsageError extends Error {
   override readonly name = "UsageError";
 }
+
+/** A value as a message quotes it: bare when it is plain, else as a JSON string. */
+export function quote(value: string): string {
+  if (value.length > 60) return JSON.stringify(`${value.slice(0, 60)}…`);
+  return /^[\w.+-]+$/.test(value) ? value : JSON.stringify(value);
+}

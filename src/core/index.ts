@@ -1,5 +1,5 @@
 // The public API of the core, and only that: every name here is part of the package's semver
-// surface (tests/publicApi.test.ts lists them, so that a change to it is deliberate). Pure
+// surface (tests/core/publicApi.test.ts lists them, so that a change to it is deliberate). Pure
 // functions over plain data, for the app, the widget and anyone who imports the package.
 // Helpers that the app shares with the core are in internal.ts, with no such promise.
 
@@ -17,16 +17,23 @@ export {
   type ContourParams,
   type ParamName,
   type ParamSpec,
-} from "./params.ts";
-export { randomSeedWord, type Random } from "./random.ts";
+} from "./params/params.ts";
+export { randomSeedWord, type Random } from "./params/random.ts";
 
 // The generator: via points, coefficients, contours.
-export { generate, FORMAT_VERSION, type Generated } from "./generate.ts";
-export { withViaPoints, replaceViaPoints, type ViaPointChange, type RebuildOptions } from "./edit.ts";
-export { drawViaPoints } from "./viaPoints.ts";
-export { interpolateViaPoints, subdivideViaPoints } from "./morph.ts";
-export { quinticCoefficients, type Sextuple } from "./quintic.ts";
-export { buildContour, type Contour, type ViaPoint, type Vec2, type Box, type SegmentCoefficients } from "./contour.ts";
+export { generate, FORMAT_VERSION, type Generated } from "./build/generate.ts";
+export { withViaPoints, replaceViaPoints, type ViaPointChange, type RebuildOptions } from "./build/edit.ts";
+export { drawViaPoints } from "./build/drawViaPoints.ts";
+export { interpolateViaPoints, subdivideViaPoints } from "./build/morph.ts";
+export { quinticCoefficients, type Sextuple } from "./spline/quintic.ts";
+export {
+  buildContour,
+  type Contour,
+  type ViaPoint,
+  type Vec2,
+  type Box,
+  type SegmentCoefficients,
+} from "./contour/contour.ts";
 
 // Across a Worker boundary.
 export {
@@ -36,8 +43,8 @@ export {
   generatedFromData,
   type Transfer,
   type GeneratedData,
-} from "./transfer.ts";
-export type { ContourData } from "./contourData.ts";
+} from "./codec/transfer.ts";
+export type { ContourData } from "./contour/contourData.ts";
 
 // Points on a contour, and the contour as a polyline.
 export {
@@ -47,8 +54,8 @@ export {
   samplePointsAtFractions,
   samplePointsAtTimeFractions,
   type ContourPoint,
-} from "./sampling.ts";
-export { flattenContour, type Polyline } from "./flatten.ts";
+} from "./sampling/points.ts";
+export { flattenContour, type Polyline } from "./sampling/flatten.ts";
 
 // For controllers, plotters and data work: the trajectory table and the contour's figures.
 export {
@@ -57,14 +64,14 @@ export {
   type Trajectory,
   type TrajectoryColumn,
   type TrajectoryOptions,
-} from "./trajectory.ts";
-export { contourStats, type ContourStats, type Extreme } from "./stats.ts";
+} from "./sampling/trajectory.ts";
+export { contourStats, type ContourStats, type Extreme } from "./analysis/stats.ts";
 
 // Share links, exports and embedding.
-export { toQuery, parseQuery, correctParam, SEED_KEY, FORMAT_KEY, type ParsedQuery } from "./query.ts";
-export { VIA_KEY } from "./viaQuery.ts";
+export { toQuery, parseQuery, correctParam, SEED_KEY, FORMAT_KEY, type ParsedQuery } from "./codec/query.ts";
+export { VIA_KEY } from "./codec/viaQuery.ts";
 export { toJSON } from "./export/json.ts";
-export { fromJSON, type ParsedJSON } from "./fromJSON.ts";
+export { fromJSON, type ParsedJSON } from "./codec/fromJSON.ts";
 export { toSVG, type SVGOptions } from "./export/svg.ts";
 export type { PaperSize } from "./export/plotterSvg.ts";
 export {
@@ -75,4 +82,4 @@ export {
 } from "./export/trajectoryTable.ts";
 export { toCoefficientCSV } from "./export/coefficientTable.ts";
 export { toCSV } from "./export/csv.ts";
-export { embedSnippets, type EmbedSnippets } from "./embed.ts";
+export { embedSnippets, type EmbedSnippets } from "./codec/embed.ts";

@@ -3,21 +3,25 @@
 // package's surface is only what it means to offer. Every export is @internal: the package's
 // declarations (vite.lib.config.ts, stripInternal) leave them out.
 
-import type { Contour } from "./contour.ts";
-import { checkContour } from "./contourData.ts";
-import { viaPointAtTime } from "./morph.ts";
-import type { Segments, ViaPoint } from "./segments.ts";
+import type { Contour } from "./contour/contour.ts";
+import { checkContour } from "./contour/contourData.ts";
+import { viaPointAtTime } from "./build/morph.ts";
+import type { Segments, ViaPoint } from "./spline/segments.ts";
 
 /** @internal */
-export { wrapModulo } from "./wrap.ts";
+export { wrapModulo } from "./math/wrap.ts";
 /** @internal */
-export { isDecimalNumber, orderPairs, paramsQuery, truncateSeed } from "./query.ts";
+export { isDecimalNumber, orderPairs, paramsQuery, truncateSeed } from "./codec/query.ts";
 /** @internal */
-export { escapeAttribute } from "./embed.ts";
+export { escapeAttribute } from "./codec/embed.ts";
 /** @internal */
-export { emitSegment } from "./flatten.ts";
+export { emitSegment } from "./sampling/flatten.ts";
 /** @internal */
-export { readViaInto, writeVia } from "./viaQuery.ts";
+export { readViaInto, writeVia } from "./codec/viaQuery.ts";
+/** @internal */
+export { VIA_FIELDS, clampViaPoint, type ViaField } from "./build/handViaPoints.ts";
+/** @internal */
+export { drawViaPoint } from "./build/drawViaPoints.ts";
 
 /** The contour's normalised polynomials (count, stepSize, coef), read-only by convention. @internal */
 export function contourSegments(contour: Contour): Segments {
@@ -38,7 +42,7 @@ export {
   rotateViaPoints,
   commonCount,
   type MorphPlan,
-} from "./morph.ts";
+} from "./build/morph.ts";
 
 /** The via point where the curve is at time t, with its own velocity and acceleration (unclamped). @internal */
 export function curveViaPoint(contour: Contour, t: number): ViaPoint {

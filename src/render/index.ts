@@ -11,11 +11,11 @@ export {
   type View,
   type Viewport,
   type Insets,
-} from "./view.ts";
-export { prepareScene, indexAtTime, type Scene, type ScenePolyline } from "./scene.ts";
-export { ContourPainter, TOLERANCE_PX, type Frame } from "./painter.ts";
-export { PlotPainter, POSITION_SERIES, type PlotOptions, type PlotSeries, type SeriesSamples } from "./plots.ts";
-export { ANALYSIS_SERIES, SPEED_SERIES, CURVATURE_SERIES, analysisTable } from "./analysisSeries.ts";
+} from "./scene/view.ts";
+export { prepareScene, indexAtTime, type Scene, type ScenePolyline } from "./scene/scene.ts";
+export { ContourPainter, TOLERANCE_PX, type Frame } from "./frame/painter.ts";
+export { PlotPainter, POSITION_SERIES, type PlotOptions, type PlotSeries, type SeriesSamples } from "./plots/plots.ts";
+export { ANALYSIS_SERIES, SPEED_SERIES, CURVATURE_SERIES, analysisTable } from "./plots/analysisSeries.ts";
 export {
   DEFAULT_DISPLAY,
   OPTION_LAYERS,
@@ -23,14 +23,22 @@ export {
   type CachedLayer,
   type DisplayOptions,
   type DrawMode,
-} from "./options.ts";
-export { LIGHT, DARK, themeFor, type Theme } from "./theme.ts";
-export { advanceTime, wrapTime, LAP_SECONDS, SPEED_RANGE, type Pacing } from "./pacing.ts";
-export { Playback, MAX_FRAME_STEP } from "./playback.ts";
-export { findLayerContexts, layerContexts, type Ctx2D, type LayerCanvas, type PainterLayers } from "./layer.ts";
-export { compositePNG } from "./snapshot.ts";
-export { drawHandles, handleScales, handleTips, niceScale, HANDLE_GRAB_PX, type EditOverlay } from "./handles.ts";
-export { liveRanges, type LiveEdit } from "./liveEdit.ts";
+} from "./scene/options.ts";
+export { LIGHT, DARK, themeFor, type Theme } from "./colour/theme.ts";
+export { advanceTime, wrapTime, LAP_SECONDS, SPEED_RANGE, type Pacing } from "./time/pacing.ts";
+export { Playback, MAX_FRAME_STEP } from "./time/playback.ts";
+export { findLayerContexts, layerContexts, type Ctx2D, type LayerCanvas, type PainterLayers } from "./frame/layer.ts";
+export { compositePNG } from "./file/png.ts";
+export {
+  drawHandles,
+  handleScales,
+  handleTips,
+  niceScale,
+  HANDLE_GRAB_PX,
+  type EditOverlay,
+  type LiveEdit,
+} from "./frame/handles.ts";
+export { liveRanges } from "./frame/liveEdit.ts";
 export {
   colourRange,
   colourLegend,
@@ -41,6 +49,7 @@ export {
   type ColourQuantity,
   type ColourRange,
   type ColourLegend,
-} from "./colourBy.ts";
-export { viridis, writeViridis, VIRIDIS_STOPS, BUCKET_COLOURS, COLOUR_BUCKETS } from "./colourMap.ts";
-export { lapTimes, OffscreenFrames } from "./frameAt.ts";
+} from "./colour/colourBy.ts";
+export { viridis, writeViridis, VIRIDIS_STOPS, BUCKET_COLOURS, COLOUR_BUCKETS } from "./colour/colourMap.ts";
+export { lapTimes, OffscreenFrames } from "./time/frameAt.ts";
+export { describeLoop } from "./scene/describeLoop.ts";

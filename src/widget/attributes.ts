@@ -16,7 +16,7 @@ import {
 import { orderPairs, readViaInto, truncateSeed } from "../core/internal.ts";
 import type { ColourBy, DrawMode, Pacing } from "../render/index.ts";
 // pacing.ts, not the index: reading attributes needs one constant, not the painters.
-import { SPEED_RANGE } from "../render/pacing.ts";
+import { SPEED_RANGE } from "../render/time/pacing.ts";
 
 export type ThemeChoice = "auto" | "light" | "dark";
 

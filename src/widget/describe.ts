@@ -1,38 +1,20 @@
 // The widget's text alternative, inside its shadow root: the canvas is an image whose accessible
 // name names the seed, described by a visually hidden paragraph (seed, n, L, the bounding box, the
 // random points), and a polite live region announces regenerations and corrected attributes.
-// Everything follows a change once it settles, never per frame. The widget's own sentence (it may
-// not import the app's): the same facts, worded for an element on someone else's page.
+// Everything follows a change once it settles, never per frame. The paragraph is render's
+// describeLoop, the app's too.
 
 import type { Generated } from "../core/index.ts";
+import { describeLoop } from "../render/index.ts";
 
 /** How long a change must rest before it is described and announced (a slider drags through many). */
 export const SETTLE_MS = 250;
 
 let ids = 0;
 
-function figure(v: number): string {
-  if (!Number.isFinite(v)) return String(v);
-  return Math.abs(v) >= 1e6 || (v !== 0 && Math.abs(v) < 1e-3) ? v.toExponential(2) : String(Number(v.toFixed(1)));
-}
-
 /** The image's accessible name. */
 export function loopName(seed: string): string {
   return `Quintic loop from seed “${seed}”`;
-}
-
-/** One paragraph on the loop drawn: seed, via points, length, extent and random points. */
-export function describeWidgetLoop(generated: Generated): string {
-  const { contour, seed, randomPoints, edited } = generated;
-  const b = contour.bounds;
-  const n = contour.viaPointCount;
-  const points = randomPoints.length;
-  return [
-    `A closed quintic loop from seed “${seed}”${edited ? ", with via points set by hand" : ""},`,
-    `traced by a moving point: n = ${n} via point${n === 1 ? "" : "s"}, length L = ${figure(contour.length)},`,
-    `bounding box x from ${figure(b.minX)} to ${figure(b.maxX)}, y from ${figure(b.minY)} to ${figure(b.maxY)},`,
-    `${points} random point${points === 1 ? "" : "s"}.`,
-  ].join(" ");
 }
 
 function hidden(tag: "p" | "div"): HTMLElement {
@@ -101,7 +83,7 @@ export class WidgetDescription {
     const parts: string[] = [];
     if (problems.length > 0) parts.push(`Corrected: ${problems.join("; ")}.`);
     if (generated !== null) {
-      const text = describeWidgetLoop(generated);
+      const text = describeLoop(generated);
       const first = this.describedKey === null;
       if (text !== this.description.textContent) {
         this.description.textContent = text;

@@ -4,7 +4,7 @@
 // progress with Cancel (Escape cancels too). The recorder and its encoders load on the first
 // recording, so a page that never records does not download them.
 
-import { saveBlob } from "../render/download.ts";
+import { saveBlob } from "../render/file/download.ts";
 import { fitView, type DisplayOptions, type Pacing, type Scene, type Theme, type Viewport } from "../render/index.ts";
 import type { RecordRequest } from "../render/record/request.ts";
 

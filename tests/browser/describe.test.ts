@@ -4,7 +4,7 @@
 import type { Browser } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { generate } from "../../src/core/index.ts";
-import { describeLoop } from "../../src/app/describe.ts";
+import { describeLoop } from "../../src/render/index.ts";
 import { launchChromium } from "./support/browser.ts";
 import { openApp, type OpenedPage } from "./support/page.ts";
 

@@ -3,7 +3,7 @@
 
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
-import { SHORTCUTS } from "../../src/app/keyboard.ts";
+import { SHORTCUTS } from "../../src/app/page/keyboard.ts";
 import { launchChromium } from "./support/browser.ts";
 import { openApp, type OpenedPage } from "./support/page.ts";
 

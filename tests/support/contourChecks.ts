@@ -4,7 +4,7 @@
 import { expect } from "vitest";
 import type { Contour } from "../../src/core/index.ts";
 import { contourSegments } from "../../src/core/internal.ts";
-import { quintic, quinticSecondDerivative, quinticSlope, SEGMENT_STRIDE } from "../../src/core/segments.ts";
+import { quintic, quinticSecondDerivative, quinticSlope, SEGMENT_STRIDE } from "../../src/core/spline/segments.ts";
 
 /** Largest speed and |acceleration| over the lap, sampled densely, via points included. */
 export function scales(contour: Contour) {

@@ -5,7 +5,7 @@
 import type { ViaPoint } from "../../core/index.ts";
 import { handleScales, type EditOverlay, type LiveEdit, type Scene, type View } from "../../render/index.ts";
 import { curveViaPoint } from "../../core/internal.ts";
-import type { ViewSettings } from "../state.ts";
+import type { ViewSettings } from "../store/viewSettings.ts";
 import { randomViaPoint, viaPointsOf, type DocumentStore } from "../store/index.ts";
 import type { Settings } from "../store/settings.ts";
 

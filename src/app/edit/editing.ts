@@ -3,8 +3,8 @@
 // settings change.
 
 import { TOLERANCE_PX, type EditOverlay, type Scene } from "../../render/index.ts";
-import type { Stage } from "../stage.ts";
-import type { ViewSettings } from "../state.ts";
+import type { Stage } from "../stage/stage.ts";
+import type { ViewSettings } from "../store/viewSettings.ts";
 import type { DocumentStore, LoopDocument } from "../store/index.ts";
 import type { Settings } from "../store/settings.ts";
 import { DragTool } from "./dragTool.ts";

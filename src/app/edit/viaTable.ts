@@ -4,9 +4,8 @@
 // the store like any edit: the same checks, the same sentences, one undo step.
 
 import type { ViaPoint } from "../../core/index.ts";
-import { isDecimalNumber } from "../../core/internal.ts";
-import { scrollTable } from "../scrollTable.ts";
-import { VIA_FIELDS, type ViaField } from "../store/index.ts";
+import { scrollTable } from "../page/scrollTable.ts";
+import { isDecimalNumber, VIA_FIELDS, type ViaField } from "../../core/internal.ts";
 
 const ROW_HEIGHT = 22;
 const OVERSCAN = 6;

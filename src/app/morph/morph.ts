@@ -7,7 +7,7 @@
 
 import { drawViaPoints, generate, interpolateViaPoints, type Generated, type ViaPoint } from "../../core/index.ts";
 import { planMorph, smootherstep, type MorphPlan } from "../../core/internal.ts";
-import { WORKER_MIN_WORK } from "../loopSource.ts";
+import { WORKER_MIN_WORK } from "../stage/loopSource.ts";
 import type { DocumentStore, LoopDocument } from "../store/index.ts";
 import { GeneratorBridge, type GenerateJob, type Seeds } from "../worker/bridge.ts";
 

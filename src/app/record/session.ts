@@ -1,7 +1,7 @@
 // A recording from the click to the download: the progress dialog, the lap, the file, and a
 // message either way. Loaded lazily with the recorder.
 
-import { saveBlob } from "../download.ts";
+import { saveBlob } from "../files/download.ts";
 import { RecordDialog } from "./dialog.ts";
 import { FORMAT_LABELS, type RecordFormat } from "../../render/record/plan.ts";
 import { recordLap } from "../../render/record/recorder.ts";

@@ -1,103 +1,45 @@
-// Commands on the shared document (snapshot.ts). Commands are plain data; `applyCommand` is the
-// one place that turns one into the next snapshot, validating on the way, so every caller
-// (panel, keys, links, files, the edit mode) gets the same rules and the same sentences.
+// A snapshot of the shared document: what a share link, an exported JSON and the undo history
+// hold. Frozen and replaced, never mutated, so a subscriber can compare by identity and the
+// history can keep snapshots as they are.
 
-import {
-  ORDERED_PAIRS,
-  PARAM_SPEC,
-  correctParam,
-  seedProblem,
-  type ContourParams,
-  type ParamName,
-  type ViaPoint,
-} from "../../core/index.ts";
-import { truncateSeed } from "../../core/internal.ts";
-import { makeDocument, type LoopDocument } from "./snapshot.ts";
-import { deleteViaPoint, insertViaPoint, setViaPoint } from "./viaEdits.ts";
+import { DEFAULT_PARAMS, type ContourParams, type ParamName, type ViaPoint } from "../../core/index.ts";
 
-export type Command =
-  /** `value` as typed: the reducer corrects it. Mid-typing (not finished) a crossed pair is not applied. */
-  | { readonly type: "setParam"; readonly name: ParamName; readonly value: unknown }
-  | { readonly type: "setSeed"; readonly seed: string }
-  /** Via point `index` (of the document's via points, or the seed's draw) becomes `point`. */
-  | { readonly type: "setViaPoint"; readonly index: number; readonly point: Readonly<ViaPoint> }
-  /** A new via point at `index` (0 … n): the ones from there on move up by one. */
-  | { readonly type: "insertViaPoint"; readonly index: number; readonly point: Readonly<ViaPoint> }
-  | { readonly type: "deleteViaPoint"; readonly index: number }
-  /** Drops the hand edits: the seed's draw again. */
-  | { readonly type: "resetToSeed" }
-  /** A whole document at once (a link opened, a file loaded): trusted to be valid already. */
-  | { readonly type: "replace"; readonly document: LoopDocument };
+export interface LoopDocument {
+  readonly params: Readonly<ContourParams>;
+  readonly seed: string;
+  /** Via points set by hand (SPEC's `via`); null: the seed's draw. */
+  readonly viaPoints: readonly Readonly<ViaPoint>[] | null;
+}
 
+/**
+ * A snapshot. With via points, n is their count (SPEC: an `n` that disagrees is ignored). A
+ * frozen array is a snapshot's already and is kept as it is (so identity says "unchanged"), and
+ * frozen points are kept too, so an edit of one point copies references, not points.
+ */
+export function makeDocument(
+  params: Partial<ContourParams>,
+  seed: string,
+  viaPoints: LoopDocument["viaPoints"] = null,
+): LoopDocument {
+  const via =
+    viaPoints === null || Object.isFrozen(viaPoints)
+      ? viaPoints
+      : Object.freeze(viaPoints.map((p) => (Object.isFrozen(p) ? p : Object.freeze({ ...p }))));
+  const count = via === null ? {} : { viaPointCount: via.length };
+  return Object.freeze({ params: Object.freeze({ ...DEFAULT_PARAMS, ...params, ...count }), seed, viaPoints: via });
+}
+
+/** Whether two snapshots describe the same contour inputs. */
+export function sameDocument(a: LoopDocument, b: LoopDocument): boolean {
+  if (a === b) return true;
+  if (a.seed !== b.seed || a.viaPoints !== b.viaPoints) return false;
+  for (const key of Object.keys(a.params) as ParamName[]) if (a.params[key] !== b.params[key]) return false;
+  return true;
+}
+
+/** A command's result: the next document, and what the user is told about it. */
 export interface Outcome {
   readonly document: LoopDocument;
   /** Sentences for the user: what was corrected or refused. */
   readonly notes: readonly string[];
-}
-
-/**
- * The next snapshot, or the same object when nothing changes. Never throws. `finished` false:
- * a step of a change under way (typing, dragging).
- */
-export function applyCommand(doc: LoopDocument, command: Command, finished = true): Outcome {
-  switch (command.type) {
-    case "setParam":
-      return setParam(doc, command.name, command.value, finished);
-    case "setSeed":
-      return setSeed(doc, command.seed);
-    case "replace":
-      return { document: command.document, notes: [] };
-    case "setViaPoint":
-      return setViaPoint(doc, command.index, command.point);
-    case "insertViaPoint":
-      return insertViaPoint(doc, command.index, command.point);
-    case "deleteViaPoint":
-      return deleteViaPoint(doc, command.index);
-    case "resetToSeed":
-      return { document: doc.viaPoints === null ? doc : makeDocument(doc.params, doc.seed, null), notes: [] };
-  }
-}
-
-function setParam(doc: LoopDocument, name: ParamName, input: unknown, finished: boolean): Outcome {
-  const spec = PARAM_SPEC[name];
-  const corrected = correctParam(name, input);
-  const notes = corrected.problem === undefined ? [] : [`${spec.seedName}: ${corrected.problem}`];
-  const value = corrected.value;
-  const params = doc.params;
-  if (params[name] === value) return { document: doc, notes };
-  const crossed = ORDERED_PAIRS.filter(
-    ([lo, hi]) => (lo === name ? value : params[lo]) > (hi === name ? value : params[hi]),
-  );
-  // Typing "1200" passes through "1": moving the partner bound then would lose its value for
-  // good. Keep the document as it is until the typing ends and the order can be enforced.
-  if (!finished && crossed.length > 0) return { document: doc, notes };
-  const next: ContourParams = { ...params, [name]: value };
-  if (name === "viaPointCount" && doc.viaPoints !== null) {
-    // A count typed over hand-set via points asks for the seed's draw of that many.
-    if (finished) notes.push("VIA_POINT_COUNT changed: the hand edits are dropped (Undo brings them back)");
-    return { document: makeDocument(next, doc.seed, null), notes };
-  }
-  for (const [lo, hi] of crossed) {
-    // Keep the pair ordered by moving the partner, never the value just typed.
-    const other = name === lo ? hi : lo;
-    next[other] = value;
-    notes.push(
-      `${PARAM_SPEC[other].seedName} moved to ${value} so that ${PARAM_SPEC[lo].seedName} ≤ ${PARAM_SPEC[hi].seedName}`,
-    );
-  }
-  return { document: makeDocument(next, doc.seed, doc.viaPoints), notes };
-}
-
-function setSeed(doc: LoopDocument, input: string): Outcome {
-  // Untrimmed, as a share link and the widget take it: " x" is the loop of ?seed=%20x.
-  const text = typeof input === "string" ? input : "";
-  if (text.length === 0)
-    return { document: doc, notes: [`The seed cannot be empty; keeping ${JSON.stringify(doc.seed)}`] };
-  const cut = truncateSeed(text);
-  const problem = seedProblem(cut.seed);
-  if (problem !== null) return { document: doc, notes: [`${problem}; keeping ${JSON.stringify(doc.seed)}`] };
-  const notes = cut.problem === undefined ? [] : [cut.problem];
-  if (cut.seed === doc.seed) return { document: doc, notes };
-  // A new seed is a new loop: via points edited on the old one do not carry over.
-  return { document: makeDocument(doc.params, cut.seed, null), notes };
 }

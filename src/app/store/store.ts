@@ -6,8 +6,8 @@
 
 import type { ParamName } from "../../core/index.ts";
 import { History } from "./history.ts";
-import { applyCommand, type Command } from "./document.ts";
-import { sameDocument, type LoopDocument } from "./snapshot.ts";
+import { applyCommand, type Command } from "./commands.ts";
+import { sameDocument, type LoopDocument } from "./document.ts";
 
 /** Why the document changed: an edit, or a step through the history. */
 export type ChangeCause = "edit" | "undo" | "redo";

@@ -4,37 +4,12 @@
 // with a sentence); counts stay within 1 … LIMITS.maxViaPoints.
 
 import { LIMITS, drawViaPoints, type ViaPoint } from "../../core/index.ts";
-import type { Outcome } from "./document.ts";
-import { makeDocument, type LoopDocument } from "./snapshot.ts";
-
-/** SPEC: "Each magnitude is at most 1 000 000." */
-export const VIA_VALUE_LIMIT = 1_000_000;
-
-export const VIA_FIELDS = ["x", "y", "vx", "vy", "ax", "ay"] as const;
-export type ViaField = (typeof VIA_FIELDS)[number];
+import { VIA_FIELDS, clampViaPoint, drawViaPoint } from "../../core/internal.ts";
+import { makeDocument, type LoopDocument, type Outcome } from "./document.ts";
 
 /** The via points a document shows: its own, or the seed's draw. */
 export function viaPointsOf(doc: LoopDocument): readonly Readonly<ViaPoint>[] {
   return doc.viaPoints ?? drawViaPoints(doc.params, doc.seed);
-}
-
-/** The point with every value finite and within ±VIA_VALUE_LIMIT, and what had to change. */
-export function checkViaPoint(point: Readonly<ViaPoint>, label: string): { point: ViaPoint; notes: string[] } {
-  const out = { ...point };
-  const notes: string[] = [];
-  for (const field of VIA_FIELDS) {
-    const v = (point as unknown as Record<string, unknown>)[field];
-    if (typeof v !== "number" || Number.isNaN(v)) {
-      out[field] = 0;
-      notes.push(`${label}.${field} must be a number from ${-VIA_VALUE_LIMIT} to ${VIA_VALUE_LIMIT}; using 0`);
-    } else if (Math.abs(v) > VIA_VALUE_LIMIT) {
-      out[field] = Math.sign(v) * VIA_VALUE_LIMIT;
-      notes.push(
-        `${label}.${field} = ${v} is out of range; using ${out[field]} (allowed: ${-VIA_VALUE_LIMIT} to ${VIA_VALUE_LIMIT})`,
-      );
-    }
-  }
-  return { point: out, notes };
 }
 
 function badIndex(doc: LoopDocument, index: number, count: number): Outcome | null {
@@ -50,7 +25,7 @@ export function setViaPoint(doc: LoopDocument, index: number, point: Readonly<Vi
   const via = viaPointsOf(doc);
   const bad = badIndex(doc, index, via.length);
   if (bad) return bad;
-  const checked = checkViaPoint(point, `via point ${index}`);
+  const checked = clampViaPoint(point, `via point ${index}`);
   if (doc.viaPoints !== null && samePoint(via[index], checked.point)) return { document: doc, notes: checked.notes };
   const next = via.slice();
   next[index] = checked.point;
@@ -64,7 +39,7 @@ export function insertViaPoint(doc: LoopDocument, index: number, point: Readonly
   }
   const bad = badIndex(doc, index, via.length + 1);
   if (bad) return bad;
-  const checked = checkViaPoint(point, "the new via point");
+  const checked = clampViaPoint(point, "the new via point");
   const next = via.slice();
   next.splice(index, 0, checked.point);
   return { document: makeDocument(doc.params, doc.seed, next), notes: checked.notes };
@@ -82,14 +57,5 @@ export function deleteViaPoint(doc: LoopDocument, index: number): Outcome {
 
 /** A fresh via point from the document's ranges, as the seed draws them (whole numbers). */
 export function randomViaPoint(doc: LoopDocument, random: () => number): ViaPoint {
-  const p = doc.params;
-  const int = (lo: number, hi: number) => lo + Math.floor(random() * (hi - lo + 1));
-  return {
-    x: int(p.minX, p.maxX),
-    y: int(p.minY, p.maxY),
-    vx: int(-p.velThresh, p.velThresh),
-    vy: int(-p.velThresh, p.velThresh),
-    ax: int(-p.accThresh, p.accThresh),
-    ay: int(-p.accThresh, p.accThresh),
-  };
+  return drawViaPoint(doc.params, random);
 }

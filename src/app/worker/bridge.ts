@@ -6,7 +6,7 @@
 
 import { generate, generatedFromData, type Generated } from "../../core/index.ts";
 import type { Trajectory } from "../../core/index.ts";
-import type { ScenePolyline } from "../../render/scene.ts";
+import type { ScenePolyline } from "../../render/scene/scene.ts";
 import { LatestWins } from "./latest.ts";
 import type { GenerateReply, GenerateRequest, PolylineData } from "./protocol.ts";
 

@@ -7,8 +7,8 @@
 // two tolerances costs longer than a frame, and it would otherwise be the page's.
 
 import { generate, generatedTransfer, type Contour } from "../../core/index.ts";
-import { sampleAnalysisTable } from "../../render/analysisSeries.ts";
-import { scenePolyline, seedTolerances } from "../../render/scene.ts";
+import { sampleAnalysisTable } from "../../render/plots/analysisSeries.ts";
+import { scenePolyline, seedTolerances } from "../../render/scene/scene.ts";
 import type { GenerateReply, GenerateRequest, PolylineData } from "./protocol.ts";
 
 /** The seeds that could be flattened (one past the point cap is left to the page), trimmed to size. */

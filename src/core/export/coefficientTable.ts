@@ -1,9 +1,9 @@
 // SPEC.md's coefficient table: c0…c5 of every segment in its local time u ∈ [0, T], the numbers
 // segmentCoefficients gives (each within one rounding of exact), as shortest decimals.
 
-import type { Contour } from "../contour.ts";
-import { checkContour } from "../contourData.ts";
-import { exactNumber } from "./format.ts";
+import type { Contour } from "../contour/contour.ts";
+import { checkContour } from "../contour/contourData.ts";
+import { exactNumber } from "./exactNumber.ts";
 
 /** The coefficient table's header line. */
 export const COEFFICIENT_CSV_HEADER = "segment,axis,t0,T,c0,c1,c2,c3,c4,c5";

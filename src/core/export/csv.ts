@@ -1,6 +1,6 @@
-import { show } from "../params.ts";
-import type { ContourPoint } from "../sampling.ts";
-import { exactNumber } from "./format.ts";
+import { show } from "../params/show.ts";
+import type { ContourPoint } from "../sampling/points.ts";
+import { exactNumber } from "./exactNumber.ts";
 
 /**
  * Points as CSV: the header "x,y,t,s" and one row a point, every number exact.

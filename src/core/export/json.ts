@@ -1,7 +1,7 @@
-import { checkContour } from "../contourData.ts";
-import type { Generated } from "../generate.ts";
-import { LIMITS } from "../params.ts";
-import { toQuery } from "../query.ts";
+import { checkContour } from "../contour/contourData.ts";
+import type { Generated } from "../build/generate.ts";
+import { LIMITS } from "../params/params.ts";
+import { toQuery } from "../codec/query.ts";
 
 /**
  * The whole generated state as a JSON document: what a share URL means, spelled out. The same

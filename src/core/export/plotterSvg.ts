@@ -3,16 +3,14 @@
 // in mm, so that one user unit is one mm: vpype, Inkscape and the AxiDraw software then read the
 // page at its true size and never rescale it. World y points up, the page's down: y is flipped.
 
-import type { Contour } from "../contour.ts";
-import { flattenContour } from "../flatten.ts";
-import { show } from "../params.ts";
-import { escapeAttribute } from "../embed.ts";
-import { roundedNumber } from "./format.ts";
-import type { SVGOptions } from "./svg.ts";
-import { checkColor, DECIMALS, ROUNDING } from "./svgParts.ts";
+import type { Contour } from "../contour/contour.ts";
+import { flattenContour } from "../sampling/flatten.ts";
+import { show } from "../params/show.ts";
+import { escapeAttribute } from "../codec/embed.ts";
+import { roundedNumber } from "./exactNumber.ts";
+import { checkColour, DECIMALS, ROUNDING, type PaperSize, type SVGOptions } from "./svgParts.ts";
 
-/** A named paper size or a page of its own. */
-export type PaperSize = "A3" | "A4" | "A5" | "Letter" | "Legal" | { width: number; height: number; unit: "mm" | "in" };
+export type { PaperSize };
 
 /** Portrait width × height in mm. */
 const PAPER: Record<string, readonly [number, number]> = {
@@ -107,7 +105,7 @@ export function toPlotterSVG(contour: Contour, options: SVGOptions): string {
   if (typeof layer !== "string" || layer.length < 1 || layer.length > 100) {
     throw new TypeError(`layer must be a label of 1 to 100 characters, got ${show(layer)}`);
   }
-  const stroke = checkColor("stroke", options.stroke, "black");
+  const stroke = checkColour("stroke", options.stroke, "black");
 
   const b = contour.bounds;
   const bw = b.maxX - b.minX;

@@ -13,7 +13,7 @@
 // 17-digit forms (nine numbers in ten) are written four digits a store, through a DataView.
 // The tests compare it with String() on millions of doubles of every kind.
 
-import { sumExpansion, twoProduct } from "../exact.ts";
+import { sumExpansion, twoProduct } from "../math/exact.ts";
 
 const view = new DataView(new ArrayBuffer(8));
 /** 2^(e − 1076), half the ulp of a double with biased exponent e (e ≥ 54), from e. */

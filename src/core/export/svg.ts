@@ -1,42 +1,12 @@
-import type { Contour } from "../contour.ts";
-import { flattenContour } from "../flatten.ts";
-import { checkContour } from "../contourData.ts";
-import { show } from "../params.ts";
-import type { ContourPoint } from "../sampling.ts";
-import { roundedNumber } from "./format.ts";
-import { PHYSICAL_OPTIONS, toPlotterSVG, type PaperSize } from "./plotterSvg.ts";
-import { checkColor, DECIMALS, ROUNDING } from "./svgParts.ts";
+import type { Contour } from "../contour/contour.ts";
+import { flattenContour } from "../sampling/flatten.ts";
+import { checkContour } from "../contour/contourData.ts";
+import { show } from "../params/show.ts";
+import { roundedNumber } from "./exactNumber.ts";
+import { PHYSICAL_OPTIONS, toPlotterSVG } from "./plotterSvg.ts";
+import { checkColour, DECIMALS, ROUNDING, type SVGOptions } from "./svgParts.ts";
 
-/**
- * How toSVG draws. With `size`, the document is for a pen plotter (toPlotterSVG's options): sized
- * in mm, one closed path in an Inkscape layer; the other physical options need `size`.
- */
-export interface SVGOptions {
-  /** Largest distance between the drawn path and the true curve: world units, or mm with `size`. */
-  tolerance?: number;
-  showViaPoints?: boolean;
-  randomPoints?: readonly ContourPoint[];
-  stroke?: string;
-  background?: string;
-  /** Width of the picture in CSS pixels; the height follows the contour's aspect. */
-  width?: number;
-  /** The page: "A3", "A4", "A5", "Letter", "Legal" or { width, height, unit: "mm" | "in" }. */
-  size?: PaperSize;
-  /** "portrait" (the default for named sizes) or "landscape". */
-  orientation?: "portrait" | "landscape";
-  /** Space left blank at each edge of the page, in mm (default 10). */
-  margin?: number;
-  /** Scale and centre the loop into the page inside the margin (the default, unless `scale`). */
-  fit?: boolean;
-  /** World units per mm instead of fitting: the box's top-left corner at the margin's. */
-  scale?: number;
-  /** Pen width in mm (default 0.3). */
-  strokeWidth?: number;
-  /** Arc length where the path starts (the pen goes down there), taken modulo L; default 0. */
-  seam?: number;
-  /** The Inkscape layer's label (default "Quintic loop"). */
-  layer?: string;
-}
+export type { SVGOptions };
 
 /**
  * The contour as a standalone SVG document, y pointing up as in the seed's figures.
@@ -69,8 +39,8 @@ export function toSVG(contour: Contour, options: SVGOptions = {}): string {
   if (!(width >= 16 && width <= 16384)) {
     throw new RangeError(`width must be a number from 16 to 16384, got ${show(width)}`);
   }
-  const stroke = checkColor("stroke", options.stroke, "#1d4ed8");
-  const background = checkColor("background", options.background, "white");
+  const stroke = checkColour("stroke", options.stroke, "#1d4ed8");
+  const background = checkColour("background", options.background, "white");
   const line = flattenContour(contour, tolerance - ROUNDING);
 
   const b = contour.bounds;

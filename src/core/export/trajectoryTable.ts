@@ -4,17 +4,17 @@
 // table of 10^7 rows streams through a few MB, and the whole-string forms are those blocks
 // joined. An empty curvature (speed 0) is an empty CSV cell and a JSON null.
 
-import type { Contour } from "../contour.ts";
-import { checkContour, type ContourData } from "../contourData.ts";
-import type { Generated } from "../generate.ts";
+import type { Contour } from "../contour/contour.ts";
+import { checkContour, type ContourData } from "../contour/contourData.ts";
+import type { Generated } from "../build/generate.ts";
 import {
   allocateColumns,
   checkTrajectoryOptions,
   TRAJECTORY_COLUMNS,
   type CheckedTrajectoryOptions,
   type TrajectoryOptions,
-} from "../trajectory.ts";
-import { TrajectorySampler } from "../trajectorySampler.ts";
+} from "../sampling/trajectoryColumns.ts";
+import { TrajectorySampler } from "../sampling/trajectorySampler.ts";
 import { MAX_NUMBER_BYTES, writeShortest } from "./shortestDecimal.ts";
 
 /** Rows a block: its columns and bytes stay in cache, and a string is one block's text. */

@@ -5,7 +5,7 @@
 
 import { GIFEncoder, applyPalette, quantize, type Palette } from "gifenc";
 import { gifDelay } from "./plan.ts";
-import type { FrameSink, SinkSpec } from "./sink.ts";
+import type { FrameSink, SinkSpec } from "./frameSink.ts";
 
 function hexColour(text: string): number[] | null {
   const m = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(text.trim());

@@ -2,7 +2,7 @@
 // records. The recorder timestamps by the clock, so each frame is held for its own duration:
 // this takes the lap's real time, and the file's timing is only as steady as the page.
 
-import type { FrameSink, SinkSpec } from "./sink.ts";
+import type { FrameSink, SinkSpec } from "./frameSink.ts";
 
 const TYPES = ["video/webm;codecs=vp9", "video/webm;codecs=vp8", "video/webm"];
 

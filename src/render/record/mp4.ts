@@ -2,7 +2,7 @@
 
 import { ArrayBufferTarget, Muxer } from "mp4-muxer";
 import { firstSupported, MP4_CODECS } from "./codecs.ts";
-import type { FrameSink, SinkSpec } from "./sink.ts";
+import type { FrameSink, SinkSpec } from "./frameSink.ts";
 import { CanvasVideoEncoder } from "./videoEncoding.ts";
 
 export async function openMP4(spec: SinkSpec): Promise<FrameSink> {

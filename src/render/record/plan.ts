@@ -2,8 +2,8 @@
 // Plain data and pure functions; the app's panel, the widget's Record button, the recorder and the
 // tests share them.
 
-import { LAP_SECONDS } from "../pacing.ts";
-import type { Viewport } from "../view.ts";
+import { LAP_SECONDS } from "../time/pacing.ts";
+import type { Viewport } from "../scene/view.ts";
 
 export type RecordSize = "view" | "720p" | "1080p" | "square";
 export type RecordFps = 30 | 60;

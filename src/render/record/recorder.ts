@@ -2,10 +2,10 @@
 // sink one at a time, yielding to the page every few frames (SLICE_MS) so that it stays
 // responsive and the progress bar moves. Loaded on the first recording, with the sinks it needs.
 
-import { lapTimes, OffscreenFrames } from "../frameAt.ts";
-import type { Frame } from "../painter.ts";
-import { fitView } from "../view.ts";
-import { fileBase } from "../download.ts";
+import { lapTimes, OffscreenFrames } from "../time/frameAt.ts";
+import type { Frame } from "../frame/painter.ts";
+import { fitView } from "../scene/view.ts";
+import { fileBase } from "../file/download.ts";
 import { EXTENSIONS, framePlan, lapSeconds, recordViewport, type FramePlan, type RecordFormat } from "./plan.ts";
 import type { RecordRequest } from "./request.ts";
 import { openSink, type FrameSink } from "./sink.ts";

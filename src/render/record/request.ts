@@ -2,11 +2,11 @@
 // Taken once, so that changing the panel during a recording does not change the file.
 
 import type { Box } from "../../core/index.ts";
-import type { DisplayOptions } from "../options.ts";
-import type { Pacing } from "../pacing.ts";
-import type { Scene } from "../scene.ts";
-import type { Theme } from "../theme.ts";
-import type { View, Viewport } from "../view.ts";
+import type { DisplayOptions } from "../scene/options.ts";
+import type { Pacing } from "../time/pacing.ts";
+import type { Scene } from "../scene/scene.ts";
+import type { Theme } from "../colour/theme.ts";
+import type { View, Viewport } from "../scene/view.ts";
 import type { RecordFps, RecordSize } from "./plan.ts";
 
 export interface RecordRequest {

@@ -2,10 +2,10 @@
 // the encoder's queue is long, so memory stays bounded and the page keeps breathing. What
 // the chunks become (WebM, MP4) is the muxer's business.
 
-import type { LayerCanvas } from "../layer.ts";
+import type { LayerCanvas } from "../frame/layer.ts";
 import { videoConfig } from "./codecs.ts";
 import { frameTimestamp } from "./plan.ts";
-import type { SinkSpec } from "./sink.ts";
+import type { SinkSpec } from "./frameSink.ts";
 
 /** Frames queued in the encoder at most before add() waits. */
 const MAX_QUEUE = 4;

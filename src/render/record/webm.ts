@@ -3,7 +3,7 @@
 
 import { ArrayBufferTarget, Muxer } from "webm-muxer";
 import { firstSupported, WEBM_CODECS } from "./codecs.ts";
-import type { FrameSink, SinkSpec } from "./sink.ts";
+import type { FrameSink, SinkSpec } from "./frameSink.ts";
 import { CanvasVideoEncoder } from "./videoEncoding.ts";
 import { setWebMDuration } from "./webmDuration.ts";
 

@@ -1,0 +1,39 @@
+// The four exports. Each reads the current Generated result; none changes state.
+
+import { evenlySpacedPoints, toCSV, toJSON, toSVG, type Generated } from "../../core/index.ts";
+import { compositePNG, type LayerCanvas } from "../../render/index.ts";
+import { fileBase, saveBlob, saveText } from "./download.ts";
+import type { ViewSettings } from "../store/viewSettings.ts";
+
+/** SPEC-sized files for huge loops: the path stays within this of the curve, in world units. */
+export function svgTolerance(generated: Generated): number {
+  const b = generated.contour.bounds;
+  return Math.max(0.05, 1e-6 * Math.max(b.maxX - b.minX, b.maxY - b.minY));
+}
+
+export const SVG_HINT = "SVG path within max(0.05, 10⁻⁶ × the loop's size) world units of the curve";
+
+/** The stacked canvases (bottom first) as one PNG at device resolution, named after the seed. */
+export async function exportPNG(layers: readonly LayerCanvas[], seed: string): Promise<void> {
+  saveBlob(`${fileBase(seed)}.png`, await compositePNG(layers));
+}
+
+export function exportSVG(generated: Generated, settings: Pick<ViewSettings, "display">): void {
+  const svg = toSVG(generated.contour, {
+    tolerance: svgTolerance(generated),
+    showViaPoints: settings.display.viaPoints,
+    randomPoints: settings.display.randomPoints ? generated.randomPoints : undefined,
+  });
+  saveText(`${fileBase(generated.seed)}.svg`, svg, "image/svg+xml");
+}
+
+export function exportJSON(generated: Generated): void {
+  saveText(`${fileBase(generated.seed)}.json`, toJSON(generated), "application/json");
+}
+
+export function exportCSV(generated: Generated, settings: Pick<ViewSettings, "csvKind" | "csvCount">): void {
+  const even = settings.csvKind === "even";
+  const points = even ? evenlySpacedPoints(generated.contour, settings.csvCount) : generated.randomPoints;
+  const suffix = even ? `even-${settings.csvCount}` : "random";
+  saveText(`${fileBase(generated.seed)}-${suffix}.csv`, toCSV(points), "text/csv");
+}

@@ -1,0 +1,74 @@
+// Opening an exported JSON file, from a file picker or dropped on the page. The text goes to
+// core's fromJSON, which never throws and says what it refused or corrected; the app applies
+// the whole state or nothing.
+
+import { fromJSON, type ParsedJSON } from "../../core/index.ts";
+import { makeDocument, type LoopDocument } from "../store/index.ts";
+
+/** Files past this are refused unread; fromJSON bounds the text itself (an export is about 20 MB at most). */
+const MAX_FILE_BYTES = 100 * 1024 * 1024;
+
+/** A file's text read as an export, never an exception. */
+export async function readExport(file: File): Promise<ParsedJSON> {
+  const refused = (why: string): ParsedJSON => ({ params: null, seed: null, viaPoints: null, problems: [why] });
+  // Before reading it: a 2 GB file must not be read whole to learn that it is no export.
+  if (file.size > MAX_FILE_BYTES) {
+    return refused(`${file.name} is ${(file.size / 1e6).toFixed(0)} MB; an export is at most about 20 MB`);
+  }
+  try {
+    return fromJSON(await file.text());
+  } catch (error) {
+    return refused(`${file.name} could not be read: ${(error as Error).message}`);
+  }
+}
+
+/** Asks for a .json file; resolves with it, or null when the user cancels. */
+/**
+ * An exported JSON as a document, whole, or null with a notice of why (nothing half-applied).
+ * `corrected`: the file had values that were corrected, and the notice says which.
+ */
+export async function openExport(
+  file: File,
+  notice: (heading: string, problems: readonly string[]) => void,
+): Promise<{ document: LoopDocument; corrected: boolean } | null> {
+  const parsed = await readExport(file);
+  if (parsed.params === null || parsed.seed === null) {
+    notice(`${file.name} was not opened:`, parsed.problems);
+    return null;
+  }
+  const document = makeDocument(parsed.params, parsed.seed, parsed.viaPoints);
+  if (parsed.problems.length > 0) notice(`${file.name} had values that were corrected:`, parsed.problems);
+  return { document, corrected: parsed.problems.length > 0 };
+}
+
+export function pickFile(): Promise<File | null> {
+  return new Promise((resolve) => {
+    const input = document.createElement("input");
+    input.type = "file";
+    input.accept = ".json,application/json";
+    input.addEventListener("change", () => resolve(input.files?.[0] ?? null), { once: true });
+    input.addEventListener("cancel", () => resolve(null), { once: true });
+    input.click();
+  });
+}
+
+/** Calls `open` with a file dropped anywhere on `target`; returns the function that stops it. */
+export function bindDrop(target: HTMLElement, open: (file: File) => void): () => void {
+  const over = (event: DragEvent) => {
+    if (!event.dataTransfer?.types.includes("Files")) return;
+    event.preventDefault(); // without it the browser opens the file in place of the app
+    event.dataTransfer.dropEffect = "copy";
+  };
+  const drop = (event: DragEvent) => {
+    const file = event.dataTransfer?.files[0];
+    if (file === undefined) return;
+    event.preventDefault();
+    open(file);
+  };
+  target.addEventListener("dragover", over);
+  target.addEventListener("drop", drop);
+  return () => {
+    target.removeEventListener("dragover", over);
+    target.removeEventListener("drop", drop);
+  };
+}

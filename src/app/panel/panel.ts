@@ -1,0 +1,299 @@
+// The lil-gui panel. lil-gui binds to plain field objects that belong to the panel; a change
+// goes out as a command to the document store, a patch to the view settings or a call to the
+// playback, and the fields are refreshed from those when they change. Number fields have no
+// lil-gui min/max on purpose: lil-gui would clamp silently, while the store corrects with a
+// sentence the user sees.
+
+import GUI, { type Controller, type NumberController } from "lil-gui";
+import { LIMITS, PARAM_SPECS, describeRange, type ContourParams } from "../../core/index.ts";
+import { isDecimalNumber } from "../../core/internal.ts";
+import { SPEED_RANGE, type DisplayOptions, type Pacing, type Playback } from "../../render/index.ts";
+import { TableFields, type TableFieldsHost } from "./tableFields.ts";
+import type { EditMode } from "../edit/editMode.ts";
+import type { ExportActions } from "../files/exportActions.ts";
+import { addMorphFields, type MorphFieldsHost } from "../morph/morphFields.ts";
+import type { RecordActions } from "../record/actions.ts";
+import { addRecordFolder } from "../record/folder.ts";
+import { SVG_HINT } from "../files/exports.ts";
+import { PANEL_WIDTH } from "../page/layout.ts";
+import type { ViewSettings } from "../store/viewSettings.ts";
+import type { DocumentStore } from "../store/index.ts";
+import type { Settings } from "../store/settings.ts";
+
+export interface PanelHost extends TableFieldsHost, MorphFieldsHost {
+  readonly exports: ExportActions;
+  readonly record: RecordActions;
+  readonly store: DocumentStore;
+  readonly settings: Settings<ViewSettings>;
+  /** Read for what the fields show; speed and pacing are set on it directly. */
+  readonly playback: Playback;
+  readonly edit: EditMode;
+  togglePlay(): void;
+  scrub(t: number): void;
+  newSeed(): void;
+  /** Morphs the loop on screen into the next seed's. */
+  morph(): void;
+  undo(): void;
+  redo(): void;
+  fit(): void;
+  openJSON(): void;
+  copyLink(): void;
+  embed(): void;
+  message(text: string): void;
+}
+
+function hint(folder: GUI, text: string): void {
+  const p = document.createElement("p");
+  p.className = "gui-hint";
+  p.textContent = text;
+  folder.$children.append(p);
+}
+
+type DisplayFlag = { [K in keyof DisplayOptions]: DisplayOptions[K] extends boolean ? K : never }[keyof DisplayOptions];
+
+const DISPLAY_FLAGS: readonly [DisplayFlag, string][] = [
+  ["viaPoints", "via points"],
+  ["viaNumbers", "via point numbers"],
+  ["viaBox", "via-point box"],
+  ["colourSegments", "colour segments"],
+  ["randomPoints", "random points"],
+  ["naivePoints", "naive sample in t"],
+  ["tracer", "tracing point"],
+  ["velocity", "velocity arrow"],
+  ["acceleration", "acceleration arrow"],
+];
+
+export class Panel {
+  readonly gui: GUI;
+  private readonly controllers: Controller[] = [];
+  private readonly params: ContourParams;
+  private readonly seed: { seed: string };
+  private readonly playback: { speed: number; pacing: Pacing; t: number };
+  private readonly display: DisplayOptions;
+  private readonly view: ViewSettings;
+  private readonly playController: Controller;
+  private readonly tController: Controller;
+  private readonly undoController: Controller;
+  private readonly redoController: Controller;
+  private readonly unsubscribe: (() => void)[];
+  private readonly tables: TableFields;
+
+  constructor(
+    container: HTMLElement,
+    private readonly host: PanelHost,
+  ) {
+    const { store, settings } = host;
+    this.params = { ...store.document.params };
+    this.seed = { seed: store.document.seed };
+    this.playback = { speed: host.playback.speed, pacing: host.playback.pacing, t: host.playback.t };
+    this.display = { ...settings.current.display };
+    this.view = { ...settings.current };
+    // lil-gui's stylesheet comes bundled (main.ts), not injected: the app then runs under a strict CSP.
+    this.gui = new GUI({ container, title: "Quintic Loops", width: PANEL_WIDTH, injectStyles: false });
+    const buttons = {
+      newSeed: () => host.newSeed(),
+      undo: () => host.undo(),
+      redo: () => host.redo(),
+      play: () => host.togglePlay(),
+      fit: () => host.fit(),
+      png: () => host.exports.png(),
+      svg: () => host.exports.svg(),
+      json: () => host.exports.json(),
+      csv: () => host.exports.csv(),
+      open: () => host.openJSON(),
+      link: () => host.copyLink(),
+      embed: () => host.embed(),
+      deletePoint: () => host.edit.deleteSelected(),
+      rerandomise: () => host.edit.rerandomiseSelected(),
+      reset: () => host.edit.resetToSeed(),
+    };
+
+    const contour = this.gui.addFolder("Contour (seed document's constants)");
+    for (const spec of PARAM_SPECS) {
+      const c = contour.add(this.params, spec.name).name(spec.seedName);
+      c.domElement.title = `${spec.description} (URL key ${spec.key}; ${describeRange(spec)}, default ${spec.default})`;
+      // Arrow keys and drags move whole numbers; "false": do not snap typed values silently.
+      if (spec.integer) (c as NumberController).step(1, false);
+      // Typing applies the nearest valid value at once; its sentence waits for the typing to end.
+      c.onChange((value: number) => store.dispatch({ type: "setParam", name: spec.name, value }, false));
+      c.onFinishChange((value: number) => this.say(store.dispatch({ type: "setParam", name: spec.name, value })));
+      const input = (c as unknown as { $input?: HTMLInputElement }).$input;
+      input?.addEventListener("change", () => {
+        if (!isDecimalNumber(input.value)) {
+          const kept = store.document.params[spec.name];
+          host.message(
+            `${spec.seedName}: ${JSON.stringify(input.value.slice(0, 20))} is not a number; keeping ${kept}`,
+          );
+          c.updateDisplay();
+        }
+      });
+      this.controllers.push(c);
+    }
+
+    const seed = this.gui.addFolder("Seed");
+    const seedController = seed
+      .add(this.seed, "seed")
+      .name("seed")
+      .onFinishChange((value: string) => this.say(store.dispatch({ type: "setSeed", seed: value })));
+    seedController.domElement.title = `any text of ${LIMITS.minSeedLength} to ${LIMITS.maxSeedLength} characters`;
+    this.controllers.push(seedController);
+    seed.add(buttons, "newSeed").name("New seed (N)");
+    addMorphFields(seed, host);
+    this.undoController = seed.add(buttons, "undo").name("Undo (Ctrl+Z)");
+    this.redoController = seed.add(buttons, "redo").name("Redo (Ctrl+Shift+Z)");
+    seed.add(buttons, "link").name("Copy link");
+    seed.add(buttons, "embed").name("Embed");
+
+    const edit = this.gui.addFolder("Edit");
+    this.controllers.push(
+      edit
+        .add(this.view, "editing")
+        .name("Edit mode (E)")
+        .onChange(() => host.edit.toggle()),
+    );
+    edit.add(buttons, "deletePoint").name("Delete point (Del)");
+    edit.add(buttons, "rerandomise").name("Re-randomise point (R)");
+    edit.add(buttons, "reset").name("Reset to seed");
+    hint(
+      edit,
+      "Drag a via point, or the squares at the ends of its v and a arrows. Shift: straight; Alt: 0.001 steps. Double-click the curve to insert a point. Values: the via-point table under the plots.",
+    );
+
+    const anim = this.gui.addFolder("Animation");
+    this.playController = anim.add(buttons, "play");
+    const speed = anim.add(this.playback, "speed", SPEED_RANGE.min, SPEED_RANGE.max, 0.05);
+    speed.name("speed (laps / 12 s)").onChange((v: number) => (host.playback.speed = v));
+    this.tController = anim
+      .add(this.playback, "t", 0, 1, 0.001)
+      .name("t")
+      .decimals(2)
+      .onChange((v: number) => host.scrub(v));
+    const pacings = { "by t (real, uneven speed)": "time", "by arc length (constant speed)": "length" };
+    anim
+      .add(this.playback, "pacing", pacings)
+      .name("pacing")
+      .onChange((v: Pacing) => (host.playback.pacing = v));
+
+    const display = this.gui.addFolder("Display").close();
+    const setDisplay = (patch: Partial<DisplayOptions>) =>
+      settings.update({ display: Object.freeze({ ...settings.current.display, ...patch }) });
+    const modes = { "whole curve + fading trail": "trail", "pen: draw behind the point": "pen" };
+    this.controllers.push(
+      display
+        .add(this.display, "mode", modes)
+        .name("drawing")
+        .onChange((mode: DisplayOptions["mode"]) => setDisplay({ mode })),
+      display
+        .add(this.view, "framing", { "whole contour": "contour", "via-point box": "viaBox" })
+        .name("frame")
+        .onChange((framing: ViewSettings["framing"]) => settings.update({ framing })),
+    );
+    display.add(buttons, "fit").name("Fit view (F)");
+    this.controllers.push(
+      display
+        .add(this.display, "colourBy", { "one colour": "none", "speed |v|": "speed", "curvature κ": "curvature" })
+        .name("colour by")
+        .onChange((colourBy: DisplayOptions["colourBy"]) => setDisplay({ colourBy })),
+    );
+    for (const [flag, label] of DISPLAY_FLAGS) {
+      this.controllers.push(
+        display
+          .add(this.display, flag)
+          .name(label)
+          .onChange((on: boolean) => setDisplay({ [flag]: on })),
+      );
+    }
+    this.controllers.push(
+      display
+        .add(this.display, "lineWidth", 0.5, 6, 0.25)
+        .name("line width")
+        .onChange((lineWidth: number) => setDisplay({ lineWidth })),
+      display
+        .add(this.view, "showPlots")
+        .name("plots and coefficients")
+        .onChange((showPlots: boolean) => settings.update({ showPlots })),
+    );
+    hint(
+      display,
+      "Red: random points uniform in arc length (the seed's method). Amber: the same numbers spent uniformly in t, bunched where the point moves slowly.",
+    );
+
+    const exp = this.gui.addFolder("Export");
+    exp.add(buttons, "png").name("Export PNG");
+    exp.add(buttons, "svg").name("Export SVG");
+    exp.add(buttons, "json").name("Export JSON");
+    exp.add(buttons, "csv").name("Export CSV");
+    exp.add(buttons, "open").name("Open JSON…");
+    this.controllers.push(
+      exp
+        .add(this.view, "csvKind", { "random points": "random", "evenly spaced points": "even" })
+        .name("CSV points")
+        .onChange((csvKind: ViewSettings["csvKind"]) => settings.update({ csvKind })),
+      exp
+        .add(this.view, "csvCount", 1, 100_000, 1)
+        .name("evenly spaced m")
+        .onChange((csvCount: number) => settings.update({ csvCount })),
+    );
+    addRecordFolder(this.gui.addFolder("Record").close(), host.record);
+    const analysis = this.gui.addFolder("Analysis").close();
+    this.tables = new TableFields(analysis, exp, host);
+    hint(
+      analysis,
+      "Speed and curvature are plotted under x(t), y(t); the figures (extremes, crossings) are beside them, each a button to the place. The lap duration rescales the trajectory table's time.",
+    );
+    hint(
+      exp,
+      `PNG: the canvas at device resolution. ${SVG_HINT}. JSON: the whole state, identical for the same link; Open JSON… (or drop a file on the page) reads one back. CSV: x, y, t, s.`,
+    );
+
+    // Mid-typing changes are the panel's own echo: refreshing then would rewrite the field being typed in.
+    this.unsubscribe = [
+      store.subscribe((change) => {
+        if (change.finished) this.refresh();
+      }),
+      settings.subscribe(() => this.refresh()),
+    ];
+    this.setPeriod(1);
+    this.syncPlaying();
+    this.refresh();
+  }
+
+  private say(notes: readonly string[]): void {
+    for (const note of notes) this.host.message(note);
+  }
+
+  /** The fields show the values in use. */
+  refresh(): void {
+    const { store, settings } = this.host;
+    Object.assign(this.params, store.document.params);
+    this.seed.seed = store.document.seed;
+    Object.assign(this.display, settings.current.display);
+    Object.assign(this.view, settings.current);
+    for (const c of this.controllers) c.updateDisplay();
+    this.tables.refresh();
+    this.undoController.enable(store.canUndo);
+    this.redoController.enable(store.canRedo);
+  }
+
+  setPeriod(period: number): void {
+    this.tController
+      .min(0)
+      .max(period)
+      .step(period / 10_000);
+    this.updateTime();
+  }
+
+  updateTime(): void {
+    this.playback.t = this.host.playback.t;
+    this.tController.updateDisplay();
+  }
+
+  syncPlaying(): void {
+    this.playController.name(this.host.playback.playing ? "Pause (space)" : "Play (space)");
+  }
+
+  dispose(): void {
+    for (const stop of this.unsubscribe) stop();
+    this.gui.destroy();
+  }
+}

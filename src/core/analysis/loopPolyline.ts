@@ -1,0 +1,201 @@
+// The closed polyline that crossings.ts counts on: vertices on the contour, each with the
+// segment and w it sits at, so that any edge can be cut again where the count needs it finer.
+// Each edge also remembers its root, the edge of the first flattening it was cut from: a root's
+// descendants stay within its tube and contiguous, so the pairs found among roots once bound the
+// pairs of every later round.
+
+import type { ContourData } from "../contour/contourData.ts";
+import { secondDerivativeBound } from "../sampling/flatten.ts";
+import { quintic, SEGMENT_STRIDE } from "../spline/segments.ts";
+
+/** Halvings of one segment's w for the first flattening. */
+const MAX_DEPTH = 48;
+const MAX_VERTICES = 4_000_000;
+/** Pieces a marked edge is cut into: errors fall 16-fold a round. */
+const PIECES = 4;
+
+/** A closed polyline on the contour; edge k runs from vertex k to vertex k + 1 (mod count). */
+export interface LoopPolyline {
+  count: number;
+  segment: Int32Array;
+  w: Float64Array;
+  x: Float64Array;
+  y: Float64Array;
+  /** The first flattening's edge that edge k was cut from. */
+  root: Int32Array;
+}
+
+function emptyPolyline(capacity: number): LoopPolyline {
+  return {
+    count: 0,
+    segment: new Int32Array(capacity),
+    w: new Float64Array(capacity),
+    x: new Float64Array(capacity),
+    y: new Float64Array(capacity),
+    root: new Int32Array(capacity),
+  };
+}
+
+/** Appends a vertex, growing the arrays; skips one equal to the last (no edge of length 0). */
+function push(p: LoopPolyline, segment: number, w: number, x: number, y: number, root: number): LoopPolyline {
+  if (p.count > 0 && p.x[p.count - 1] === x && p.y[p.count - 1] === y) return p;
+  if (p.count === p.x.length) {
+    if (p.count >= MAX_VERTICES) throw new RangeError("the self-intersection count needs too many points");
+    const bigger = emptyPolyline(2 * p.count);
+    bigger.segment.set(p.segment);
+    bigger.w.set(p.w);
+    bigger.x.set(p.x);
+    bigger.y.set(p.y);
+    bigger.root.set(p.root);
+    bigger.count = p.count;
+    p = bigger;
+  }
+  const k = p.count++;
+  p.segment[k] = segment;
+  p.w[k] = w;
+  p.x[k] = x;
+  p.y[k] = y;
+  p.root[k] = root;
+  return p;
+}
+
+/** Drops a last vertex equal to the first (the closing edge would have length 0). */
+function close(p: LoopPolyline): LoopPolyline {
+  while (p.count > 1 && p.x[p.count - 1] === p.x[0] && p.y[p.count - 1] === p.y[0]) p.count--;
+  return p;
+}
+
+/** The end w of edge k (its start is vertex k's w): the next vertex's, or 1 if that starts a segment. */
+function endW(p: LoopPolyline, k: number): number {
+  const next = k + 1 < p.count ? k + 1 : 0;
+  return p.segment[next] === p.segment[k] && p.w[next] > p.w[k] ? p.w[next] : 1;
+}
+
+/** Chord error bound of the arc over [a, b] of segment i: flatten.ts's h²·max|P''|/8. */
+function chordError(coef: Float64Array, i: number, a: number, b: number): number {
+  const o = i * SEGMENT_STRIDE;
+  const h = b - a;
+  const m = 0.5 * (a + b);
+  const bx = secondDerivativeBound(coef, o, m, 0.5 * h);
+  const by = secondDerivativeBound(coef, o + 6, m, 0.5 * h);
+  return (h * h * Math.sqrt(bx * bx + by * by)) / 8;
+}
+
+/** Each edge's chord error bound: its arc lies within this of its chord. */
+export function edgeErrors(data: ContourData, p: LoopPolyline): Float64Array {
+  const error = new Float64Array(p.count);
+  for (let k = 0; k < p.count; k++) error[k] = chordError(data.coef, p.segment[k], p.w[k], endW(p, k));
+  return error;
+}
+
+/**
+ * Each edge's chord error bound after a cut: an edge that the cut left as it was (not fresh, its
+ * ends the same two vertices) keeps its bound from before, the others get theirs computed.
+ */
+export function edgeErrorsAfterCut(data: ContourData, cut: Cut, before: Float64Array): Float64Array {
+  const p = cut.polyline;
+  const { fresh, origin } = cut;
+  const M = p.count;
+  const previous = before.length;
+  const error = new Float64Array(M);
+  for (let k = 0; k < M; k++) {
+    const o = origin[k];
+    const next = origin[k + 1 < M ? k + 1 : 0];
+    if (fresh[k] === 0 && o >= 0 && next === (o + 1 < previous ? o + 1 : 0)) error[k] = before[o];
+    else error[k] = chordError(data.coef, p.segment[k], p.w[k], endW(p, k));
+  }
+  return error;
+}
+
+/**
+ * The loop flattened to `tolerance`: each segment from its via point (exactly: two branches
+ * through one via point share that vertex) through the points where halving stops. Each edge is
+ * its own root.
+ */
+export function flattenLoop(data: ContourData, tolerance: number): LoopPolyline {
+  const { coef, count: n } = data;
+  let p = emptyPolyline(1024);
+  // Halving depth first, left half first, without recursion: the right halves wait on a stack.
+  const ends = new Float64Array(MAX_DEPTH + 1);
+  const depths = new Int32Array(MAX_DEPTH + 1);
+  for (let i = 0; i < n; i++) {
+    const o = i * SEGMENT_STRIDE;
+    p = push(p, i, 0, coef[o], coef[o + 6], p.count);
+    let a = 0;
+    let b = 1;
+    let depth = 0;
+    let waiting = 0;
+    for (;;) {
+      if (chordError(coef, i, a, b) <= tolerance || depth >= MAX_DEPTH) {
+        if (b < 1) p = push(p, i, b, quintic(coef, o, b), quintic(coef, o + 6, b), p.count);
+        if (waiting === 0) break;
+        waiting--;
+        a = b;
+        b = ends[waiting];
+        depth = depths[waiting];
+      } else {
+        ends[waiting] = b;
+        depths[waiting] = depth + 1;
+        waiting++;
+        b = 0.5 * (a + b);
+        depth++;
+      }
+    }
+  }
+  return close(p);
+}
+
+/** A polyline after a cut: which edges are new or must be looked at again, and where the others were. */
+export interface Cut {
+  readonly polyline: LoopPolyline;
+  /**
+   * 1 for the new edges, and for the edge after each cut one: its start's predecessor changed,
+   * and the vertex rule looks back.
+   */
+  readonly fresh: Uint8Array;
+  /** Each edge's index before the cut (meaningful where fresh is 0). */
+  readonly origin: Int32Array;
+}
+
+/** The polyline with every marked edge cut into PIECES equal steps of w. */
+export function cutEdges(data: ContourData, p: LoopPolyline, marked: Uint8Array): Cut {
+  let cuts = 0;
+  for (let k = 0; k < p.count; k++) cuts += marked[k];
+  let q = emptyPolyline(p.count + (PIECES - 1) * cuts + 64);
+  let origin = new Int32Array(q.x.length);
+  let fresh = new Uint8Array(q.x.length);
+  const coef = data.coef;
+  const note = (old: number, isFresh: boolean) => {
+    if (q.count > origin.length) {
+      const o2 = new Int32Array(q.x.length);
+      o2.set(origin);
+      origin = o2;
+      const f2 = new Uint8Array(q.x.length);
+      f2.set(fresh);
+      fresh = f2;
+    }
+    origin[q.count - 1] = old;
+    fresh[q.count - 1] = isFresh ? 1 : 0;
+  };
+  for (let k = 0; k < p.count; k++) {
+    const i = p.segment[k];
+    const root = p.root[k];
+    const before = q.count;
+    q = push(q, i, p.w[k], p.x[k], p.y[k], root);
+    if (q.count > before) note(k, marked[k] === 1 || (k > 0 && marked[k - 1] === 1));
+    if (marked[k] === 0) continue;
+    const a = p.w[k];
+    const step = (endW(p, k) - a) / PIECES;
+    const o = i * SEGMENT_STRIDE;
+    for (let j = 1; j < PIECES; j++) {
+      const w = a + j * step;
+      if (!(w > a && w < 1)) break;
+      const at = q.count;
+      q = push(q, i, w, quintic(coef, o, w), quintic(coef, o + 6, w), root);
+      if (q.count > at) note(-1, true);
+    }
+  }
+  q = close(q);
+  if (q.count > 0 && marked[p.count - 1] === 1) fresh[0] = 1; // edge 0 follows the closing edge
+  return { polyline: q, fresh: fresh.subarray(0, q.count), origin: origin.subarray(0, q.count) };
+}

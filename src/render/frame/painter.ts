@@ -1,0 +1,401 @@
+// Draws one frame: a scene, a view, a time and display options. Given three stacked canvases
+// (curve, marks, moving parts) it redraws the curve and the marks only when what they show
+// changes, the pen-mode curve grows incrementally, and a frame clears and redraws only the
+// moving parts' own area: software rasterizers (no GPU) fill a 4K canvas in milliseconds,
+// so a frame must not touch every pixel. A curve of very many points (n = 10 000: over half a
+// million) is stroked into its layer over several frames, CURVE_POINTS_PER_FRAME at a time, so
+// that no frame blocks the page; `unfinished` says when another frame is needed, and finish()
+// draws the rest at once (what a PNG export should call before it reads the canvases). Given one canvas, it draws everything every frame
+// (small pictures, e.g. an embedded widget).
+
+import { colourAtIndex, strokeColoured } from "./colourRuns.ts";
+import type { Ctx2D, LayerCanvas, PainterLayers, Surface } from "./layer.ts";
+import { drawHandles, type EditOverlay, type LiveEdit } from "./handles.ts";
+import { drawLiveParts, drawStillViaPoints, strokeStill } from "./liveEdit.ts";
+import { drawSamples, drawViaBox, drawViaPoints, strokeRange } from "./marks.ts";
+import { layerOptions, type DisplayOptions } from "../scene/options.ts";
+import { indexAtTime, type Scene, type ScenePolyline } from "../scene/scene.ts";
+import type { Theme } from "../colour/theme.ts";
+import { ARROW_REACH, drawTracer } from "./tracingPoint.ts";
+import { emptyBox, growBox, tracePolyline, type DeviceTransform, type DirtyBox } from "./polylinePath.ts";
+import { deviceTransform, sameView, type View, type Viewport } from "../scene/view.ts";
+
+export type { PainterLayers } from "./layer.ts";
+
+export interface Frame {
+  scene: Scene;
+  view: View;
+  /** Global time of the tracing point. */
+  t: number;
+  options: DisplayOptions;
+  theme: Theme;
+  /** Edit mode: the selected via point's handles, drawn with the marks. */
+  edit?: EditOverlay | null;
+}
+
+/** Flattening tolerance in CSS pixels. */
+export const TOLERANCE_PX = 0.3;
+const TRAIL_CHUNKS = 8;
+/**
+ * Curve points stroked into the cached curve layer per frame, at most: about 25 ms in a
+ * software rasterizer. Loops of up to about n = 1000 have fewer and are drawn in one frame.
+ */
+export const CURVE_POINTS_PER_FRAME = 65_536;
+
+const CURVE_OPTIONS = layerOptions("curve");
+const MARKS_OPTIONS = layerOptions("marks");
+
+/**
+ * What a cached layer was last drawn from: it stays while all of it is the same. Which options
+ * count is OPTION_LAYERS's to say (options.ts), never a list here, so a new option cannot be
+ * forgotten; a theme counts as the object it is.
+ */
+interface LayerState {
+  /** A copy of the options it was drawn with; null: it holds nothing usable. */
+  options: DisplayOptions | null;
+  theme: Theme | null;
+  /** Device pixels. */
+  width: number;
+  height: number;
+  scene: Scene | null;
+  view: View | null;
+  line: ScenePolyline | null;
+  /** Pen mode: polyline drawn up to this index. */
+  drawnTo: number;
+  edit: EditOverlay | null;
+  /** The drag it was drawn for (its still part only), or null: drawn whole. */
+  liveId: number | null;
+}
+
+const blank = (): LayerState => ({
+  options: null,
+  theme: null,
+  width: 0,
+  height: 0,
+  scene: null,
+  view: null,
+  line: null,
+  drawnTo: 0,
+  edit: null,
+  liveId: null,
+});
+
+function sameOverlay(a: EditOverlay | null, b: EditOverlay | null): boolean {
+  if (a === null || b === null) return a === b;
+  return (
+    a.selected === b.selected && a.velocityScale === b.velocityScale && a.accelerationScale === b.accelerationScale
+  );
+}
+
+/**
+ * Whether `state` shows what `frame` asks of a layer that depends on `fields` of the options.
+ * `live`: a drag under way, whose still part stays the same while each frame brings a new scene.
+ */
+function shows(
+  state: LayerState,
+  frame: Frame,
+  fields: readonly (keyof DisplayOptions)[],
+  width: number,
+  height: number,
+  live: LiveEdit | null,
+): boolean {
+  const drawn = state.options;
+  if (drawn === null || state.theme !== frame.theme || state.liveId !== (live?.id ?? null)) return false;
+  if (live === null && state.scene !== frame.scene) return false;
+  if (state.width !== width || state.height !== height) return false;
+  for (const name of fields) if (drawn[name] !== frame.options[name]) return false;
+  return state.view !== null && sameView(state.view, frame.view);
+}
+
+function drawnFrom(
+  frame: Frame,
+  width: number,
+  height: number,
+  line: ScenePolyline | null,
+  drawnTo: number,
+  live: LiveEdit | null = null,
+): LayerState {
+  const { scene, view, options, theme } = frame;
+  const edit = frame.edit ?? null;
+  return { options: { ...options }, theme, width, height, scene, view, line, drawnTo, edit, liveId: live?.id ?? null };
+}
+
+export class ContourPainter {
+  private viewport: Viewport = { width: 300, height: 150, dpr: 1 };
+  private readonly layers: PainterLayers;
+  private readonly single: boolean;
+  private curve = blank();
+  private marks = blank();
+  private readonly dirty = new Float64Array(4);
+  private readonly point = new Float64Array(2);
+  /** The curve layer still lacks part of the curve (or, pen mode, of the trace so far). */
+  private partial = false;
+  private lastFrame: Frame | null = null;
+
+  constructor(target: Ctx2D | PainterLayers) {
+    this.single = !("curve" in target);
+    this.layers = "curve" in target ? target : { curve: target, marks: target, moving: target };
+    emptyBox(this.dirty);
+  }
+
+  private contexts(): Ctx2D[] {
+    const { curve, marks, moving } = this.layers;
+    return this.single ? [curve] : [curve, marks, moving];
+  }
+
+  /** The canvases it draws on, bottom to top (one when it was given one): what a PNG composites. */
+  canvases(): LayerCanvas[] {
+    return this.contexts().map((ctx) => ctx.canvas);
+  }
+
+  /** Whether the last frame left part of the curve to the next ones: draw another frame. */
+  get unfinished(): boolean {
+    return this.partial;
+  }
+
+  /** Draws the last frame again until the curve layer holds all of it. */
+  finish(): void {
+    for (let guard = 0; this.partial && this.lastFrame !== null && guard < 10_000; guard++) this.draw(this.lastFrame);
+  }
+
+  /**
+   * Strokes points from..to of the curve into its layer, or (a layered painter, a long run)
+   * the first CURVE_POINTS_PER_FRAME of them; returns the index it got to.
+   */
+  private strokeCurve(
+    s: Surface,
+    scene: Scene,
+    line: ScenePolyline,
+    from: number,
+    to: number,
+    options: DisplayOptions,
+    theme: Theme,
+  ): number {
+    const end = this.single ? to : Math.min(to, from + CURVE_POINTS_PER_FRAME);
+    strokeRange(s, scene, line, from, end, options, theme, theme.curve);
+    return end;
+  }
+
+  /** Sizes the canvases to the viewport at device resolution. */
+  resize(viewport: Viewport): void {
+    this.viewport = viewport;
+    const w = Math.max(1, Math.round(viewport.width * viewport.dpr));
+    const h = Math.max(1, Math.round(viewport.height * viewport.dpr));
+    for (const ctx of this.contexts()) {
+      if (ctx.canvas.width !== w) ctx.canvas.width = w;
+      if (ctx.canvas.height !== h) ctx.canvas.height = h;
+    }
+    this.invalidate();
+  }
+
+  getViewport(): Viewport {
+    return this.viewport;
+  }
+
+  /** Forget what the layers hold: the next frame redraws all of them. */
+  invalidate(): void {
+    this.curve = blank();
+    this.marks = blank();
+    this.partial = false;
+    this.dirty[0] = this.dirty[1] = -Infinity;
+    this.dirty[2] = this.dirty[3] = Infinity;
+  }
+
+  /** Forces rasterization of everything drawn so far (for timing). */
+  flush(): void {
+    for (const ctx of this.contexts()) ctx.getImageData(0, 0, 1, 1);
+  }
+
+  draw(frame: Frame): void {
+    const { scene, view, t, options, theme } = frame;
+    const { dpr } = this.viewport;
+    const { curve: curveCtx, marks: marksCtx, moving: movingCtx } = this.layers;
+    const width = curveCtx.canvas.width,
+      height = curveCtx.canvas.height;
+    const toDevice = deviceTransform(view, this.viewport);
+    const line = scene.polyline(TOLERANCE_PX / view.scale);
+    const surface = (ctx: Ctx2D): Surface => ({ ctx, width, height, dpr, toDevice });
+    const pen = options.mode === "pen";
+    const tracerIndex = indexAtTime(line, t);
+    scene.contour.writePointAt(t, this.point, 0);
+    const pointX = toDevice[0] * this.point[0] + toDevice[2];
+    const pointY = toDevice[1] * this.point[1] + toDevice[3];
+
+    for (const ctx of this.contexts()) {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.globalAlpha = 1;
+    }
+
+    // A drag in edit mode: the cached layers keep what does not move (liveEdit.ts).
+    const edit = frame.edit ?? null;
+    const live = !this.single && !pen && edit !== null ? edit.live : null;
+
+    // Curve: whole, or (pen) grown from where the last frame stopped, or (a drag) its still part.
+    const drawnCurve = this.curve;
+    const curveValid =
+      !this.single &&
+      (live !== null || drawnCurve.line === line) &&
+      shows(drawnCurve, frame, CURVE_OPTIONS, width, height, live);
+    const paintBackground = () => {
+      curveCtx.fillStyle = theme.background;
+      curveCtx.fillRect(0, 0, width, height);
+    };
+    // drawnTo: how far the layer holds the curve (all of it but for a large loop's first frames).
+    const wanted = pen ? tracerIndex : line.count - 1;
+    if (pen) {
+      if (curveValid && tracerIndex >= drawnCurve.drawnTo) {
+        if (tracerIndex > drawnCurve.drawnTo)
+          drawnCurve.drawnTo = this.strokeCurve(
+            surface(curveCtx),
+            scene,
+            line,
+            drawnCurve.drawnTo,
+            tracerIndex,
+            options,
+            theme,
+          );
+      } else {
+        paintBackground();
+        const to = this.strokeCurve(surface(curveCtx), scene, line, 0, tracerIndex, options, theme);
+        this.curve = drawnFrom(frame, width, height, line, to);
+      }
+    } else if (!curveValid) {
+      paintBackground();
+      let to = wanted;
+      if (live !== null) strokeStill(surface(curveCtx), scene, line, live, options, theme);
+      else to = this.strokeCurve(surface(curveCtx), scene, line, 0, wanted, options, theme);
+      this.curve = drawnFrom(frame, width, height, line, to, live);
+    } else if (live === null && drawnCurve.drawnTo < wanted) {
+      drawnCurve.drawnTo = this.strokeCurve(surface(curveCtx), scene, line, drawnCurve.drawnTo, wanted, options, theme);
+    }
+    this.partial = !this.single && this.curve.drawnTo < wanted;
+    this.lastFrame = frame;
+
+    // Marks: via-point box, via points and numbers, random points (a drag: the still ones).
+    if (
+      this.single ||
+      !shows(this.marks, frame, MARKS_OPTIONS, width, height, live) ||
+      (live === null && !sameOverlay(this.marks.edit, edit))
+    ) {
+      if (!this.single) marksCtx.clearRect(0, 0, width, height);
+      const marks = surface(marksCtx);
+      if (options.viaBox) drawViaBox(marks, scene, theme);
+      if (live !== null) {
+        if (options.viaPoints) drawStillViaPoints(marks, scene, live, options, theme);
+      } else {
+        if (options.viaPoints) drawViaPoints(marks, scene, options, theme);
+        drawSamples(marks, scene, options, theme);
+        if (edit !== null) drawHandles(marks, scene, edit, theme);
+      }
+      this.marks = drawnFrom(frame, width, height, null, 0, live);
+    }
+
+    // Moving parts: clear only where the last frame drew them.
+    const box: DirtyBox = this.dirty;
+    if (!this.single) {
+      if (box[0] === -Infinity) movingCtx.clearRect(0, 0, width, height);
+      else if (box[0] <= box[2]) movingCtx.clearRect(box[0] - 2, box[1] - 2, box[2] - box[0] + 4, box[3] - box[1] + 4);
+    }
+    emptyBox(box);
+    const moving = surface(movingCtx);
+    if (live !== null && edit !== null) drawLiveParts(moving, scene, line, edit, live, options, theme, box);
+    const reach = Math.max(options.lineWidth + 2, 8) * dpr;
+    if (pen) {
+      // The last bit, from the polyline to the exact tracing point.
+      const lineX = toDevice[0] * line.xy[2 * tracerIndex] + toDevice[2],
+        lineY = toDevice[1] * line.xy[2 * tracerIndex + 1] + toDevice[3];
+      movingCtx.beginPath();
+      movingCtx.moveTo(lineX, lineY);
+      movingCtx.lineTo(pointX, pointY);
+      movingCtx.lineWidth = options.lineWidth * dpr;
+      movingCtx.lineCap = "round";
+      movingCtx.strokeStyle =
+        options.colourBy !== "none"
+          ? colourAtIndex(scene, line, options.colourBy, tracerIndex)
+          : options.colourSegments
+            ? theme.segmentColours[Math.floor(t / scene.contour.stepSize) % theme.segmentColours.length]
+            : theme.curve;
+      movingCtx.stroke();
+      growBox(box, lineX, lineY, reach);
+    } else {
+      this.drawTrail(moving, scene, line, t, pointX, pointY, options, theme, box);
+    }
+    growBox(box, pointX, pointY, options.velocity || options.acceleration ? ARROW_REACH * dpr : reach);
+    drawTracer(moving, scene, t, pointX, pointY, options, theme);
+    if (box[0] <= box[2]) {
+      box[0] -= reach;
+      box[1] -= reach;
+      box[2] += reach;
+      box[3] += reach;
+    }
+  }
+
+  /**
+   * The last stretch of the lap behind the tracing point, fading with age: in the trail colour,
+   * or (colourBy) in the curve's own colours, which a plain trail would hide where it matters.
+   */
+  private drawTrail(
+    surface: Surface,
+    scene: Scene,
+    line: ScenePolyline,
+    t: number,
+    pointX: number,
+    pointY: number,
+    options: DisplayOptions,
+    theme: Theme,
+    box: DirtyBox,
+  ): void {
+    const { period, stepSize } = scene.contour;
+    const span = Math.min(0.25 * period, 1.5 * stepSize);
+    const { ctx, width, height } = surface;
+    const toDevice: DeviceTransform = surface.toDevice;
+    ctx.lineWidth = (options.lineWidth + 1.5) * surface.dpr;
+    ctx.lineCap = "round";
+    ctx.lineJoin = "round";
+    ctx.strokeStyle = theme.trail;
+    const by = options.colourBy;
+    // Plain: added to the chunk's path. Coloured: stroked at once, a stroke per colour there.
+    const piece = (from: number, to: number) => {
+      if (by === "none") tracePolyline(ctx, line.xy, from, to, toDevice, width, height, box);
+      else strokeColoured(surface, scene, line, from, to, by, box);
+    };
+    const current = indexAtTime(line, t);
+    for (let age = TRAIL_CHUNKS - 1; age >= 0; age--) {
+      ctx.globalAlpha = 0.9 * (1 - age / TRAIL_CHUNKS);
+      ctx.beginPath();
+      // Chunk `age` (0: the newest) covers times start…end.
+      let start = t - (span * (age + 1)) / TRAIL_CHUNKS;
+      const end = t - (span * age) / TRAIL_CHUNKS;
+      if (start < 0) {
+        // Just after t = 0 the older chunks lie at the end of the lap: a chunk wholly there
+        // stops at its own end (else it overdraws newer ones and adds a piece at t = 0).
+        const whole = age > 0 && end <= 0;
+        const to = whole ? Math.min(line.count - 1, indexAtTime(line, end + period) + 1) : line.count - 1;
+        piece(indexAtTime(line, start + period), to);
+        if (whole) {
+          ctx.stroke();
+          continue;
+        }
+        start = 0;
+      }
+      const from = indexAtTime(line, start);
+      if (age === 0) {
+        piece(from, current);
+        if (by !== "none") {
+          ctx.strokeStyle = colourAtIndex(scene, line, by, current);
+          ctx.beginPath();
+        }
+        if (current === from || by !== "none")
+          ctx.moveTo(
+            toDevice[0] * line.xy[2 * current] + toDevice[2],
+            toDevice[1] * line.xy[2 * current + 1] + toDevice[3],
+          );
+        ctx.lineTo(pointX, pointY);
+      } else {
+        piece(from, Math.min(line.count - 1, indexAtTime(line, end) + 1));
+      }
+      ctx.stroke();
+    }
+    ctx.globalAlpha = 1;
+  }
+}
