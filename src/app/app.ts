@@ -2,7 +2,7 @@
 // panel, the keys, the pointer, the URL and the exports. Changes arrive through the stores; this
 // class reacts to them and draws. Drawing itself is src/render's job.
 
-import { randomSeedWord, type Box, type Generated } from "../core/index.ts";
+import type { Box, Generated } from "../core/index.ts";
 import { Playback, type Insets, type Scene, type Viewport } from "../render/index.ts";
 import type { EditMode } from "./edit/editMode.ts";
 import { Editing } from "./edit/editing.ts";
@@ -14,23 +14,21 @@ import { bindKeys } from "./page/keyboard.ts";
 import { whenPanelShown } from "./page/drawer.ts";
 import { appInsets, isCompact } from "./page/layout.ts";
 import { Toast, hideNotice, showNotice } from "../ui/notice.ts";
-import { Panel, type PanelHost } from "./panel/panel.ts";
+import { AppActions } from "./actions.ts";
+import { Panel } from "./panel/panel.ts";
 import { Readout } from "./page/readout.ts";
 import { bindChrome } from "./page/chrome.ts";
 import { PanZoomTool } from "./pointer/panZoom.ts";
 import { bindPointer } from "./pointer/tools.ts";
 import { LoopSource } from "./stage/loopSource.ts";
 import { MorphController } from "./morph/morph.ts";
-import { openExport, pickFile } from "./files/openFile.ts";
 import { Probe } from "./probe.ts";
 import { RecordActions } from "./record/actions.ts";
-import { copyEmbed, copyLink, unlinkableReason } from "./files/share.ts";
 import { Stage, type StageElements } from "./stage/stage.ts";
 import { initialViewSettings, type ViewSettings } from "./store/viewSettings.ts";
 import { DocumentStore, makeDocument, movesTheLoop, sameDocument, type Change } from "./store/index.ts";
 import { Settings } from "./store/settings.ts";
 import { UrlWriter, type UrlState } from "./files/url.ts";
-import { updateGalleryLink } from "./page/galleryLink.ts";
 import type { Seeds } from "./worker/bridge.ts";
 
 export interface AppElements extends StageElements {
@@ -51,7 +49,7 @@ export interface AppElements extends StageElements {
   compactBar?: HTMLElement;
 }
 
-export class App implements PanelHost {
+export class App {
   readonly store: DocumentStore;
   readonly settings = new Settings<ViewSettings>(initialViewSettings());
   readonly playback: Playback;
@@ -71,8 +69,8 @@ export class App implements PanelHost {
   private readonly readout: Readout;
   private readonly editing: Editing;
   readonly edit: EditMode;
-  /** The document could not be a link last time it changed (said once until it can again). */
-  private unlinkable = false;
+  /** What the panel and the keys do (actions.ts). */
+  readonly actions: AppActions;
   private readonly disposers: (() => void)[] = [];
   private disposed = false;
 
@@ -83,16 +81,17 @@ export class App implements PanelHost {
     dark: boolean,
   ) {
     this.store = new DocumentStore(makeDocument(start.params, start.seed, start.viaPoints));
+    this.toast = new Toast(el.toast);
     this.loop = new LoopSource(this.store.document, {
       loop: () => this.loopArrived(),
-      failed: (text) => this.message(`The loop could not be generated: ${text}`),
+      failed: (text) => this.toast.show(`The loop could not be generated: ${text}`),
     });
     this.disposers.push(() => this.loop.dispose());
     this.playback = new Playback(!reducedMotion);
     this.stage = new Stage(el, dark, { box: () => this.framedBox(), insets: (vp) => this.insets(vp) }, () =>
       this.requestDraw(),
     );
-    this.stage.plots.onSeek = (t) => this.scrub(t);
+    this.stage.plots.onSeek = (t) => this.actions.scrub(t);
     this.legend = new LegendView(el.colourLegend);
     this.exports = new ExportActions({
       generated: () => this.generated,
@@ -103,7 +102,7 @@ export class App implements PanelHost {
         this.stage.painter.finish(); // a large loop's curve may still be stroking over frames
         return this.stage.painter.canvases();
       },
-      message: (text) => this.message(text),
+      message: (text) => this.toast.show(text),
     });
     this.morphs = new MorphController({
       store: this.store,
@@ -119,12 +118,11 @@ export class App implements PanelHost {
       box: () => this.framedBox(),
       display: () => this.settings.current.display,
       whenSettled: (then) => this.loop.whenSettled(then),
-      message: (text) => this.message(text),
+      message: (text) => this.toast.show(text),
     });
     this.disposers.push(() => this.record.cancel());
     this.description = new LoopDescription(el.description, el.announce);
     this.disposers.push(() => this.description.dispose());
-    this.toast = new Toast(el.toast);
     this.editing = new Editing({
       store: this.store,
       settings: this.settings,
@@ -132,9 +130,27 @@ export class App implements PanelHost {
       canvas: el.moving,
       tableRoot: el.viaTable,
       scene: () => this.scene,
-      message: (text) => this.message(text),
+      message: (text) => this.toast.show(text),
     });
     this.edit = this.editing.mode;
+    this.actions = new AppActions({
+      store: this.store,
+      settings: this.settings,
+      playback: this.playback,
+      exports: this.exports,
+      record: this.record,
+      edit: this.edit,
+      morphs: this.morphs,
+      stage: this.stage,
+      url: this.url,
+      toast: this.toast,
+      notice: el.notice,
+      help: el.help,
+      panel: () => this.panel,
+      shown: () => this.scene.contour,
+      requestDraw: () => this.requestDraw(),
+    });
+    const a = this.actions;
     this.readout = new Readout(el.readout, () => ({
       seed: this.store.document.seed,
       contour: this.scene.contour,
@@ -144,9 +160,9 @@ export class App implements PanelHost {
     }));
     this.disposers.push(
       bindChrome(el, {
-        toggleHelp: (show) => this.toggleHelp(show),
+        toggleHelp: (show) => a.toggleHelp(show),
         unshifted: (checked) => this.settings.update({ unshifted: checked }),
-        openFile: (file) => void this.openFile(file),
+        openFile: (file) => void a.openFile(file),
         resize: () => this.stage.resize(),
       }),
       () => this.readout.dispose(),
@@ -155,7 +171,7 @@ export class App implements PanelHost {
     );
 
     this.showLoop();
-    this.writeUrl();
+    this.actions.writeUrl();
     if (start.freshSeed) this.url.flush(); // a first visit gets its seed into the URL at once
     if (start.problems.length > 0) showNotice(el.notice, "This link had values that were corrected:", start.problems);
 
@@ -163,21 +179,21 @@ export class App implements PanelHost {
       this.store.subscribe((change) => this.documentChanged(change)),
       this.settings.subscribe((next, previous) => this.settingsChanged(next, previous)),
       bindKeys({
-        togglePlay: () => this.togglePlay(),
-        newSeed: () => this.newSeed(),
-        morph: () => this.morph(),
-        step: (direction, big) => this.step(direction, big),
-        fit: () => this.fit(),
+        togglePlay: () => a.togglePlay(),
+        newSeed: () => a.newSeed(),
+        morph: () => a.morph(),
+        step: (direction, big) => a.step(direction, big),
+        fit: () => a.fit(),
         zoom: (factor) => this.stage.zoomBy(factor),
         pan: (dx, dy) => this.stage.panByFraction(dx, dy),
-        toggleHelp: () => this.toggleHelp(),
-        undo: () => this.undo(),
-        redo: () => this.redo(),
+        toggleHelp: () => a.toggleHelp(),
+        undo: () => a.undo(),
+        redo: () => a.redo(),
         toggleEdit: () => this.edit.toggle(),
         deletePoint: () => this.edit.deleteSelected(),
         rerandomisePoint: () => this.edit.rerandomiseSelected(),
         escape: () => {
-          this.toggleHelp(false);
+          a.toggleHelp(false);
           hideNotice(el.notice);
           if (this.edit.active) this.edit.select(null);
         },
@@ -206,7 +222,7 @@ export class App implements PanelHost {
   }
 
   private buildPanel(): void {
-    this.panel = new Panel(this.el.guiHost, this);
+    this.panel = new Panel(this.el.guiHost, this.actions);
     this.panel.setPeriod(this.scene.contour.period);
     // Fitted to where the panel was expected; refit to where it is (the same view, normally).
     // A drawer opens over the loop: the view stays.
@@ -226,7 +242,7 @@ export class App implements PanelHost {
     this.morphs.cancel(); // any other change of the loop ends a morph under way
     if (movesTheLoop(change)) this.stage.followLoop();
     this.editing.documentChanged(change.document);
-    this.writeUrl();
+    this.actions.writeUrl();
     this.regeneratePending = true;
     this.requestDraw();
   }
@@ -242,94 +258,7 @@ export class App implements PanelHost {
     this.requestDraw();
   }
 
-  // ---- PanelHost ----
-
-  newSeed(): void {
-    this.store.dispatch({ type: "setSeed", seed: randomSeedWord(Math.random) });
-  }
-
-  morph(): void {
-    let seed: string;
-    do seed = randomSeedWord(Math.random);
-    while (seed === this.store.document.seed); // the end must change the document
-    this.morphs.start(seed);
-  }
-
-  undo(): void {
-    if (!this.store.undo()) this.message("Nothing to undo");
-  }
-
-  redo(): void {
-    if (!this.store.redo()) this.message("Nothing to redo");
-  }
-
-  togglePlay(): void {
-    this.playback.toggle();
-    this.panel?.syncPlaying();
-    this.requestDraw();
-  }
-
-  scrub(t: number): void {
-    if (this.playback.playing) this.togglePlay(); // scrubbing means looking: hold the point still
-    this.playback.seek(t);
-    this.requestDraw();
-  }
-
-  fit(): void {
-    this.stage.reset();
-  }
-
-  period(): number {
-    return this.generated.contour.period;
-  }
-
-  openJSON(): void {
-    pickFile().then((file) => file && this.openFile(file));
-  }
-
-  /** The state of an exported JSON, whole, or a notice and nothing changed. */
-  async openFile(file: File): Promise<void> {
-    const doc = await openExport(file, (heading, problems) => showNotice(this.el.notice, heading, problems));
-    if (doc === null) return;
-    this.store.dispatch({ type: "replace", document: doc.document });
-    if (!doc.corrected) this.message(`Opened ${file.name}`);
-  }
-
-  copyLink(): void {
-    this.writeUrl();
-    this.url.flush();
-    copyLink(this.store.document, (text) => this.message(text));
-  }
-
-  embed(): void {
-    copyEmbed(this.store.document, (text) => this.message(text));
-  }
-
-  message(text: string): void {
-    this.toast.show(text);
-  }
-
   // ---- internals ----
-
-  private step(direction: -1 | 1, big: boolean): void {
-    if (this.playback.playing) this.togglePlay();
-    const T = this.scene.contour.stepSize;
-    this.playback.seek(this.playback.t + direction * (big ? T : T / 20));
-    this.panel?.updateTime();
-    this.requestDraw();
-  }
-
-  private toggleHelp(show = this.el.help.hidden): void {
-    this.el.help.hidden = !show;
-  }
-
-  /** The address bar follows the document, when it fits in a link; says once when it does not. */
-  private writeUrl(): void {
-    const linkable = this.url.schedule(this.store.document);
-    updateGalleryLink(this.store.document.params);
-    if (!linkable && !this.unlinkable) this.message(unlinkableReason(this.store.document) ?? "");
-    this.unlinkable = !linkable;
-  }
 
   private get generated(): Generated {
     return this.loop.generated;
@@ -438,7 +367,7 @@ export class App implements PanelHost {
       pending: () => this.loop.pending,
       morphs: this.morphs,
       renderNow: () => this.renderNow(),
-      togglePlay: () => this.togglePlay(),
+      togglePlay: () => this.actions.togglePlay(),
       requestDraw: () => this.requestDraw(),
     });
   }

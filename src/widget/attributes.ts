@@ -9,6 +9,7 @@ import {
   VIA_KEY,
   correctParam,
   seedProblem,
+  toQuery,
   type ContourParams,
   type ParamSpec,
   type ViaPoint,
@@ -74,6 +75,8 @@ export const DISPLAY_ATTRIBUTES = [
   "theme",
   "mode",
   "colour-by",
+  // Web authors type "color": the same attribute in American spelling.
+  "color-by",
   "app-link",
   "no-app-link",
   "app-url",
@@ -122,6 +125,20 @@ function readChoice<T extends string>(get: Get, name: string, choices: readonly 
   if (choices.includes(text)) return text;
   problems.push(`${name}=${quote(raw)} is not one of ${choices.join(", ")}; using ${choices[0]}`);
   return choices[0];
+}
+
+/** colour-by, or color-by where only that is given; colour-by wins when both disagree. */
+function readColourBy(get: Get, problems: string[]): ColourBy {
+  const british = get("colour-by");
+  const american = get("color-by");
+  if (british === null && american !== null) return readChoice(get, "color-by", CHOICES.colourBy, problems);
+  const value = readChoice(get, "colour-by", CHOICES.colourBy, problems);
+  if (american !== null && american.trim().toLowerCase() !== value) {
+    problems.push(
+      `color-by=${quote(american)} and colour-by=${quote(british ?? "")} disagree; using colour-by's ${value}`,
+    );
+  }
+  return value;
 }
 
 function readSpeed(get: Get, problems: string[]): number {
@@ -208,10 +225,15 @@ export function readAttributes(get: Get, freshSeed: () => string): AttributeRead
     controls: readSwitch(get, "controls", false, problems),
     theme: readChoice(get, "theme", CHOICES.theme, problems),
     mode: readChoice(get, "mode", CHOICES.mode, problems),
-    colourBy: readChoice(get, "colour-by", CHOICES.colourBy, problems),
+    colourBy: readColourBy(get, problems),
     appLink: readSwitch(get, "app-link", true, problems) && !readSwitch(get, "no-app-link", false, problems),
     appUrl: appUrl === null || appUrl.trim() === "" ? null : appUrl.trim(),
     morph: readMorph(get, problems),
   };
   return { config: { params, seed, viaPoints, display }, problems };
+}
+
+/** The share query of a configuration: what "Open in app" and contour-change carry, and the regenerate key. */
+export function queryOf(config: WidgetConfig): string {
+  return toQuery(config.params, config.seed, config.viaPoints);
 }

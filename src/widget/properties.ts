@@ -54,6 +54,7 @@ export function installReflectedProperties<E extends Element>(
   reflect("theme", "theme", (c) => c.display.theme, asText);
   reflect("mode", "mode", (c) => c.display.mode, asText);
   reflect("colourBy", "colour-by", (c) => c.display.colourBy, asText);
+  reflect("colorBy", "colour-by", (c) => c.display.colourBy, asText);
   reflect("morph", "morph", (c) => (c.display.morph === null ? "off" : `${c.display.morph}s`), asText);
   return names;
 }

@@ -21,7 +21,7 @@ import {
   type Viewport,
 } from "../render/index.ts";
 import { appHref } from "./appLink.ts";
-import { OBSERVED_ATTRIBUTES, readAttributes, type ThemeChoice, type WidgetConfig } from "./attributes.ts";
+import { OBSERVED_ATTRIBUTES, queryOf, readAttributes, type ThemeChoice, type WidgetConfig } from "./attributes.ts";
 import { ConsoleOnce } from "./consoleOnce.ts";
 import { dispatchContourChange } from "./contourChange.ts";
 import { Controls, type ControlsHost } from "./controls.ts";
@@ -31,20 +31,11 @@ import { MorphCycle } from "./morphCycle.ts";
 import { installReflectedProperties } from "./properties.ts";
 import type { WidgetLap } from "./recordLap.ts";
 import { applyStyles } from "./styles.ts";
-import { Visibility } from "./visibility.ts";
+import { Visibility, prefersReducedMotion } from "./visibility.ts";
 
 export type { ContourChangeDetail } from "./contourChange.ts";
 
 export const TAG = "quintic-loop";
-
-/** The share query of a configuration: what "Open in app" and contour-change carry, and the regenerate key. */
-function queryOf(config: WidgetConfig): string {
-  return toQuery(config.params, config.seed, config.viaPoints);
-}
-
-function prefersReducedMotion(): boolean {
-  return typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
-}
 
 export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   static get observedAttributes(): readonly string[] {
@@ -71,6 +62,8 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   declare theme: ThemeChoice;
   declare mode: DrawMode;
   declare colourBy: ColourBy;
+  /** colourBy, as web authors spell it. */
+  declare colorBy: ColourBy;
 
   private readonly frameEl: HTMLDivElement;
   private readonly painter: ContourPainter | null = null;
@@ -100,6 +93,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   private frames = 0;
   private randomSeed: string | null = null;
   private readonly log = new ConsoleOnce(`<${TAG}>:`);
+  private readonly warn = (message: string) => this.log.warn(message);
   private readonly morphCycle = new MorphCycle({
     show: (generated, retime, query) => this.showMorphed(generated, retime, query),
     warn: (message) => this.log.warn(message),
@@ -222,7 +216,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   /** The "Open in app" link's address, or null when it is turned off. */
   get appLink(): string | null {
     const { config } = this.read();
-    return this.appHref(config, queryOf(config));
+    return appHref(config.display, queryOf(config), this.warn);
   }
 
   // ---- internals ----
@@ -282,7 +276,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
       this.fit();
     if (this.generated !== null) this.morphCycle.configure(d.morph, config, this.generated, changed);
     this.controlBar.show(d.controls, this.playback.playing, d.speed);
-    this.controlBar.setLink(this.appHref(config, key));
+    this.controlBar.setLink(appHref(config.display, key, this.warn));
     this.requestFrame();
     this.a11y.changed(changed ? this.generated : null, reading.problems);
     if (changed && this.generated !== null) dispatchContourChange(this, this.generated, key);
@@ -312,10 +306,6 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   private lap(): WidgetLap | null {
     const { scene, viewport, display: options, playback: p } = this;
     return scene && { scene, viewport, options, theme: themeFor(this.dark), speed: p.speed, pacing: p.pacing };
-  }
-
-  private appHref(config: WidgetConfig, key: string): string | null {
-    return appHref(config.display, key, (message) => this.log.warn(message));
   }
 
   private resize(): void {

@@ -46,3 +46,8 @@ export class Visibility {
     this.changed(this.visible);
   };
 }
+
+/** Whether the reader asked for less motion: the widget then starts paused. */
+export function prefersReducedMotion(): boolean {
+  return typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
+}

@@ -70,6 +70,22 @@ describe("readAttributes", () => {
     ]);
   });
 
+  it("reads color-by as colour-by, and says which wins when both are given and disagree", () => {
+    expect(read({ "color-by": "speed" })).toMatchObject({ config: { display: { colourBy: "speed" } }, problems: [] });
+    expect(read({ "color-by": "rainbow" }).problems).toEqual([
+      'color-by="rainbow" is not one of none, speed, curvature; using none',
+    ]);
+    expect(read({ "colour-by": "speed", "color-by": "Speed" })).toMatchObject({
+      config: { display: { colourBy: "speed" } },
+      problems: [],
+    });
+    const both = read({ "colour-by": "curvature", "color-by": "speed" });
+    expect(both.config.display.colourBy).toBe("curvature");
+    expect(both.problems).toEqual([
+      'color-by="speed" and colour-by="curvature" disagree; using colour-by\'s curvature',
+    ]);
+  });
+
   it("reads colour-by (none, speed, curvature; any case), and warns about anything else, using none", () => {
     expect(read({ "colour-by": "speed" }).config.display.colourBy).toBe("speed");
     expect(read({ "colour-by": " Curvature " }).config.display.colourBy).toBe("curvature");

@@ -1,4 +1,4 @@
-// The trajectory table's rows, filled in order (trajectory.ts has the table's shape and checks).
+// The trajectory table's rows, filled in order (trajectoryColumns.ts has its shape and checks).
 // Every value is the facade's own: the row at t is pointAt(t), velocityAt(t) … bit for bit (the
 // same locateTime and Horner forms), then multiplied by the lap duration's powers of q, so the
 // time-scaling identities hold exactly. s by time is the one column that is not a plain
@@ -8,14 +8,13 @@
 // whose f, f', f'' come from P', P'', P''' that the row computes anyway. It is accepted where it
 // agrees with the cubic Hermite rule h(f0+f1)/2 + h²(f0'−f1')/12 to 1e-11 of itself (the cubic's
 // error estimates it, and the quintic's is smaller by h²·f⁽⁶⁾/f⁽⁴⁾), and where the step is at most
-// an eighth of the arc-length piece (so the estimate is in its asymptotic regime). A longer step
-// (few rows a piece, as at 10^6 rows on 10^4 segments) is cut into up to 8 equal substeps that
-// short. A (sub)step the cubic test rejects takes the rule on its two halves (one node more)
-// if that agrees with the whole to 1e-10 (the quintic's error falls 64-fold a halving, so the
-// halves are off by about 1/63 of that; measured: within 2e-13 of lengthAt at 10^6 rows on 10^4
-// segments). Where that fails too, as near a stall, the adaptive Gauss–Kronrod rule of lengthAt
-// integrates the step. The sum restarts at each piece's start s, so s keeps lengthAt's 1e-10
-// accuracy.
+// an eighth of the arc-length piece (so the estimate is in its asymptotic regime); a longer step
+// (at 10^6 rows on 10^4 segments) is cut into up to 8 equal substeps. A (sub)step the cubic test
+// rejects takes the rule on its two halves (one node more) if that agrees with the whole to 1e-10
+// (the quintic's error falls 64-fold a halving, so the halves are off by about 1/63 of that;
+// measured: within 2e-13 of lengthAt at 10^6 rows on 10^4 segments). Where that fails too, as
+// near a stall, the adaptive Gauss–Kronrod rule of lengthAt integrates the step. The sum restarts
+// at each piece's start s, so s keeps lengthAt's 1e-10 accuracy.
 
 import { RECORD } from "../arcLength/table.ts";
 import type { ContourData } from "../contour/contourData.ts";

@@ -8,7 +8,7 @@
 // draws the rest at once (what a PNG export should call before it reads the canvases). Given one canvas, it draws everything every frame
 // (small pictures, e.g. an embedded widget).
 
-import { colourAtIndex, strokeColoured } from "./colourRuns.ts";
+import { colourAtIndex } from "./colourRuns.ts";
 import type { Ctx2D, LayerCanvas, PainterLayers, Surface } from "./layer.ts";
 import { drawHandles, type EditOverlay, type LiveEdit } from "./handles.ts";
 import { drawLiveParts, drawStillViaPoints, strokeStill } from "./liveEdit.ts";
@@ -17,7 +17,8 @@ import { layerOptions, type DisplayOptions } from "../scene/options.ts";
 import { indexAtTime, type Scene, type ScenePolyline } from "../scene/scene.ts";
 import type { Theme } from "../colour/theme.ts";
 import { ARROW_REACH, drawTracer } from "./tracingPoint.ts";
-import { emptyBox, growBox, tracePolyline, type DeviceTransform, type DirtyBox } from "./polylinePath.ts";
+import { drawTrail } from "./trail.ts";
+import { emptyBox, growBox, type DeviceTransform, type DirtyBox } from "./polylinePath.ts";
 import { deviceTransform, sameView, type View, type Viewport } from "../scene/view.ts";
 
 export type { PainterLayers } from "./layer.ts";
@@ -35,7 +36,6 @@ export interface Frame {
 
 /** Flattening tolerance in CSS pixels. */
 export const TOLERANCE_PX = 0.3;
-const TRAIL_CHUNKS = 8;
 /**
  * Curve points stroked into the cached curve layer per frame, at most: about 25 ms in a
  * software rasterizer. Loops of up to about n = 1000 have fewer and are drawn in one frame.
@@ -118,6 +118,22 @@ function drawnFrom(
   const { scene, view, options, theme } = frame;
   const edit = frame.edit ?? null;
   return { options: { ...options }, theme, width, height, scene, view, line, drawnTo, edit, liveId: live?.id ?? null };
+}
+
+/** What the three layer steps of one frame share. */
+interface FrameStep {
+  readonly frame: Frame;
+  readonly line: ScenePolyline;
+  /** Device pixels. */
+  readonly width: number;
+  readonly height: number;
+  readonly surface: (ctx: Ctx2D) => Surface;
+  /** The polyline point at or before the tracing point, and the tracing point in device pixels. */
+  readonly tracerIndex: number;
+  readonly pointX: number;
+  readonly pointY: number;
+  readonly edit: EditOverlay | null;
+  readonly live: LiveEdit | null;
 }
 
 export class ContourPainter {
@@ -206,119 +222,136 @@ export class ContourPainter {
     for (const ctx of this.contexts()) ctx.getImageData(0, 0, 1, 1);
   }
 
+  /** One frame: the curve layer, then the marks, then the moving parts, each only as far as it changed. */
   draw(frame: Frame): void {
-    const { scene, view, t, options, theme } = frame;
+    const { view, t } = frame;
     const { dpr } = this.viewport;
-    const { curve: curveCtx, marks: marksCtx, moving: movingCtx } = this.layers;
-    const width = curveCtx.canvas.width,
-      height = curveCtx.canvas.height;
+    const { curve } = this.layers;
+    const width = curve.canvas.width,
+      height = curve.canvas.height;
     const toDevice = deviceTransform(view, this.viewport);
-    const line = scene.polyline(TOLERANCE_PX / view.scale);
-    const surface = (ctx: Ctx2D): Surface => ({ ctx, width, height, dpr, toDevice });
-    const pen = options.mode === "pen";
-    const tracerIndex = indexAtTime(line, t);
-    scene.contour.writePointAt(t, this.point, 0);
-    const pointX = toDevice[0] * this.point[0] + toDevice[2];
-    const pointY = toDevice[1] * this.point[1] + toDevice[3];
-
+    const line = frame.scene.polyline(TOLERANCE_PX / view.scale);
+    frame.scene.contour.writePointAt(t, this.point, 0);
     for (const ctx of this.contexts()) {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.globalAlpha = 1;
     }
-
     // A drag in edit mode: the cached layers keep what does not move (liveEdit.ts).
     const edit = frame.edit ?? null;
-    const live = !this.single && !pen && edit !== null ? edit.live : null;
+    const live = !this.single && frame.options.mode !== "pen" && edit !== null ? edit.live : null;
+    const step: FrameStep = {
+      frame,
+      line,
+      width,
+      height,
+      surface: (ctx) => ({ ctx, width, height, dpr, toDevice }),
+      tracerIndex: indexAtTime(line, t),
+      pointX: toDevice[0] * this.point[0] + toDevice[2],
+      pointY: toDevice[1] * this.point[1] + toDevice[3],
+      edit,
+      live,
+    };
+    this.drawCurveLayer(step);
+    this.drawMarksLayer(step);
+    this.drawMovingLayer(step, toDevice);
+  }
 
-    // Curve: whole, or (pen) grown from where the last frame stopped, or (a drag) its still part.
+  /** The curve: whole, or (pen) grown from where the last frame stopped, or (a drag) its still part. */
+  private drawCurveLayer(step: FrameStep): void {
+    const { frame, line, width, height, live, tracerIndex } = step;
+    const { scene, options, theme } = frame;
+    const ctx = this.layers.curve;
+    const pen = options.mode === "pen";
     const drawnCurve = this.curve;
     const curveValid =
       !this.single &&
       (live !== null || drawnCurve.line === line) &&
       shows(drawnCurve, frame, CURVE_OPTIONS, width, height, live);
     const paintBackground = () => {
-      curveCtx.fillStyle = theme.background;
-      curveCtx.fillRect(0, 0, width, height);
+      ctx.fillStyle = theme.background;
+      ctx.fillRect(0, 0, width, height);
     };
+    const s = step.surface(ctx);
     // drawnTo: how far the layer holds the curve (all of it but for a large loop's first frames).
     const wanted = pen ? tracerIndex : line.count - 1;
     if (pen) {
       if (curveValid && tracerIndex >= drawnCurve.drawnTo) {
         if (tracerIndex > drawnCurve.drawnTo)
-          drawnCurve.drawnTo = this.strokeCurve(
-            surface(curveCtx),
-            scene,
-            line,
-            drawnCurve.drawnTo,
-            tracerIndex,
-            options,
-            theme,
-          );
+          drawnCurve.drawnTo = this.strokeCurve(s, scene, line, drawnCurve.drawnTo, tracerIndex, options, theme);
       } else {
         paintBackground();
-        const to = this.strokeCurve(surface(curveCtx), scene, line, 0, tracerIndex, options, theme);
+        const to = this.strokeCurve(s, scene, line, 0, tracerIndex, options, theme);
         this.curve = drawnFrom(frame, width, height, line, to);
       }
     } else if (!curveValid) {
       paintBackground();
       let to = wanted;
-      if (live !== null) strokeStill(surface(curveCtx), scene, line, live, options, theme);
-      else to = this.strokeCurve(surface(curveCtx), scene, line, 0, wanted, options, theme);
+      if (live !== null) strokeStill(s, scene, line, live, options, theme);
+      else to = this.strokeCurve(s, scene, line, 0, wanted, options, theme);
       this.curve = drawnFrom(frame, width, height, line, to, live);
     } else if (live === null && drawnCurve.drawnTo < wanted) {
-      drawnCurve.drawnTo = this.strokeCurve(surface(curveCtx), scene, line, drawnCurve.drawnTo, wanted, options, theme);
+      drawnCurve.drawnTo = this.strokeCurve(s, scene, line, drawnCurve.drawnTo, wanted, options, theme);
     }
     this.partial = !this.single && this.curve.drawnTo < wanted;
     this.lastFrame = frame;
+  }
 
-    // Marks: via-point box, via points and numbers, random points (a drag: the still ones).
-    if (
-      this.single ||
-      !shows(this.marks, frame, MARKS_OPTIONS, width, height, live) ||
-      (live === null && !sameOverlay(this.marks.edit, edit))
-    ) {
-      if (!this.single) marksCtx.clearRect(0, 0, width, height);
-      const marks = surface(marksCtx);
-      if (options.viaBox) drawViaBox(marks, scene, theme);
-      if (live !== null) {
-        if (options.viaPoints) drawStillViaPoints(marks, scene, live, options, theme);
-      } else {
-        if (options.viaPoints) drawViaPoints(marks, scene, options, theme);
-        drawSamples(marks, scene, options, theme);
-        if (edit !== null) drawHandles(marks, scene, edit, theme);
-      }
-      this.marks = drawnFrom(frame, width, height, null, 0, live);
+  /** Via-point box, via points and numbers, random points (a drag: the still ones), handles. */
+  private drawMarksLayer(step: FrameStep): void {
+    const { frame, width, height, live, edit } = step;
+    const { scene, options, theme } = frame;
+    const fresh =
+      !this.single &&
+      shows(this.marks, frame, MARKS_OPTIONS, width, height, live) &&
+      (live !== null || sameOverlay(this.marks.edit, edit));
+    if (fresh) return;
+    if (!this.single) this.layers.marks.clearRect(0, 0, width, height);
+    const marks = step.surface(this.layers.marks);
+    if (options.viaBox) drawViaBox(marks, scene, theme);
+    if (live !== null) {
+      if (options.viaPoints) drawStillViaPoints(marks, scene, live, options, theme);
+    } else {
+      if (options.viaPoints) drawViaPoints(marks, scene, options, theme);
+      drawSamples(marks, scene, options, theme);
+      if (edit !== null) drawHandles(marks, scene, edit, theme);
     }
+    this.marks = drawnFrom(frame, width, height, null, 0, live);
+  }
 
-    // Moving parts: clear only where the last frame drew them.
+  /** The tracing point, its arrows and trail (or the pen's last bit): cleared only where the last frame drew. */
+  private drawMovingLayer(step: FrameStep, toDevice: DeviceTransform): void {
+    const { frame, line, width, height, live, edit, tracerIndex, pointX, pointY } = step;
+    const { scene, t, options, theme } = frame;
+    const { dpr } = this.viewport;
+    const ctx = this.layers.moving;
     const box: DirtyBox = this.dirty;
     if (!this.single) {
-      if (box[0] === -Infinity) movingCtx.clearRect(0, 0, width, height);
-      else if (box[0] <= box[2]) movingCtx.clearRect(box[0] - 2, box[1] - 2, box[2] - box[0] + 4, box[3] - box[1] + 4);
+      if (box[0] === -Infinity) ctx.clearRect(0, 0, width, height);
+      else if (box[0] <= box[2]) ctx.clearRect(box[0] - 2, box[1] - 2, box[2] - box[0] + 4, box[3] - box[1] + 4);
     }
     emptyBox(box);
-    const moving = surface(movingCtx);
+    const moving = step.surface(ctx);
     if (live !== null && edit !== null) drawLiveParts(moving, scene, line, edit, live, options, theme, box);
     const reach = Math.max(options.lineWidth + 2, 8) * dpr;
-    if (pen) {
+    if (options.mode === "pen") {
       // The last bit, from the polyline to the exact tracing point.
       const lineX = toDevice[0] * line.xy[2 * tracerIndex] + toDevice[2],
         lineY = toDevice[1] * line.xy[2 * tracerIndex + 1] + toDevice[3];
-      movingCtx.beginPath();
-      movingCtx.moveTo(lineX, lineY);
-      movingCtx.lineTo(pointX, pointY);
-      movingCtx.lineWidth = options.lineWidth * dpr;
-      movingCtx.lineCap = "round";
-      movingCtx.strokeStyle =
+      ctx.beginPath();
+      ctx.moveTo(lineX, lineY);
+      ctx.lineTo(pointX, pointY);
+      ctx.lineWidth = options.lineWidth * dpr;
+      ctx.lineCap = "round";
+      ctx.strokeStyle =
         options.colourBy !== "none"
           ? colourAtIndex(scene, line, options.colourBy, tracerIndex)
           : options.colourSegments
             ? theme.segmentColours[Math.floor(t / scene.contour.stepSize) % theme.segmentColours.length]
             : theme.curve;
-      movingCtx.stroke();
+      ctx.stroke();
       growBox(box, lineX, lineY, reach);
     } else {
-      this.drawTrail(moving, scene, line, t, pointX, pointY, options, theme, box);
+      drawTrail(moving, scene, line, t, pointX, pointY, options, theme, box);
     }
     growBox(box, pointX, pointY, options.velocity || options.acceleration ? ARROW_REACH * dpr : reach);
     drawTracer(moving, scene, t, pointX, pointY, options, theme);
@@ -328,74 +361,5 @@ export class ContourPainter {
       box[2] += reach;
       box[3] += reach;
     }
-  }
-
-  /**
-   * The last stretch of the lap behind the tracing point, fading with age: in the trail colour,
-   * or (colourBy) in the curve's own colours, which a plain trail would hide where it matters.
-   */
-  private drawTrail(
-    surface: Surface,
-    scene: Scene,
-    line: ScenePolyline,
-    t: number,
-    pointX: number,
-    pointY: number,
-    options: DisplayOptions,
-    theme: Theme,
-    box: DirtyBox,
-  ): void {
-    const { period, stepSize } = scene.contour;
-    const span = Math.min(0.25 * period, 1.5 * stepSize);
-    const { ctx, width, height } = surface;
-    const toDevice: DeviceTransform = surface.toDevice;
-    ctx.lineWidth = (options.lineWidth + 1.5) * surface.dpr;
-    ctx.lineCap = "round";
-    ctx.lineJoin = "round";
-    ctx.strokeStyle = theme.trail;
-    const by = options.colourBy;
-    // Plain: added to the chunk's path. Coloured: stroked at once, a stroke per colour there.
-    const piece = (from: number, to: number) => {
-      if (by === "none") tracePolyline(ctx, line.xy, from, to, toDevice, width, height, box);
-      else strokeColoured(surface, scene, line, from, to, by, box);
-    };
-    const current = indexAtTime(line, t);
-    for (let age = TRAIL_CHUNKS - 1; age >= 0; age--) {
-      ctx.globalAlpha = 0.9 * (1 - age / TRAIL_CHUNKS);
-      ctx.beginPath();
-      // Chunk `age` (0: the newest) covers times start…end.
-      let start = t - (span * (age + 1)) / TRAIL_CHUNKS;
-      const end = t - (span * age) / TRAIL_CHUNKS;
-      if (start < 0) {
-        // Just after t = 0 the older chunks lie at the end of the lap: a chunk wholly there
-        // stops at its own end (else it overdraws newer ones and adds a piece at t = 0).
-        const whole = age > 0 && end <= 0;
-        const to = whole ? Math.min(line.count - 1, indexAtTime(line, end + period) + 1) : line.count - 1;
-        piece(indexAtTime(line, start + period), to);
-        if (whole) {
-          ctx.stroke();
-          continue;
-        }
-        start = 0;
-      }
-      const from = indexAtTime(line, start);
-      if (age === 0) {
-        piece(from, current);
-        if (by !== "none") {
-          ctx.strokeStyle = colourAtIndex(scene, line, by, current);
-          ctx.beginPath();
-        }
-        if (current === from || by !== "none")
-          ctx.moveTo(
-            toDevice[0] * line.xy[2 * current] + toDevice[2],
-            toDevice[1] * line.xy[2 * current + 1] + toDevice[3],
-          );
-        ctx.lineTo(pointX, pointY);
-      } else {
-        piece(from, Math.min(line.count - 1, indexAtTime(line, end) + 1));
-      }
-      ctx.stroke();
-    }
-    ctx.globalAlpha = 1;
   }
 }
