@@ -9,7 +9,8 @@ import { createGzip } from "node:zlib";
 import { build } from "vite";
 
 export const ROOT = resolve(import.meta.dirname, "../../..");
-export const DIST = join(ROOT, "dist");
+/** dist/, or BROWSER_DIST: a folder of its own, so that two runs at once never race on one build. */
+export const DIST = process.env.BROWSER_DIST ? resolve(process.env.BROWSER_DIST) : join(ROOT, "dist");
 
 const TYPES: Record<string, string> = {
   ".html": "text/html; charset=utf-8",
@@ -23,12 +24,14 @@ const TYPES: Record<string, string> = {
 };
 
 export async function buildApp(): Promise<void> {
-  await build({ root: ROOT, configFile: join(ROOT, "vite.config.ts"), logLevel: "warn" });
+  const build_ = { outDir: DIST, emptyOutDir: true };
+  await build({ root: ROOT, configFile: join(ROOT, "vite.config.ts"), logLevel: "warn", build: build_ });
 }
 
 /** The <quintic-loop> module into dist/widget/, after buildApp (which empties dist/). */
 export async function buildWidget(): Promise<void> {
-  await build({ root: ROOT, configFile: join(ROOT, "vite.widget.config.ts"), logLevel: "warn" });
+  const build_ = { outDir: join(DIST, "widget") };
+  await build({ root: ROOT, configFile: join(ROOT, "vite.widget.config.ts"), logLevel: "warn", build: build_ });
 }
 
 export interface Served {
