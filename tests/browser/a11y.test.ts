@@ -74,7 +74,14 @@ describe("accessibility (axe-core, wcag2a/2aa/21aa/22aa)", () => {
         const tab = await context.newPage();
         await tab.goto(`${base}${page}`);
         await tab.waitForLoadState("load");
-        await tab.waitForTimeout(500);
+        // Each loop's text alternative is written once its first loop settles (SETTLE_MS after it).
+        await tab.waitForFunction(() => {
+          const loops = [...document.querySelectorAll("quintic-loop")];
+          return (
+            loops.length > 0 &&
+            loops.every((el) => (el.shadowRoot?.querySelector(".visually-hidden")?.textContent ?? "") !== "")
+          );
+        });
         expect(await axeViolations(tab)).toEqual([]);
       } finally {
         await context.close();

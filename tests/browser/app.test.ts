@@ -4,7 +4,7 @@
 import type { Browser } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { launchChromium } from "./support/browser.ts";
-import { canvasColours, canvasImage, openApp, snapshot, type OpenedPage } from "./support/page.ts";
+import { animationFrames, canvasColours, canvasImage, openApp, snapshot, type OpenedPage } from "./support/page.ts";
 
 const base = inject("baseURL");
 let browser: Browser;
@@ -34,7 +34,12 @@ describe("the app page", () => {
 
   it("moves the tracing point while playing and holds it when paused", async () => {
     const a = await snapshot(app.page);
-    await app.page.waitForTimeout(250);
+    await app.page.waitForFunction(
+      (frames) =>
+        (window as unknown as { quinticLoops: { snapshot(): { frames: number } } }).quinticLoops.snapshot().frames >
+        frames + 2,
+      a.frames,
+    );
     const b = await snapshot(app.page);
     expect(a.playing).toBe(true);
     expect(b.frames).toBeGreaterThan(a.frames);
@@ -43,7 +48,7 @@ describe("the app page", () => {
     await app.page.keyboard.press("Space");
     const paused = await snapshot(app.page);
     expect(paused.playing).toBe(false);
-    await app.page.waitForTimeout(250);
+    await animationFrames(app.page, 10); // playing, each of them would have moved the point
     expect((await snapshot(app.page)).t).toBe(paused.t);
 
     await app.page.keyboard.press("ArrowRight");

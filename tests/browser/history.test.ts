@@ -65,8 +65,15 @@ describe("undo and redo", () => {
     await expect.poll(query).toBe("?seed=undo-test&n=11");
     await field("seed").fill("typed-but-not-entered");
     await app.page.keyboard.press("Control+z");
-    await app.page.waitForTimeout(300);
-    expect(await query()).toBe("?seed=undo-test&n=11");
+    expect((await snapshot(app.page)).seed).toBe("undo-test");
+    // Had the app undone, the document would be n = 9 now, and its URL written after the debounce.
+    // A change made after it and one undo of the app's must come back to n = 11, in a later write.
+    await field("seed").fill("undo-later");
+    await field("seed").press("Enter");
+    await expect.poll(query).toBe("?seed=undo-later&n=11");
+    await app.page.locator("#stage-moving").click({ position: { x: 500, y: 300 } });
+    await app.page.keyboard.press("Control+z");
+    await expect.poll(query).toBe("?seed=undo-test&n=11");
     expect((await snapshot(app.page)).seed).toBe("undo-test");
   });
 });

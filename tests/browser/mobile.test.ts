@@ -90,6 +90,18 @@ function rectOf(page: Page, selector: string) {
   return page.locator(selector).evaluate((el) => el.getBoundingClientRect().toJSON() as DOMRect);
 }
 
+/**
+ * The app's start-up done: in the task after its first animation frame it refits the view around
+ * the status line, which has its text by then, and asks for a frame (app.ts). The same path, so
+ * after that task, then one frame more.
+ */
+function startedUp(page: Page): Promise<void> {
+  return page.evaluate(
+    () =>
+      new Promise<void>((done) => requestAnimationFrame(() => setTimeout(() => requestAnimationFrame(() => done())))),
+  );
+}
+
 /** t keeps advancing: two snapshots apart differ and more frames were drawn. */
 async function expectAnimating(page: Page): Promise<void> {
   const a = await snapshot(page);
@@ -140,7 +152,7 @@ describe("phone and tablet layout", () => {
       const app = await openApp(browser, `${base}?seed=mobile-layout-1`, options);
       try {
         const { page } = app;
-        await page.waitForTimeout(300);
+        await startedUp(page);
         const controls = page.getByRole("button", { name: "Controls", exact: true });
         await expect.poll(() => controls.isVisible()).toBe(true);
         expect(await controls.getAttribute("aria-expanded")).toBe("false");
@@ -183,7 +195,7 @@ describe("phone and tablet layout", () => {
       const app = await openApp(browser, `${base}?seed=mobile-drawer-1`, options);
       try {
         const { page } = app;
-        await page.waitForTimeout(100);
+        await startedUp(page);
         const view = await viewMarks(page);
         await expectAnimating(page);
 
@@ -248,7 +260,7 @@ describe("phone and tablet layout", () => {
     const app = await openApp(browser, `${base}?seed=mobile-touch-1`, { ...PORTRAIT, reducedMotion: "reduce" });
     try {
       const { page } = app;
-      await page.waitForTimeout(100);
+      await startedUp(page);
       const fitted = await viewMarks(page);
 
       await gesture(page, [{ x: 150, y: 400 }], [{ x: 210, y: 470 }]);

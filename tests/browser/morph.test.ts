@@ -8,7 +8,7 @@ import { buildContour, fromJSON, generate, LIMITS, toJSON, toQuery } from "../..
 import { morphSeedAt } from "../../src/core/internal.ts";
 import { expectC2 } from "../support/contourChecks.ts";
 import { launchChromium } from "./support/browser.ts";
-import { download, openApp, snapshot, type OpenedPage } from "./support/page.ts";
+import { animationFrames, download, openApp, snapshot, type OpenedPage } from "./support/page.ts";
 import { counters, frameCount, openWidgetPage } from "./support/widget.ts";
 
 const base = inject("baseURL");
@@ -125,7 +125,7 @@ describe("morph to next seed (app)", () => {
       )
       .toBe(toJSON(generate({}, seed)));
     const frames = (await snapshot(app.page)).morphFrames;
-    await app.page.waitForTimeout(300);
+    await animationFrames(app.page, 10); // a morph still under way would have shown a frame in each
     expect((await snapshot(app.page)).morphFrames).toBe(frames); // no frame after the cancel
     expect(app.errors).toEqual([]);
   });

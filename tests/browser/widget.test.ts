@@ -7,7 +7,8 @@ import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { generate, parseQuery, toJSON } from "../../src/core/index.ts";
 import { colourLegend, colourRange } from "../../src/render/index.ts";
 import { launchChromium } from "./support/browser.ts";
-import { counters, frameCount, openWidgetPage, widgetImage, type WidgetPage } from "./support/widget.ts";
+import { animationFrames } from "./support/page.ts";
+import { counters, frameCount, intersecting, openWidgetPage, widgetImage, type WidgetPage } from "./support/widget.ts";
 
 const base = inject("baseURL");
 let browser: Browser;
@@ -40,7 +41,8 @@ afterAll(async () => {
   await browser?.close();
 });
 
-const sleep = (ms: number) => new Promise((done) => setTimeout(done, ms));
+/** Frames of the page in which a widget that should be still would have drawn, had it not been. */
+const QUIET_FRAMES = 10;
 
 describe("<quintic-loop>", () => {
   it("three widgets with different seeds draw three different pictures, each with the core's contour", async () => {
@@ -89,22 +91,36 @@ describe("<quintic-loop>", () => {
       7,
     ]);
 
-    // Same state spelt differently: no regeneration, no event.
+    // Same state spelt differently: no regeneration, no event. A real change made after it gives
+    // the next event, so by then any event of the first would have come, and before it.
     await page.$eval("#a", (el) => el.setAttribute("n", "7.0"));
-    await sleep(100);
-    expect((await counters(page)).changes.length).toBe(changesBefore + 1);
+    await page.$eval("#a", (el) => el.setAttribute("n", "8"));
+    await page.waitForFunction(
+      (count) => (window as unknown as { __changes: unknown[] }).__changes.length > count,
+      changesBefore + 1,
+    );
+    const later = (await counters(page)).changes;
+    expect(later.length).toBe(changesBefore + 2);
+    expect(later.slice(changesBefore).map((c) => c.query)).toEqual([
+      "seed=misty-heron-42&n=7&r=5&T=12.5",
+      "seed=misty-heron-42&n=8&r=5&T=12.5",
+    ]);
   });
 
   it("draws nothing off-screen and starts when scrolled into view", async () => {
     const { page } = three;
-    await sleep(300);
+    // The widget's observer has said where it is by the time a fresh one does; a frame asked for
+    // then would be drawn within the next few.
+    expect(await intersecting(page, "#far")).toBe(false);
+    await animationFrames(page, QUIET_FRAMES);
     expect(await frameCount(page, "#far")).toBe(0);
     await page.$eval("#far", (el) => el.scrollIntoView());
     await expect.poll(() => frameCount(page, "#far")).toBeGreaterThan(3);
     await page.evaluate(() => window.scrollTo(0, 0));
-    await sleep(150);
+    expect(await intersecting(page, "#far")).toBe(false); // and the widget's own observer has told it
+    await animationFrames(page, 2);
     const parked = await frameCount(page, "#far");
-    await sleep(300);
+    await animationFrames(page, QUIET_FRAMES);
     expect(await frameCount(page, "#far")).toBe(parked);
   });
 
@@ -117,13 +133,13 @@ describe("<quintic-loop>", () => {
       (window as unknown as { removed: Element }).removed = el;
       el.remove();
     });
-    await sleep(50);
+    await animationFrames(page, 2);
     const stopped = await counters(page);
     const removedFrames = () =>
       page.evaluate(() => (window as unknown as { removed: { frameCount: number } }).removed.frameCount);
     const framesStopped = await removedFrames();
     expect(stopped.observers).toBe(observersBefore - 2); // its IntersectionObserver and ResizeObserver
-    await sleep(300);
+    await animationFrames(page, QUIET_FRAMES); // not counted in raf
     expect(await removedFrames()).toBe(framesStopped);
     expect((await counters(page)).raf).toBe(stopped.raf); // nobody else is playing on screen
 
@@ -134,9 +150,9 @@ describe("<quintic-loop>", () => {
       Object.defineProperty(document, "visibilityState", { configurable: true, get: () => "hidden" });
       document.dispatchEvent(new Event("visibilitychange"));
     });
-    await sleep(50);
+    await animationFrames(page, 2);
     const hidden = await frameCount(page, "#b");
-    await sleep(300);
+    await animationFrames(page, QUIET_FRAMES); // the page itself is still visible: its frames go on
     expect(await frameCount(page, "#b")).toBe(hidden);
     await page.evaluate(() => {
       Object.defineProperty(document, "visibilityState", { configurable: true, get: () => "visible" });
@@ -299,7 +315,7 @@ describe("<quintic-loop>", () => {
       await page.page.waitForFunction(
         () => (document.getElementById("early") as unknown as { frameCount: number }).frameCount > 0,
       );
-      await sleep(200);
+      await animationFrames(page.page, QUIET_FRAMES); // playing, it would have drawn in each
       const state = await page.page.$eval("#early", (el) => ({
         own: Object.prototype.hasOwnProperty.call(el, "playing") || Object.prototype.hasOwnProperty.call(el, "appUrl"),
         playing: (el as unknown as Loop).playing,
@@ -439,7 +455,7 @@ describe("<quintic-loop>", () => {
       await page.page.waitForFunction(
         () => (document.getElementById("calm") as unknown as { frameCount: number }).frameCount > 0,
       );
-      await sleep(300);
+      await animationFrames(page.page, QUIET_FRAMES); // playing, it would have drawn in each
       const still = await page.page.$eval("#calm", (el) => ({
         playing: (el as unknown as Loop).playing,
         frames: (el as unknown as Loop).frameCount,

@@ -7,7 +7,7 @@ import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { axeViolations } from "./support/axe.ts";
 import { launchChromium } from "./support/browser.ts";
-import { openWidgetPage } from "./support/widget.ts";
+import { moreFrames, openWidgetPage } from "./support/widget.ts";
 
 const base = inject("baseURL");
 let browser: Browser;
@@ -120,7 +120,7 @@ describe("<quintic-loop> accessibility", () => {
       // Frames do not rewrite it: the description stays put while the point moves.
       const settled = (await a11yState(page, "#w")).description;
       await page.$eval("#w", (el) => (el as unknown as { play(): void }).play());
-      await page.waitForTimeout(400);
+      await moreFrames(page, "#w", 20); // twenty frames of the point moving
       expect((await a11yState(page, "#w")).description).toBe(settled);
       expect(widget.errors).toEqual([]);
     } finally {

@@ -7,7 +7,7 @@ import type { Browser, BrowserContext, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { generate, toJSON } from "../../src/core/index.ts";
 import { launchChromium } from "./support/browser.ts";
-import { download, snapshot } from "./support/page.ts";
+import { animationFrames, download, snapshot } from "./support/page.ts";
 import { STRICT_CSP, serveUnder, type SubpathServer } from "./support/subpath.ts";
 
 const PREFIX = "/worker/sub/path/";
@@ -29,16 +29,19 @@ afterAll(async () => {
   await site?.close();
 });
 
-/** Long tasks, CSP violations and when each worker reply arrived, recorded from the start. */
+/** Long tasks, CSP violations, the requests sent to workers and when each reply arrived, recorded from the start. */
 function watch(): void {
   const w = window as unknown as {
     __longTasks: { start: number; duration: number }[];
+    __takeLongTasks: () => void;
     __violations: string[];
+    __requests: number;
     __replies: number[];
     Worker: typeof Worker;
   };
   w.__longTasks = [];
   w.__violations = [];
+  w.__requests = 0;
   w.__replies = [];
   const Real = w.Worker;
   w.Worker = class extends Real {
@@ -46,10 +49,19 @@ function watch(): void {
       super(url, options);
       this.addEventListener("message", () => w.__replies.push(performance.now()));
     }
+    override postMessage(message: unknown, options?: Transferable[] | StructuredSerializeOptions): void {
+      w.__requests++;
+      super.postMessage(message, options as StructuredSerializeOptions);
+    }
   };
-  new PerformanceObserver((list) => {
-    for (const entry of list.getEntries()) w.__longTasks.push({ start: entry.startTime, duration: entry.duration });
-  }).observe({ type: "longtask", buffered: true });
+  const record = (entries: PerformanceEntryList) => {
+    for (const entry of entries) w.__longTasks.push({ start: entry.startTime, duration: entry.duration });
+  };
+  const longTasks = new PerformanceObserver((list) => record(list.getEntries()));
+  longTasks.observe({ type: "longtask", buffered: true });
+  // A long task's entry is queued for the observer when the task ends; its callback comes in a
+  // later task. takeRecords() takes what is queued and not yet delivered.
+  w.__takeLongTasks = () => record(longTasks.takeRecords());
   addEventListener("securitypolicyviolation", (e) => w.__violations.push(`${e.violatedDirective} ${e.blockedURI}`));
 }
 
@@ -111,9 +123,13 @@ interface Tasks {
 /** Long tasks since `since` (performance.now()), once the new loop has been drawn. */
 const longestTasks = async (page: Page, since: number): Promise<Tasks> => {
   await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
-  await page.waitForTimeout(300); // long-task entries arrive a little after their task
   return page.evaluate((t) => {
-    const w = window as unknown as { __longTasks: { start: number; duration: number }[]; __replies: number[] };
+    const w = window as unknown as {
+      __longTasks: { start: number; duration: number }[];
+      __takeLongTasks: () => void;
+      __replies: number[];
+    };
+    w.__takeLongTasks(); // the entries of the tasks so far that the observer has not been given yet
     const reply = w.__replies.at(-1) ?? Infinity;
     const tasks = w.__longTasks.filter((task) => task.start >= t);
     const longest = (list: { duration: number }[]) => Math.max(0, ...list.map((task) => task.duration));
@@ -194,8 +210,13 @@ describe("the generator worker", () => {
       await setCount(page, 3000);
       await setCount(page, 2500);
       await settled(page, 25_000);
-      // Nothing later replaces it.
-      await page.waitForTimeout(300);
+      // Nothing later replaces it: every request sent to the worker has had its reply, and the
+      // frames after the last one are drawn.
+      await page.waitForFunction(() => {
+        const w = window as unknown as { __requests: number; __replies: number[] };
+        return w.__replies.length === w.__requests;
+      });
+      await animationFrames(page, 2);
       expect((await snapshot(page)).period).toBe(25_000);
       const json = (await download(page, "Export JSON")).text;
       expect(json).toBe(toJSON(generate({ viaPointCount: 2500, randPointCount: 3 }, SEED)));

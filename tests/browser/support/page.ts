@@ -33,6 +33,24 @@ export async function openApp(browser: Browser, url: string, options: BrowserCon
   return { page, errors, close: () => context.close() };
 }
 
+/**
+ * Resolves after `count` animation frames of the page: whatever asked for a frame before the call
+ * has drawn it by then. Where a test shows that nothing happens, these are the frames in which it
+ * would have. The widget pages count rAF requests (support/widget.ts): these do not add to them.
+ */
+export function animationFrames(page: Page, count: number): Promise<void> {
+  return page.evaluate(
+    (count) =>
+      new Promise<void>((done) => {
+        const raf = (window as unknown as { __raf?: typeof requestAnimationFrame }).__raf ?? requestAnimationFrame;
+        let left = count;
+        const step = () => (--left <= 0 ? done() : void raf(step));
+        raf(step);
+      }),
+    count,
+  );
+}
+
 export function snapshot(page: Page): Promise<Snapshot> {
   return page.evaluate(() => (window as unknown as { quinticLoops: { snapshot(): Snapshot } }).quinticLoops.snapshot());
 }

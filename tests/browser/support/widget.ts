@@ -14,6 +14,8 @@ export interface WidgetPage {
 
 interface Instrumented {
   __rafCalls: number;
+  /** The page's own requestAnimationFrame, uncounted: for the tests' waits (animationFrames). */
+  __raf: typeof requestAnimationFrame;
   __liveObservers: number;
   __changes: { id: string; query: string; json: string }[];
   __violations: string[];
@@ -27,6 +29,7 @@ export function instrument(): void {
   w.__changes = [];
   w.__violations = [];
   const raf = window.requestAnimationFrame.bind(window);
+  w.__raf = raf;
   window.requestAnimationFrame = (callback) => {
     w.__rafCalls++;
     return raf(callback);
@@ -98,6 +101,35 @@ export async function openWidgetPage(
 
 export function frameCount(page: Page, selector: string): Promise<number> {
   return page.$eval(selector, (el) => (el as unknown as { frameCount: number }).frameCount);
+}
+
+/** Waits until the widget at `selector` has drawn `count` more frames than it has now. */
+export async function moreFrames(page: Page, selector: string, count: number): Promise<void> {
+  const target = (await frameCount(page, selector)) + count;
+  await page.waitForFunction(
+    ([selector, target]) =>
+      (document.querySelector(selector) as unknown as { frameCount: number }).frameCount >= target,
+    [selector, target] as const,
+  );
+}
+
+/**
+ * Whether the element is on screen, as the first report of a fresh IntersectionObserver says. The
+ * widget's own observer, older, has had its report of the same layout by then (observers hear in
+ * the order they began to observe), so a frame it asked for in answer is at most a frame away.
+ */
+export function intersecting(page: Page, selector: string): Promise<boolean> {
+  return page.$eval(
+    selector,
+    (el) =>
+      new Promise<boolean>((done) => {
+        const observer = new IntersectionObserver((entries) => {
+          observer.disconnect();
+          done(entries[entries.length - 1].isIntersecting);
+        });
+        observer.observe(el);
+      }),
+  );
 }
 
 export function counters(
