@@ -40,7 +40,7 @@ function importRules() {
 }
 
 export default tseslint.config(
-  { ignores: ["dist/", "lib/", "node_modules/", "coverage/"] },
+  { ignores: ["dist/", "lib/", "node_modules/", "coverage/", "python/"] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {

@@ -8,7 +8,19 @@
 export const LAYERS = {
   core: {
     uses: [],
-    rooms: ["math", "params", "spline", "arcLength", "contour", "sampling", "analysis", "build", "codec", "export"],
+    rooms: [
+      "math",
+      "params",
+      "spline",
+      "arcLength",
+      "contour",
+      "sampling",
+      "analysis",
+      "retime",
+      "build",
+      "codec",
+      "export",
+    ],
   },
   render: { uses: ["core"], rooms: ["colour", "scene", "frame", "plots", "time", "file", "record"] },
   ui: { uses: [], rooms: [] },
@@ -19,7 +31,9 @@ export const LAYERS = {
   widget: { uses: ["core", "render"], rooms: [] },
   embed: { uses: ["core", "render", "widget"], rooms: [] },
   gallery: { uses: ["core", "render", "ui"], rooms: [] },
-  cli: { uses: ["core"], rooms: [] },
+  // Files robots load whose headings need atan2, sin and cos (correct to rounding, not bit-identical).
+  formats: { uses: ["core"], rooms: [] },
+  cli: { uses: ["core", "formats"], rooms: [] },
 };
 
 /** Packages a layer may not import although npm has them (the GUI library is the app's alone). */

@@ -23,6 +23,9 @@ function lilGuiFontAsFile(): Plugin {
 export default defineConfig({
   base: "./",
   plugins: [lilGuiFontAsFile()],
+  // The site deploys the app beside its widget module: "Open in app" may point there
+  // (src/widget/appLink.ts; the npm package's builds leave this unset).
+  define: { __QUINTIC_APP_BESIDE_MODULE__: "true" },
   resolve: {
     // lil-gui's package exports its module only; its stylesheet is bundled rather than injected
     // so that the app runs under a strict Content-Security-Policy.

@@ -1,18 +1,45 @@
 import { mkdirSync, writeFileSync } from "node:fs";
 import { dirname, relative, resolve } from "node:path";
 import ts from "typescript";
-import { defineConfig, type Plugin } from "vite";
+import { build, defineConfig, type Plugin } from "vite";
+import { widgetBuild } from "./vite.widget.config.ts";
 
 // The npm package's build (`npm run build:lib`), into lib/ (not dist/, which is the site):
-// - lib/index.js: the core (quintic-loops), ESM, for Node ≥ 20 and browsers, no DOM;
+// - lib/index.js: the core (quintic-loops), ESM, for Node ≥ 20 and browsers, no DOM, over one
+//   file a module in lib/core/ (and lib/render/, lib/widget/, lib/cli/ for the others);
 // - lib/widget.js: `quintic-loops/widget`, importing it defines <quintic-loop>;
+// - lib/standalone/quintic-loop.js: the same element as one minified file (its recorder beside
+//   it), for a <script type="module"> from a CDN, as the site's dist/widget/ has it;
 // - lib/cli.js and lib/cli-worker.js: the `quintic-loops` command and its worker threads;
 // - lib/types/: the declarations (tsc), from src/core/index.ts and src/widget/index.ts.
-// seedrandom stays an import: it is the package's one dependency. QUINTIC_LIB_NO_TYPES=1 skips
-// the declarations (the CLI tests build into a folder of their own that way, in about a second).
+// Nothing is left to resolve: no bare import but node:'s (the CLI's), so a browser loads
+// lib/index.js and lib/widget.js as they are, and the package has no dependencies. The "Open in
+// app" link shows only with app-url (no app is deployed beside an installed package).
+// QUINTIC_LIB_QUICK=1 skips the declarations and the standalone file (the CLI tests build into
+// a folder of their own that way, in about a second).
 
 const root = import.meta.dirname;
 const outDir = resolve(root, "lib");
+const quick = process.env.QUINTIC_LIB_QUICK === "1";
+
+/** lib/standalone/: the widget as the site builds it, but with no app beside it. */
+function standaloneWidget(): Plugin {
+  let out = outDir;
+  let logLevel: "info" | "warn" | "error" | "silent" | undefined;
+  return {
+    name: "quintic-loops-standalone-widget",
+    apply: "build",
+    configResolved(config) {
+      out = resolve(config.root, config.build.outDir);
+      logLevel = config.logLevel;
+    },
+    async closeBundle() {
+      if (quick) return;
+      const config = widgetBuild({ outDir: resolve(out, "standalone"), appBesideModule: false });
+      await build({ ...config, configFile: false, root, logLevel });
+    },
+  };
+}
 
 /** Declarations of what the package's entries reach, with ".ts" specifiers written ".js". */
 function declarations(): Plugin {
@@ -24,7 +51,7 @@ function declarations(): Plugin {
       out = resolve(config.root, config.build.outDir);
     },
     closeBundle() {
-      if (process.env.QUINTIC_LIB_NO_TYPES === "1") return;
+      if (quick) return;
       const options: ts.CompilerOptions = {
         target: ts.ScriptTarget.ES2022,
         module: ts.ModuleKind.ESNext,
@@ -64,7 +91,8 @@ function declarations(): Plugin {
 
 export default defineConfig({
   publicDir: false,
-  plugins: [declarations()],
+  plugins: [declarations(), standaloneWidget()],
+  define: { __QUINTIC_APP_BESIDE_MODULE__: "false" },
   build: {
     target: "es2022",
     outDir,
@@ -80,11 +108,17 @@ export default defineConfig({
         "cli-worker": resolve(root, "src/cli/worker.ts"),
       },
       formats: ["es"],
-      fileName: (_format, name) => `${name}.js`,
+      // One file a source module (below): src/core/params/params.ts is lib/core/params/params.js;
+      // bundled packages (the recorder's encoders) go to lib/vendor/, since npm leaves out any
+      // folder named node_modules.
+      fileName: (_format, name) => `${name.replace(/^(?:.*\/)?node_modules\//, "vendor/")}.js`,
     },
     rolldownOptions: {
-      external: [/^node:/, "seedrandom"],
-      output: { chunkFileNames: "[name]-[hash].js" },
+      external: [/^node:/],
+      // Modules kept apart, with "sideEffects" in package.json naming the few files that have
+      // any: a consumer's bundler then drops every module it does not use, so that importing one
+      // constant brings one module, not the generator, the tables and every table's buffers.
+      output: { preserveModules: true, preserveModulesRoot: resolve(root, "src") },
     },
   },
 });

@@ -6,15 +6,19 @@ const RECORDER = resolve(root, "src/render/record/recorder.ts");
 /** The recorder's own file, next to the widget's: what Record loads on its first click. */
 const RECORDER_FILE = "quintic-loop-record.js";
 
-const shared: UserConfig = {
+/** Where the widget file is built, and whether an app is deployed beside it (src/widget/appLink.ts). */
+export interface WidgetBuild {
+  outDir: string;
+  /** The site (dist/widget/): true; the npm package's standalone copy (lib/standalone/): false. */
+  appBesideModule: boolean;
+}
+
+// The core's generator is its own ESM module (src/core/params/arc4.ts): nothing to alias.
+const shared = (appBesideModule: boolean): UserConfig => ({
   base: "./",
   publicDir: false,
-  resolve: {
-    // seedrandom's index adds five other generators the core never calls (it uses the default,
-    // ARC4, which is this file's export): about 1.5 KB gzipped of the size budget.
-    alias: [{ find: /^seedrandom$/, replacement: resolve(root, "node_modules/seedrandom/seedrandom.js") }],
-  },
-};
+  define: { __QUINTIC_APP_BESIDE_MODULE__: JSON.stringify(appBesideModule) },
+});
 
 /**
  * The widget's Record button loads the recorder (src/render/record/) with import(). Split the
@@ -24,7 +28,7 @@ const shared: UserConfig = {
  * dist/widget/quintic-loop-record.js (its encoders in chunks beside it), and the widget's
  * import() points there.
  */
-function recorderAsItsOwnFile(): Plugin {
+function recorderAsItsOwnFile(appBesideModule: boolean): Plugin {
   let outDir = "";
   let logLevel: UserConfig["logLevel"];
   return {
@@ -42,7 +46,7 @@ function recorderAsItsOwnFile(): Plugin {
     },
     async closeBundle() {
       await build({
-        ...shared,
+        ...shared(appBesideModule),
         configFile: false,
         root,
         logLevel,
@@ -51,7 +55,9 @@ function recorderAsItsOwnFile(): Plugin {
           outDir,
           emptyOutDir: false,
           minify: true,
-          rolldownOptions: { output: { minify: true, chunkFileNames: "quintic-loop-record-[name]-[hash].js" } },
+          rolldownOptions: {
+            output: { minify: true, chunkFileNames: "quintic-loop-record-[name]-[hash].js" },
+          },
           lib: { entry: RECORDER, formats: ["es"], fileName: () => RECORDER_FILE },
         },
       });
@@ -59,23 +65,32 @@ function recorderAsItsOwnFile(): Plugin {
   };
 }
 
-// The <quintic-loop> module as one self-contained ES file, dist/widget/quintic-loop.js, built
-// after the app (`npm run build`) into the same dist/ without clearing it; the recorder beside it.
-export default defineConfig({
-  ...shared,
-  plugins: [recorderAsItsOwnFile()],
-  build: {
-    target: "es2022",
-    outDir: "dist/widget",
-    emptyOutDir: false,
-    minify: true,
-    // Library mode leaves whitespace in ES output by default (for downstream bundlers); this
-    // file is loaded as is, so minify it fully.
-    rolldownOptions: { output: { minify: true } },
-    lib: {
-      entry: resolve(root, "src/widget/index.ts"),
-      formats: ["es"],
-      fileName: () => "quintic-loop.js",
+/**
+ * The <quintic-loop> module as one self-contained, minified ES file, `quintic-loop.js`, with the
+ * recorder beside it: for the site (the default export below) and, with no app beside it, for the
+ * npm package's lib/standalone/ (vite.lib.config.ts), which a page may load from a CDN as it is.
+ */
+export function widgetBuild({ outDir, appBesideModule }: WidgetBuild): UserConfig {
+  return {
+    ...shared(appBesideModule),
+    plugins: [recorderAsItsOwnFile(appBesideModule)],
+    build: {
+      target: "es2022",
+      outDir,
+      emptyOutDir: false,
+      minify: true,
+      // Library mode leaves whitespace in ES output by default (for downstream bundlers); this
+      // file is loaded as is, so minify it fully.
+      rolldownOptions: { output: { minify: true } },
+      lib: {
+        entry: resolve(root, "src/widget/index.ts"),
+        formats: ["es"],
+        fileName: () => "quintic-loop.js",
+      },
     },
-  },
-});
+  };
+}
+
+// The site's copy, dist/widget/quintic-loop.js, built after the app (`npm run build`) into the
+// same dist/ without clearing it: its "Open in app" link goes to the app beside it.
+export default defineConfig(widgetBuild({ outDir: "dist/widget", appBesideModule: true }));

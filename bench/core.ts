@@ -1,5 +1,7 @@
 // Core benchmarks: `npm run bench`. Prints a table and writes bench/results/core.json.
 // Times are medians of repeated runs in one process, after a warm-up, on whatever machine runs it.
+// With OLD_TREE set to a checkout of another tree (node_modules linked in), the single-call
+// figure measures that tree's core beside this one, alternately in this process (singleCall.ts).
 
 import seedrandom from "seedrandom";
 import {
@@ -17,6 +19,7 @@ import {
 import { arcLengthPieceCount } from "../src/core/internal.ts";
 import { seedAlgorithm, seedBuild, seedSample } from "./seedAlgorithm.ts";
 import { writeResults } from "./results.ts";
+import { printSingleCallFigures, singleCallFigures } from "./singleCall.ts";
 
 const now = () => performance.now();
 
@@ -155,8 +158,13 @@ function rebuildFigures(viaPointCount: number) {
   return { viaPointCount, fullMs: full, copyingMs: copying, inPlaceMs: inPlace, speedup: full / inPlace };
 }
 
+// First, while this tree's core is as fresh as the old one's: the other figures would leave
+// their type feedback in the functions the single calls share with them, in this tree only.
+const singleCall = await singleCallFigures(process.env.OLD_TREE);
+
 const results = {
   machine: { node: process.version, platform: process.platform, arch: process.arch },
+  singleCall,
   sampling: [5, 100, 10_000].map((n) => ({
     viaPointCount: n,
     ...samplingFigures(generate({ viaPointCount: n }, "sampling").contour),
@@ -178,6 +186,7 @@ const results = {
 };
 
 const f = (v: number, d = 2) => v.toFixed(d);
+printSingleCallFigures(results.singleCall);
 console.log("\nUniform-by-arc-length sampling vs one evaluation at a random t (same process, 10^6 points)");
 console.table(
   results.sampling.map((r) => ({

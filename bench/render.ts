@@ -1,12 +1,16 @@
 // Render benchmark: frame time of a full redraw (contour, trail, arrows, plots) of the
 // production build in headless Chromium at 1920×1080, devicePixelRatio 2, and the time from
-// navigation to the first drawn frame. Prints a table and writes bench/results/render.json.
+// navigation to the first drawn frame; then what a hand gets through the real input path
+// (interaction.ts): drag accuracy, a morph's frame rate, a drag frame from the pointer event to
+// its pixels. Prints tables and writes bench/results/render.json. It builds into BROWSER_DIST
+// when that is set (tests/browser/support/server.ts), else dist/.
 //
 //   npm run bench:render
 
 import { launchChromium } from "../tests/browser/support/browser.ts";
 import { buildApp, serve } from "../tests/browser/support/server.ts";
 import { writeResults } from "./results.ts";
+import { dragAccuracy, morphRate, pointerDrag, type Size } from "./interaction.ts";
 
 const VIEWPORT = { width: 1920, height: 1080 };
 const DPR = 2;
@@ -27,6 +31,16 @@ const DRAG_CASES = [
   { n: 10_000, targetMs: null },
 ];
 const DRAG_FRAMES = 60;
+/** Through the real input path (interaction.ts): a laptop's screen, and the size above. */
+const INTERACTION_SIZES: Size[] = [
+  { label: "1366×768 @1", viewport: { width: 1366, height: 768 }, dpr: 1 },
+  { label: "1920×1080 @2", viewport: VIEWPORT, dpr: DPR },
+];
+const MORPH_CASES = [300, 1000];
+const POINTER_DRAG_CASES = [
+  { n: 1000, targetMs: 50 },
+  { n: 10_000, targetMs: null },
+];
 
 interface Hooks {
   snapshot(): { frames: number };
@@ -130,6 +144,21 @@ async function main(): Promise<void> {
       await context.close();
     }
 
+    const accuracy = await dragAccuracy(browser, served.url);
+    progress(`drag accuracy: ${JSON.stringify(accuracy)}`);
+    const morphRows = [];
+    const pointerDragRows = [];
+    for (const size of INTERACTION_SIZES) {
+      for (const n of MORPH_CASES) {
+        morphRows.push(await morphRate(browser, served.url, size, n));
+        progress(`morph, ${JSON.stringify(morphRows[morphRows.length - 1])}`);
+      }
+      for (const { n, targetMs } of POINTER_DRAG_CASES) {
+        pointerDragRows.push(await pointerDrag(browser, served.url, size, n, targetMs));
+        progress(`pointer drag, ${JSON.stringify(pointerDragRows[pointerDragRows.length - 1])}`);
+      }
+    }
+
     const firstFrames: number[] = [];
     for (let k = 0; k < FIRST_FRAME_RUNS; k++) {
       const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: DPR });
@@ -151,6 +180,16 @@ async function main(): Promise<void> {
       rows,
       drag: "a frame of a via-point drag in edit mode: the store step, the incremental rebuild of the touched segments, random points, scene and a full redraw, flushed to pixels",
       dragRows,
+      dragAccuracy: {
+        what: "seed tidal-orbit-84 at 1366×768, paused, the real mouse: via point 2's velocity square dragged straight down in 2 px steps, and via point 3 dragged 450 px in 15 px steps; the largest distance between the grabbed mark and the cursor (px, and world units), the largest distance of vy from the value the cursor's travel means (units of v), and how far vx moved",
+        ...accuracy,
+      },
+      morph:
+        "a 3 s morph (M) of a playing loop: animation frames a second from its first frame to its last, the longest frame and task, and the morph frames shown; baselineFps is the same page playing before it",
+      morphRows,
+      pointerDrag:
+        "a via point dragged with the real mouse in edit mode: from each pointermove event to its frame's pixels (input handling, store step, incremental rebuild, redraw, and a pixel read of every layer), without the wait for the animation frame",
+      pointerDragRows,
       firstFrameMs: {
         median: round(first.median),
         max: round(first.max),
@@ -172,6 +211,29 @@ async function main(): Promise<void> {
     for (const r of dragRows) {
       console.log(
         `${String(r.viaPoints).padStart(10)} | ${r.dragFrameMs.median.toFixed(2).padStart(14)} ms | ${r.dragFrameMs.p95.toFixed(2).padStart(4)} ms | ${r.targetMs === null ? "interactive" : `${r.targetMs} ms ${r.meetsTarget ? "yes" : "NO"}`}`,
+      );
+    }
+    const h = accuracy.handle,
+      p = accuracy.point;
+    console.log(
+      `\ndrag accuracy (${accuracy.seed}): velocity square ${h.steps} × ${h.stepPx} px down: off the cursor ≤ ${h.maxPx} px (${h.maxWorld} world units), vy off the cursor's travel ≤ ${h.maxUnitsOfV} units of v, vx moved ${h.vxChange}; via point ${p.steps} × ${p.stepPx} px: off the cursor ≤ ${p.maxPx} px (${p.maxWorld} world units)`,
+    );
+    console.log(
+      "\nmorph (3 s)     | via points | fps   | baseline fps | frame p95 | longest frame | morph frames | ≥ 30 fps",
+    );
+    console.log(
+      "----------------|------------|-------|--------------|-----------|---------------|--------------|---------",
+    );
+    for (const r of morphRows) {
+      console.log(
+        `${r.viewport.padEnd(15)} | ${String(r.viaPoints).padStart(10)} | ${r.fps.toFixed(1).padStart(5)} | ${r.baselineFps.toFixed(1).padStart(12)} | ${r.frameMs.p95.toFixed(1).padStart(6)} ms | ${r.frameMs.max.toFixed(1).padStart(10)} ms | ${String(r.morphFramesShown).padStart(12)} | ${r.meetsTarget ? "yes" : "NO"}`,
+      );
+    }
+    console.log("\npointer drag    | via points | frame median | p95      | max      | target");
+    console.log("----------------|------------|--------------|----------|----------|-------");
+    for (const r of pointerDragRows) {
+      console.log(
+        `${r.viewport.padEnd(15)} | ${String(r.viaPoints).padStart(10)} | ${r.dragFrameMs.median.toFixed(1).padStart(9)} ms | ${r.dragFrameMs.p95.toFixed(1).padStart(5)} ms | ${r.dragFrameMs.max.toFixed(1).padStart(5)} ms | ${r.targetMs === null ? "reported" : `${r.targetMs} ms ${r.meetsTarget ? "yes" : "NO"}`}`,
       );
     }
     console.log(

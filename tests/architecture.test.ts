@@ -9,7 +9,8 @@ import { LAYERS } from "../layers.config.js";
 
 const ROOT = join(import.meta.dirname, "..");
 const SRC = join(ROOT, "src");
-const IMPORT = /(?:import|export)\s[^'";]*?from\s*["']([^"']+)["']|import\s*\(\s*["']([^"']+)["']\s*\)|import\s+["']([^"']+)["']/g;
+const IMPORT =
+  /(?:import|export)\s[^'";]*?from\s*["']([^"']+)["']|import\s*\(\s*["']([^"']+)["']\s*\)|import\s+["']([^"']+)["']/g;
 
 function sourceFiles(dir: string, out: string[] = []): string[] {
   for (const name of readdirSync(dir)) {
@@ -107,7 +108,8 @@ describe("architecture", () => {
       expect(sub.sort(), layer).toEqual([...rooms].sort());
       for (const folder of [dir, ...rooms.map((room) => join(dir, room))]) {
         const header = join(folder, "README.md");
-        if (!existsSync(header) || readFileSync(header, "utf8").trim().split(/\s+/).length < 20) missing.push(rel(folder));
+        if (!existsSync(header) || readFileSync(header, "utf8").trim().split(/\s+/).length < 20)
+          missing.push(rel(folder));
       }
     }
     expect(missing).toEqual([]);

@@ -12,6 +12,7 @@ import type { ExportActions } from "./files/exportActions.ts";
 import { openExport, pickFile } from "./files/openFile.ts";
 import { copyEmbed, copyLink, unlinkableReason } from "./files/share.ts";
 import type { UrlWriter } from "./files/url.ts";
+import { LinkState } from "./files/linkState.ts";
 import type { MorphController } from "./morph/morph.ts";
 import { updateGalleryLink } from "./page/galleryLink.ts";
 import type { Panel, PanelHost } from "./panel/panel.ts";
@@ -32,6 +33,8 @@ export interface ActionContext {
   readonly morphs: MorphController;
   readonly stage: Stage;
   readonly url: UrlWriter;
+  /** The status line: where the "Not in the link" marker goes (files/linkState.ts). */
+  readonly status?: HTMLElement;
   readonly toast: Toast;
   readonly notice: HTMLElement;
   readonly help: HTMLElement;
@@ -52,6 +55,7 @@ export class AppActions implements PanelHost {
   readonly morphs: MorphController;
   /** The document could not be a link last time it changed (said once until it can again). */
   private unlinkable = false;
+  private readonly linkState: LinkState;
 
   constructor(private readonly c: ActionContext) {
     ({
@@ -63,6 +67,16 @@ export class AppActions implements PanelHost {
       edit: this.edit,
       morphs: this.morphs,
     } = c);
+    this.linkState = new LinkState(
+      c.status,
+      () => unlinkableReason(this.store.document),
+      (text) => this.message(text),
+    );
+  }
+
+  /** Lets go of the page (the marker, the question before leaving). */
+  dispose(): void {
+    this.linkState.dispose();
   }
 
   newSeed(): void {
@@ -126,7 +140,9 @@ export class AppActions implements PanelHost {
     const doc = await openExport(file, (heading, problems) => showNotice(this.c.notice, heading, problems));
     if (doc === null) return;
     this.store.dispatch({ type: "replace", document: doc.document });
-    if (!doc.corrected) this.message(`Opened ${file.name}`);
+    // When it is no link, saying so matters more than that it opened (writeUrl said it first).
+    const reason = unlinkableReason(this.store.document);
+    if (!doc.corrected) this.message(reason === null ? `Opened ${file.name}` : `Opened ${file.name}. ${reason}`);
   }
 
   copyLink(): void {
@@ -149,5 +165,6 @@ export class AppActions implements PanelHost {
     updateGalleryLink(this.store.document.params);
     if (!linkable && !this.unlinkable) this.message(unlinkableReason(this.store.document) ?? "");
     this.unlinkable = !linkable;
+    this.linkState.set(linkable);
   }
 }

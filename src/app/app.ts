@@ -3,16 +3,17 @@
 // class reacts to them and draws. Drawing itself is src/render's job.
 
 import type { Box, Generated } from "../core/index.ts";
-import { Playback, type Insets, type Scene, type Viewport } from "../render/index.ts";
+import { Playback, type Scene, type Viewport } from "../render/index.ts";
 import type { EditMode } from "./edit/editMode.ts";
 import { Editing } from "./edit/editing.ts";
 import { lapDuration } from "./files/tableExports.ts";
 import { LegendView } from "./stage/legendView.ts";
+import { MarksLegend, placeGuide } from "./page/marksLegend.ts";
 import { LoopDescription } from "./page/loopDescription.ts";
 import { ExportActions } from "./files/exportActions.ts";
 import { bindKeys } from "./page/keyboard.ts";
-import { whenPanelShown } from "./page/drawer.ts";
-import { appInsets, isCompact } from "./page/layout.ts";
+import { Folds, panelFold, whenPanelShown, type FoldButtons } from "./page/drawer.ts";
+import { appInsets } from "./page/layout.ts";
 import { Toast, hideNotice, showNotice } from "../ui/notice.ts";
 import { AppActions } from "./actions.ts";
 import { Panel } from "./panel/panel.ts";
@@ -31,7 +32,7 @@ import { Settings } from "./store/settings.ts";
 import { UrlWriter, type UrlState } from "./files/url.ts";
 import type { Seeds } from "./worker/bridge.ts";
 
-export interface AppElements extends StageElements {
+export interface AppElements extends StageElements, FoldButtons {
   readout: HTMLElement;
   /** The canvas's text alternative and the live region that announces a new loop. */
   description: HTMLElement;
@@ -44,7 +45,7 @@ export interface AppElements extends StageElements {
   unshifted: HTMLInputElement;
   guiHost: HTMLElement;
   viaTable: HTMLElement;
-  /** The status line and the compact layout's bar of buttons: what a phone-sized view keeps clear. */
+  /** The status line and the bar of toggles: what the view keeps clear besides the panel and the plots. */
   status?: HTMLElement;
   compactBar?: HTMLElement;
 }
@@ -60,6 +61,8 @@ export class App {
   private readonly url = new UrlWriter();
   private readonly toast: Toast;
   private readonly legend: LegendView;
+  /** What the marks are, under the title (page/marksLegend.ts). */
+  private readonly marksLegend: MarksLegend;
   readonly exports: ExportActions;
   readonly morphs: MorphController;
   readonly record: RecordActions;
@@ -68,6 +71,8 @@ export class App {
   private regeneratePending = false;
   private readonly readout: Readout;
   private readonly editing: Editing;
+  /** What is folded or open around the stage, and who chose it. */
+  private readonly folds: Folds;
   readonly edit: EditMode;
   /** What the panel and the keys do (actions.ts). */
   readonly actions: AppActions;
@@ -88,11 +93,19 @@ export class App {
     });
     this.disposers.push(() => this.loop.dispose());
     this.playback = new Playback(!reducedMotion);
-    this.stage = new Stage(el, dark, { box: () => this.framedBox(), insets: (vp) => this.insets(vp) }, () =>
-      this.requestDraw(),
-    );
+    // The loop's room: what the panel, the plots and the rest leave of the stage (page/layout.ts).
+    const insets = (vp: Viewport) => appInsets(vp, el, this.panel !== null, this.framedBox());
+    this.stage = new Stage(el, dark, { box: () => this.framedBox(), insets }, () => this.requestDraw());
     this.stage.plots.onSeek = (t) => this.actions.scrub(t);
+    const refit = () => {
+      this.stage.refit();
+      this.requestDraw();
+    };
+    this.folds = new Folds({ root: document.documentElement, ...el }, () => this.panel !== null, refit);
+    this.disposers.push(() => this.folds.dispose());
     this.legend = new LegendView(el.colourLegend);
+    this.marksLegend = new MarksLegend();
+    this.disposers.push(placeGuide(this.marksLegend, el.status, el.compactBar));
     this.exports = new ExportActions({
       generated: () => this.generated,
       settings: () => this.settings.current,
@@ -143,6 +156,7 @@ export class App {
       morphs: this.morphs,
       stage: this.stage,
       url: this.url,
+      status: el.status,
       toast: this.toast,
       notice: el.notice,
       help: el.help,
@@ -151,6 +165,7 @@ export class App {
       requestDraw: () => this.requestDraw(),
     });
     const a = this.actions;
+    this.disposers.push(() => a.dispose());
     this.readout = new Readout(el.readout, () => ({
       seed: this.store.document.seed,
       contour: this.scene.contour,
@@ -161,6 +176,7 @@ export class App {
     this.disposers.push(
       bindChrome(el, {
         toggleHelp: (show) => a.toggleHelp(show),
+        showLegend: () => this.marksLegend.setVisible(true),
         unshifted: (checked) => this.settings.update({ unshifted: checked }),
         openFile: (file) => void a.openFile(file),
         resize: () => this.stage.resize(),
@@ -224,9 +240,8 @@ export class App {
   private buildPanel(): void {
     this.panel = new Panel(this.el.guiHost, this.actions);
     this.panel.setPeriod(this.scene.contour.period);
-    // Fitted to where the panel was expected; refit to where it is (the same view, normally).
-    // A drawer opens over the loop: the view stays.
-    if (isCompact()) return;
+    this.folds.attachPanel(panelFold(this.panel.gui));
+    // Fitted to where the panel was expected; refit to where it is (or to the drawer it opened in).
     this.stage.refit();
     this.requestDraw();
   }
@@ -308,11 +323,6 @@ export class App {
     return this.scene.contour.bounds;
   }
 
-  private insets(viewport: Viewport): Insets {
-    const showPlots = this.settings.current.showPlots && !this.el.plots.hidden;
-    return appInsets(viewport, this.el, this.panel?.gui.domElement ?? null, showPlots);
-  }
-
   requestDraw(): void {
     if (this.raf === 0 && !this.disposed) this.raf = requestAnimationFrame(this.frame);
   }
@@ -333,7 +343,11 @@ export class App {
   private drawNow(plots = true): void {
     const { display, unshifted } = this.settings.current;
     this.legend.update(this.scene.contour, display.colourBy);
-    this.stage.draw(this.scene, this.playback.t, display, unshifted, plots, this.editing.overlay());
+    const { randPointCount } = this.scene.generated.params;
+    this.marksLegend.update(display, randPointCount, this.settings.current.editing, this.stage.theme);
+    this.stage.setPassing(this.morphs.running);
+    const shown = this.morphs.frameDisplay(display, this.stage.getViewport().dpr);
+    this.stage.draw(this.scene, this.playback.t, shown, unshifted, plots, this.editing.overlay());
   }
 
   /** Stops listening to the page (tests, and a future embedding of the app). */

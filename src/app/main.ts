@@ -5,7 +5,6 @@ import "../ui/palette.css";
 import "../ui/notice.css";
 import "./styles.css";
 import { App, type AppElements } from "./app.ts";
-import { CompactToggles } from "./page/drawer.ts";
 import { readUrl } from "./files/url.ts";
 
 function element<T extends HTMLElement>(id: string): T {
@@ -37,6 +36,8 @@ const elements: AppElements = {
   viaTable: element("via-body"),
   status: element("status"),
   compactBar: element("compact-bar"),
+  plotsButton: element("plots-button"),
+  controlsButton: element("controls-button"),
 };
 
 const dark = window.matchMedia("(prefers-color-scheme: dark)");
@@ -45,13 +46,6 @@ const applyScheme = () => {
   document.documentElement.dataset.theme = dark.matches ? "dark" : "light";
 };
 applyScheme();
-
-// Phone sizes: the panel is a drawer and the plots fold (both closed at first; see drawer.ts).
-new CompactToggles({
-  root: document.documentElement,
-  controlsButton: element("controls-button"),
-  plotsButton: element("plots-button"),
-});
 
 const app = new App(elements, readUrl(location.search), reducedMotion, dark.matches);
 dark.addEventListener("change", () => {

@@ -63,6 +63,26 @@ export class Probe {
     };
   }
 
+  /** The view: the world point at the canvas's centre and CSS px per world unit. */
+  view(): { cx: number; cy: number; scale: number } {
+    const { cx, cy, scale } = this.host.stage.getView();
+    return { cx, cy, scale };
+  }
+
+  /** Edit mode's handle scales (world units of arrow per unit of v and of a), or null outside it. */
+  handleScales(): { velocityScale: number; accelerationScale: number } | null {
+    const overlay = this.host.edit.overlay();
+    return overlay === null
+      ? null
+      : { velocityScale: overlay.velocityScale, accelerationScale: overlay.accelerationScale };
+  }
+
+  /** How the marks layer last drew the marks: thinned (no numbers, small, translucent) when crowded. */
+  marks(): { labels: boolean; viaRadius: number; viaAlpha: number; dotAlpha: number } {
+    const { labels, viaRadius, viaAlpha, dotAlpha } = this.host.stage.painter.marksStyle;
+    return { labels, viaRadius, viaAlpha, dotAlpha };
+  }
+
   /** What Export JSON would download now: the engine comparisons read it. */
   json(): string {
     return toJSON(this.host.scene().generated);

@@ -2,7 +2,7 @@
 // order as they come (memory flat in N), to a temporary file or folder renamed when complete.
 
 import { availableParallelism } from "node:os";
-import { LIMITS, seedProblem } from "../core/index.ts";
+import { generate, LIMITS, seedProblem, toPlotSheet } from "../core/index.ts";
 import { BATCH_OPTIONS, choice, readFlags, text, wholeNumber } from "./args.ts";
 import { readContour } from "./contour.ts";
 import { EXIT, quote, UsageError } from "./errors.ts";
@@ -46,8 +46,10 @@ export async function runBatch(args: readonly string[]): Promise<number> {
   const cores = availableParallelism();
   const jobs = wholeNumber(values, "jobs", 1, MAX_JOBS, cores);
   const prefix = text(values, "seed-prefix") ?? "loop";
-  const last = `-${count - 1}`;
-  for (const seed of [`${prefix}-0`, `${prefix}${last}`]) {
+  // --start K: seeds P-K … P-(K+N−1), so that a job array can split one batch into parts.
+  const start = wholeNumber(values, "start", 0, MAX_COUNT, 0);
+  const last = `-${start + count - 1}`;
+  for (const seed of [`${prefix}-${start}`, `${prefix}-${start + count - 1}`]) {
     const problem = seedProblem(seed);
     if (problem === null) continue;
     const longest = LIMITS.maxSeedLength - [...last].length;
@@ -66,6 +68,8 @@ export async function runBatch(args: readonly string[]): Promise<number> {
   if (out === "-" && format === "svg-dir")
     throw new UsageError("--out - (stdout) goes with --format jsonl or csv, not svg-dir");
 
+  if (format === "plot-sheet") return writePlotSheet(count, prefix, job, out, values.quiet === true, start);
+
   // Opened before any work: an --out that cannot be written stops here.
   const dir = format === "svg-dir" ? new AtomicDir(out) : null;
   const file = format === "svg-dir" ? null : out === "-" ? new StdoutSink(process.stdout) : new AtomicFile(out);
@@ -74,7 +78,7 @@ export async function runBatch(args: readonly string[]): Promise<number> {
   try {
     if (format === "csv") file?.write(BATCH_CSV_HEADER);
     await runPool(
-      { job, prefix, format, dir: dir?.tmp ?? "" },
+      { job, prefix, first: start, format, dir: dir?.tmp ?? "" },
       {
         count,
         jobs,
@@ -99,5 +103,31 @@ export async function runBatch(args: readonly string[]): Promise<number> {
   const used = Math.min(jobs, Math.ceil(count / blockSize(count, jobs)));
   const where = out === "-" ? "stdout" : out;
   if (values.quiet !== true) process.stderr.write(`${summary(count, where, progress.elapsed(), used)}\n`);
+  return EXIT.ok;
+}
+
+/** Loops a plot sheet holds at most (one page). */
+const MAX_SHEET = 400;
+
+/** --format plot-sheet: the N loops on one plotter page (A4 landscape), a layer each, on one thread. */
+function writePlotSheet(count: number, prefix: string, job: Job, out: string, quiet: boolean, start: number): number {
+  if (count > MAX_SHEET)
+    throw new UsageError(`--format plot-sheet holds at most ${MAX_SHEET} loops, got --count ${count}`);
+  const file = out === "-" ? null : new AtomicFile(out);
+  try {
+    const loops = Array.from({ length: count }, (_, i) =>
+      generate(job.params, `${prefix}-${start + i}`, job.viaPoints),
+    );
+    const sheet = toPlotSheet(loops, { size: "A4", orientation: "landscape", margin: 10, gutter: 5, seam: 0 });
+    if (file === null) process.stdout.write(sheet);
+    else {
+      file.write(sheet);
+      file.commit();
+    }
+  } catch (error) {
+    file?.abandon();
+    throw error;
+  }
+  if (!quiet) process.stderr.write(`${count} loops on one plot sheet: ${out === "-" ? "stdout" : out}\n`);
   return EXIT.ok;
 }

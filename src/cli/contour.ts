@@ -19,6 +19,7 @@ import {
   type ParamSpec,
   type ViaPoint,
 } from "../core/index.ts";
+import { linkQuery } from "../core/internal.ts";
 import { text, type Values } from "./args.ts";
 import { quote, UsageError } from "./errors.ts";
 
@@ -29,17 +30,6 @@ export interface ContourRequest {
   viaPoints: ViaPoint[] | null;
   /** The share link's query of the request, for messages and `--format query`. */
   search: URLSearchParams;
-}
-
-/** The query part of a share link, a query ("seed=…&n=…", with or without "?") or a whole URL. */
-export function queryPart(link: string): string {
-  let q = link.trim();
-  const hash = q.indexOf("#");
-  if (hash !== -1) q = q.slice(0, hash);
-  const mark = q.indexOf("?");
-  if (mark !== -1) return q.slice(mark + 1);
-  // A URL without a query says nothing about the loop; anything else is a query as it stands.
-  return /^[a-z][a-z0-9+.-]*:\/\//i.test(q) ? "" : q;
 }
 
 const KNOWN_KEYS = [SEED_KEY, FORMAT_KEY, ...PARAM_SPECS.map((s) => s.key), VIA_KEY];
@@ -63,7 +53,8 @@ export function readContour(values: Values, options: { seedFlag: boolean }): Con
   const from = new Map<string, string>();
   const link = text(values, "query");
   if (link !== undefined) {
-    const given = new URLSearchParams(queryPart(link));
+    // The link as parseQuery takes it: a whole URL, "?query", a bare query or the "#hash" form.
+    const given = new URLSearchParams(linkQuery(link));
     for (const [key, value] of given) {
       if (!KNOWN_KEYS.includes(key)) {
         throw new UsageError(`--query: unknown key ${quote(key)} (allowed: ${KNOWN_KEYS.join(", ")})`);
@@ -113,7 +104,7 @@ export function readContour(values: Values, options: { seedFlag: boolean }): Con
 
   const parsed = parseQuery(search);
   if (parsed.problems.length > 0) {
-    // What is left after the checks above is about the via points (SPEC.md's `via` key).
+    // What is left after the checks above is about the via points (docs/format.md's `via` key).
     const label = from.get(VIA_KEY) ?? "--query";
     const problem = parsed.problems[0].replace(/; using [^(]*\(/, " (").replace(/; ignoring via.*$/, "");
     throw new UsageError(`${label}: ${problem}`);

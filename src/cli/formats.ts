@@ -3,7 +3,9 @@
 
 import {
   evenlySpacedPoints,
+  fileMetadata,
   generate,
+  linkComment,
   toCSV,
   toJSON,
   toQuery,
@@ -15,7 +17,7 @@ import {
 } from "../core/index.ts";
 
 export const GENERATE_FORMATS = ["json", "svg", "csv", "query"] as const;
-export const BATCH_FORMATS = ["jsonl", "csv", "svg-dir"] as const;
+export const BATCH_FORMATS = ["jsonl", "csv", "svg-dir", "plot-sheet"] as const;
 export type GenerateFormat = (typeof GENERATE_FORMATS)[number];
 export type BatchFormat = (typeof BATCH_FORMATS)[number];
 
@@ -25,6 +27,8 @@ export interface Look {
   plain: boolean;
   /** CSV: this many evenly spaced points instead of the random points; 0: the random points. */
   even: number;
+  /** CSV of `generate`: a first line `# quintic-loops: ?seed=…` with the loop's link. */
+  comment?: boolean;
 }
 
 /** What every loop of a command shares. */
@@ -50,6 +54,8 @@ export function svgOf(generated: Generated, look: Look): string {
     tolerance: svgTolerance(generated),
     showViaPoints: !look.plain,
     randomPoints: look.plain ? undefined : generated.randomPoints,
+    // The link is the query alone: the command knows no address of the app.
+    metadata: fileMetadata(generated),
   });
 }
 
@@ -75,7 +81,7 @@ export function formatLoop(generated: Generated, format: GenerateFormat, look: L
     case "svg":
       return svgOf(generated, look);
     case "csv":
-      return csvOf(generated, look);
+      return `${look.comment === true ? (linkComment(fileMetadata(generated)) ?? "") : ""}${csvOf(generated, look)}`;
     case "query":
       return `${queryOf(generated)}\n`;
   }

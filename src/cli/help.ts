@@ -1,7 +1,18 @@
 // --help for the program and each command, with examples.
 
+import { fileURLToPath } from "node:url";
 import { LIMITS, PARAM_SPECS, describeRange } from "../core/index.ts";
 import { BATCH_FORMATS, GENERATE_FORMATS } from "./formats.ts";
+
+/**
+ * Where the format's description is: docs/format.md, shipped in the package two folders above
+ * this module (lib/cli/help.js when built, src/cli/help.ts in the repository).
+ */
+const FORMAT_DOC_PATH = "../../docs/format.md"; // a variable: Vite would inline a literal as an asset
+export const FORMAT_DOC = fileURLToPath(new URL(FORMAT_DOC_PATH, import.meta.url));
+
+const FORMAT_LINE = `The parameters, links, random draws and files are described in docs/format.md:
+  ${FORMAT_DOC}`;
 
 const PARAMS = PARAM_SPECS.map(
   (s) => `  --${s.key.padEnd(4)} ${s.description} (${describeRange(s)}; default ${s.default})`,
@@ -9,19 +20,21 @@ const PARAMS = PARAM_SPECS.map(
 
 const CONTOUR = `Contour (the share link's keys, checked like a link but strictly: a bad value stops the command):
 ${PARAMS}
-  --via  via points set by hand, SPEC.md's x,y,vx,vy,ax,ay;… (1 to ${LIMITS.maxLinkViaPoints} tuples)
+  --via  via points set by hand, x,y,vx,vy,ax,ay;… (1 to ${LIMITS.maxLinkViaPoints} tuples; docs/format.md's via key)
   --query  a share link's query ("seed=misty-heron-42&n=7") or the whole link; flags given
          beside it win. A negative value is written --x0=-100.`;
 
 export const MAIN_HELP = `quintic-loops: random smooth closed curves from quintic via-point splines
 
 Usage:
-  quintic-loops generate --seed S [contour flags] [--format ${GENERATE_FORMATS.join("|")}] [--out FILE]
+  quintic-loops generate (--seed S [contour flags] | --from FILE) [--format ${GENERATE_FORMATS.join("|")}] [--out FILE]
   quintic-loops batch --count N --out PATH [--seed-prefix P] [contour flags] [--format ${BATCH_FORMATS.join("|")}] [--jobs K]
   quintic-loops <command> --help
   quintic-loops --version
 
 Exit status: 0 done, 1 failed while writing, 2 bad flags or values (nothing written), 130 interrupted.
+
+${FORMAT_LINE}
 `;
 
 export const GENERATE_HELP = `quintic-loops generate: one loop, on stdout or in a file
@@ -34,6 +47,9 @@ Usage: quintic-loops generate --seed S [flags]
   -o, --out FILE    write FILE (whole or not at all) instead of stdout
       --plain       svg: the curve only, without via points and random points
       --even N      csv: N evenly spaced points (by arc length) instead of the random points
+      --comment     csv: a first line "# quintic-loops: ?seed=…" with the loop's share link
+      --from FILE   the loop a file Quintic Loops wrote holds (its JSON, SVG, PNG, WebM, MP4,
+                    GIF or a CSV with its link line), instead of the contour flags
 
 ${CONTOUR}
 
@@ -42,6 +58,9 @@ Examples:
   quintic-loops generate --query "https://example.org/loops/?seed=misty-heron-42&n=7" --format svg -o loop.svg
   quintic-loops generate --seed track --x0=-500 --x1 500 --format csv --even 1000
   quintic-loops generate --seed s --via "0,0,100,0,0,20;300,200,-50,80,0,0" --format query
+  quintic-loops generate --from quintic-loop-misty-heron-42.png --format json > loop.json
+
+${FORMAT_LINE}
 `;
 
 export const BATCH_HELP = `quintic-loops batch: N reproducible loops, seeds P-0 … P-(N-1), in parallel
@@ -50,9 +69,12 @@ Usage: quintic-loops batch --count N --out PATH [flags]
 
   -c, --count N        how many loops (1 to 100000000)
   -p, --seed-prefix P  seeds are P-0, P-1, …, P-(N-1) (default "loop")
+      --start K        the first seed's index: seeds P-K … P-(K+N-1) (default 0), so that a
+                       job array (Slurm, Kubernetes indexed jobs, GNU parallel) splits one batch
   -f, --format F       jsonl (default: one JSON document a line, as the app's Export JSON),
                        csv (seed,x,y,t,s: the random points of every loop), svg-dir (a folder
-                       of P-i.svg files)
+                       of P-i.svg files), plot-sheet (up to 400 loops on one A4 landscape
+                       plotter page, a layer each named by its seed)
   -o, --out PATH       the file (jsonl, csv) or new folder (svg-dir); "-" for stdout (jsonl, csv).
                        Written to a temporary name and renamed when done: never half a file
   -j, --jobs K         worker threads (default: this machine's cores)
@@ -68,4 +90,6 @@ Examples:
   quintic-loops batch --count 10000 --seed-prefix track --out tracks.jsonl
   quintic-loops batch -c 500 -p train --n 9 --T 4 --format csv --even 200 -o points.csv
   quintic-loops batch -c 100 --format svg-dir --plain -o loops/ --jobs 2
+
+${FORMAT_LINE}
 `;

@@ -8,6 +8,7 @@ import { runGenerate } from "./generate.ts";
 import { MAIN_HELP } from "./help.ts";
 import { abandonAll } from "./output.ts";
 import { terminateAll } from "./pool.ts";
+import { lineStart } from "./progress.ts";
 import { packageVersion } from "./version.ts";
 
 const NAME = "quintic-loops";
@@ -15,7 +16,8 @@ const NAME = "quintic-loops";
 function onSignal(signal: NodeJS.Signals): void {
   terminateAll();
   abandonAll();
-  process.stderr.write(`\r\x1b[2K${NAME}: interrupted (${signal}); nothing written\n`);
+  // Over a progress line on a terminal (its width: the longest one, 80 columns); else plain text.
+  process.stderr.write(`${lineStart(process.stderr, 80)}${NAME}: interrupted (${signal}); nothing written\n`);
   process.exit(signal === "SIGINT" ? EXIT.interrupted : 128 + 15);
 }
 

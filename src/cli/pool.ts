@@ -7,7 +7,9 @@ import type { BatchFormat, Job } from "./formats.ts";
 export interface WorkerSetup {
   job: Job;
   prefix: string;
-  format: BatchFormat;
+  /** The first seed's index (--start): block loops i are seeds prefix-(first + i). */
+  first: number;
+  format: Exclude<BatchFormat, "plot-sheet">;
   /** svg-dir: the (temporary) folder the workers write into. */
   dir: string;
 }
@@ -25,9 +27,9 @@ export interface BlockResult {
   error?: string;
 }
 
-/** The worker module: lib/cli-worker.js when built, src/cli/worker.ts under tsx. */
+/** The worker module: lib/cli-worker.js when built (this file is lib/cli/pool.js), src/cli/worker.ts under tsx. */
 function workerUrl(): URL {
-  return new URL(import.meta.url.endsWith(".ts") ? "./worker.ts" : "./cli-worker.js", import.meta.url);
+  return new URL(import.meta.url.endsWith(".ts") ? "./worker.ts" : "../cli-worker.js", import.meta.url);
 }
 
 export interface PoolRun {

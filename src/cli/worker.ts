@@ -14,7 +14,7 @@ if (port === null) throw new Error("worker.ts runs as a worker thread");
 function run({ block, start, end }: BlockRequest): BlockResult {
   let text = "";
   for (let i = start; i < end; i++) {
-    const generated = generateLoop(setup.job, `${setup.prefix}-${i}`);
+    const generated = generateLoop(setup.job, `${setup.prefix}-${setup.first + i}`);
     if (setup.format === "svg-dir") {
       writeFileSync(join(setup.dir, svgFileName(generated.seed)), svgOf(generated, setup.job.look));
     } else text += batchRecord(generated, setup.format, setup.job.look);

@@ -83,3 +83,22 @@ export {
 export { toCoefficientCSV } from "./export/coefficientTable.ts";
 export { toCSV } from "./export/csv.ts";
 export { embedSnippets, type EmbedSnippets } from "./codec/embed.ts";
+
+// Files that lead back to their loop: the link and JSON an SVG, PNG, video or table carries.
+export { fromFile, type ParsedFile } from "./codec/fromFile.ts";
+export { fileMetadata, withPNGMetadata, linkComment, PNG_JSON_LIMIT, type FileMetadata } from "./export/metadata.ts";
+export { plotTime, AXIDRAW_DEFAULTS, type PlotTime, type PlotSpeeds } from "./export/plotTime.ts";
+export { toPlotSheet, type PlotSheetOptions } from "./export/plotSheet.ts";
+
+// Retiming: the loop driven as fast as given limits allow (docs/format.md's Retiming).
+export { retime, type SpeedProfile, type Phase } from "./retime/profile.ts";
+export type { RetimeLimits } from "./retime/limits.ts";
+export type { PhaseKind } from "./retime/spans.ts";
+export {
+  sampleRetimed,
+  RETIMED_COLUMNS,
+  type RetimedTable,
+  type RetimedOptions,
+  type RetimedColumn,
+} from "./retime/retimedTable.ts";
+export { toRetimedCSV, toRetimedJSON, retimedCSVChunks } from "./export/retimedTable.ts";

@@ -10,10 +10,16 @@ import type { Segments, ViaPoint } from "./spline/segments.ts";
 
 /** @internal */
 export { wrapModulo } from "./math/wrap.ts";
+/** How a message shows a value it refuses (the formats' checks share it). @internal */
+export { show } from "./params/show.ts";
+/** The generator of format v1 (seedrandom's ARC4) for any string: the gallery's seed lists. @internal */
+export { arc4 } from "./params/arc4.ts";
 /** @internal */
-export { isDecimalNumber, orderPairs, paramsQuery, truncateSeed } from "./codec/query.ts";
+export { isDecimalNumber, linkQuery, orderPairs, paramsQuery, truncateSeed } from "./codec/query.ts";
 /** @internal */
 export { escapeAttribute } from "./codec/embed.ts";
+/** The known name nearest to a mistyped one (the CLI's "did you mean"). @internal */
+export { nearestName } from "./params/names.ts";
 /** @internal */
 export { emitSegment } from "./sampling/flatten.ts";
 /** @internal */
@@ -22,6 +28,14 @@ export { readViaInto, writeVia } from "./codec/viaQuery.ts";
 export { VIA_FIELDS, clampViaPoint, type ViaField } from "./build/handViaPoints.ts";
 /** @internal */
 export { drawViaPoint } from "./build/drawViaPoints.ts";
+/** @internal */
+export { describeNumberRule, nearestInRule, readNumberField, type NumberRule } from "./params/numberRule.ts";
+/** The recorder's comment in a video or GIF. @internal */
+export { mediaComment } from "./export/metadata.ts";
+/** @internal */
+export { withGIFComment } from "./codec/gifComment.ts";
+/** @internal */
+export { readPlotTime } from "./codec/fileMeta.ts";
 
 /** The contour's normalised polynomials (count, stepSize, coef), read-only by convention. @internal */
 export function contourSegments(contour: Contour): Segments {

@@ -1,13 +1,13 @@
 // The gallery's seed list and its query, pure (no DOM): the same `from` gives the same seeds in
 // every browser, so a gallery page is a link like any other.
 //
-// The list named `from` is the seed words randomSeedWord draws from seedrandom(`${from}/${j}`)
-// for j = 0, 1, 2, …, each word kept only the first time it comes (1 in 144 000 words: without
-// this, 240 tiles would show the same loop twice about one time in five).
+// The list named `from` is the seed words randomSeedWord draws from the core's generator (format
+// v1's ARC4, seedrandom's) seeded with `${from}/${j}` for j = 0, 1, 2, …, each word kept only the
+// first time it comes (1 in 144 000 words: without this, 240 tiles would show the same loop twice
+// about one time in five).
 
-import seedrandom from "seedrandom";
 import { SEED_KEY, VIA_KEY, parseQuery, randomSeedWord, toQuery, type ContourParams } from "../core/index.ts";
-import { paramsQuery, truncateSeed } from "../core/internal.ts";
+import { arc4, paramsQuery, truncateSeed } from "../core/internal.ts";
 
 /** The list a gallery shows when its link names none. */
 export const DEFAULT_FROM = "quintic";
@@ -36,7 +36,7 @@ export class SeedList {
     if (!Number.isInteger(start) || start < 0) throw new RangeError(`start must be a whole number ≥ 0, got ${start}`);
     if (!Number.isInteger(count) || count < 0) throw new RangeError(`count must be a whole number ≥ 0, got ${count}`);
     while (this.words.length < start + count) {
-      const word = randomSeedWord(seedrandom(`${this.from}/${this.next++}`));
+      const word = randomSeedWord(arc4(`${this.from}/${this.next++}`));
       if (this.seen.has(word)) continue;
       this.seen.add(word);
       this.words.push(word);
@@ -111,5 +111,5 @@ export function galleryHref(params: ContourParams, from: string, start = 0): str
 
 /** The name of the list after `from`: reproducible, so "Another list" is a link too. */
 export function nextListName(from: string): string {
-  return randomSeedWord(seedrandom(`${from}/next`));
+  return randomSeedWord(arc4(`${from}/next`));
 }

@@ -1,8 +1,8 @@
 // From the element's attributes to a valid configuration, never an exception. The contour's
-// attributes are SPEC.md's URL keys and follow the share link's rules (core's correctParam), so
+// attributes are docs/format.md's URL keys and follow the share link's rules (core's correctParam), so
 // `<quintic-loop n="7">` and `?n=7` mean the same loop; the display attributes are the widget's
 // own. Every value that had to change yields one sentence naming the attribute and the value used.
-// `via` (SPEC.md's edited contours) is read exactly as a link's `via` key.
+// `via` (docs/format.md's edited contours) is read exactly as a link's `via` key.
 
 import {
   PARAM_SPECS,
@@ -19,6 +19,7 @@ import type { ColourBy, DrawMode, Pacing } from "../render/index.ts";
 // pacing.ts, not the index: reading attributes needs one constant, not the painters.
 import { SPEED_RANGE } from "../render/time/pacing.ts";
 
+/** The widget's colours: "auto" (the page's prefers-color-scheme), "light" or "dark". */
 export type ThemeChoice = "auto" | "light" | "dark";
 
 export interface WidgetDisplay {
@@ -190,7 +191,7 @@ function readSeed(get: Get, freshSeed: () => string, problems: string[]): string
     problems.push(`${unusable}; using the random seed ${quote(fresh)}`);
     return fresh;
   }
-  // Markup in a seed is still a valid seed (SPEC.md: any string), and the app draws the same loop
+  // Markup in a seed is still a valid seed (docs/format.md: any string), and the app draws the same loop
   // for it; what matters is that it is only ever text. Say so, since it usually means a mistake.
   if (/[<>]/.test(seed))
     problems.push(`seed=${quote(seed)} contains markup; using it as plain text ${quote(seed)}, never as HTML`);

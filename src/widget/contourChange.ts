@@ -2,6 +2,10 @@
 
 import { toJSON, type Generated } from "../core/index.ts";
 
+/**
+ * The detail of `contour-change`, which a <quintic-loop> dispatches (bubbling, composed) after
+ * each new loop it shows: `el.addEventListener("contour-change", (e) => save(e.detail.json))`.
+ */
 export interface ContourChangeDetail {
   /** The share query of the contour now shown (seed first, then non-default keys). */
   readonly query: string;

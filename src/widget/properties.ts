@@ -1,9 +1,89 @@
 // Reflecting properties: element.n = 7 is <quintic-loop n="7">, and reading a property gives
-// the value in use (after correction), not the attribute's text.
+// the value in use (after correction), not the attribute's text. Their types are
+// ReflectedProperties; installReflectedProperties defines them at run time.
 
-import { PARAM_SPECS, VIA_KEY } from "../core/index.ts";
+import { PARAM_SPECS, VIA_KEY, type ViaPoint } from "../core/index.ts";
 import { writeVia } from "../core/internal.ts";
-import { attributeName, parseSwitch, type WidgetConfig } from "./attributes.ts";
+import type { ColourBy, DrawMode, Pacing } from "../render/index.ts";
+import { attributeName, parseSwitch, type ThemeChoice, type WidgetConfig } from "./attributes.ts";
+
+/** What a contour parameter's property takes: a number or the attribute's text (null removes it). */
+type NumberInput = number | string | null;
+
+/**
+ * The attributes as properties (QuinticLoopElement has them all). Each setter writes the
+ * attribute, so the same rules, corrections and warnings apply; each getter reads the value in
+ * use. Setting null (or undefined) removes the attribute: the default again.
+ */
+export interface ReflectedProperties {
+  /** The seed, 1 to 64 characters (a random word when the attribute is absent). */
+  get seed(): string;
+  set seed(value: string | null);
+  /** n: via points the contour visits, a whole number from 1 to 10 000 (default 5). */
+  get n(): number;
+  set n(value: NumberInput);
+  /** r: random points drawn on the contour, 0 to 100 000 (default 2). */
+  get r(): number;
+  set r(value: NumberInput);
+  /** T: time from one via point to the next, 0.001 to 10 000 (default 10). */
+  get T(): number;
+  set T(value: NumberInput);
+  /** x0: the smallest via point x, a whole number within ±1 000 000 (default 0). */
+  get x0(): number;
+  set x0(value: NumberInput);
+  /** x1: the largest via point x (default 800). */
+  get x1(): number;
+  set x1(value: NumberInput);
+  /** y0: the smallest via point y (default 0). */
+  get y0(): number;
+  set y0(value: NumberInput);
+  /** y1: the largest via point y (default 600). */
+  get y1(): number;
+  set y1(value: NumberInput);
+  /** v: via velocities are drawn in [−v, v], 0 to 100 000 (default 500). */
+  get v(): number;
+  set v(value: NumberInput);
+  /** a: via accelerations are drawn in [−a, a], 0 to 100 000 (default 100). */
+  get a(): number;
+  set a(value: NumberInput);
+  /**
+   * The via points set by hand, as the link's `via` text (x,y,vx,vy,ax,ay;…), or null: the
+   * seed's draw. Set the text or an array of { x, y, vx, vy, ax, ay } (1 to 1 000 of them).
+   */
+  get via(): string | null;
+  set via(value: string | readonly ViaPoint[] | null);
+  /** Whether it starts playing (default true; false under prefers-reduced-motion too). */
+  get autoplay(): boolean;
+  set autoplay(value: boolean | "on" | "off" | null);
+  /** Laps per 12 s, 0.05 to 8 (default 1). */
+  get speed(): number;
+  set speed(value: number | string | null);
+  /** "time" (the loop's own pace) or "length" (constant speed along the curve). */
+  get pacing(): Pacing;
+  set pacing(value: Pacing | null);
+  /** The small play / new seed / speed / Record bar (default false). */
+  get controls(): boolean;
+  set controls(value: boolean | null);
+  /** "auto" (the page's colour scheme), "light" or "dark". */
+  get theme(): ThemeChoice;
+  set theme(value: ThemeChoice | null);
+  /** "trail" (the whole loop and a fading trail) or "pen" (the loop drawn behind the point). */
+  get mode(): DrawMode;
+  set mode(value: DrawMode | null);
+  /** Colour the loop by "speed" or "curvature" (a perceptual map, with a legend), or "none". */
+  get colourBy(): ColourBy;
+  set colourBy(value: ColourBy | null);
+  /** colourBy, as web authors spell it. */
+  get colorBy(): ColourBy;
+  set colorBy(value: ColourBy | null);
+  /**
+   * Morph to the next seed, then the next, forever, while it plays: "off", or the time each morph
+   * takes ("8s"). Set a time ("8s", "1500ms"; 0.5 s to 3600 s), a number of seconds, true (8 s)
+   * or false / "off".
+   */
+  get morph(): string;
+  set morph(value: string | number | boolean | null);
+}
 
 /**
  * Defines the properties on `prototype`, reading through `config` (the element's current
@@ -55,8 +135,27 @@ export function installReflectedProperties<E extends Element>(
   reflect("mode", "mode", (c) => c.display.mode, asText);
   reflect("colourBy", "colour-by", (c) => c.display.colourBy, asText);
   reflect("colorBy", "colour-by", (c) => c.display.colourBy, asText);
-  reflect("morph", "morph", (c) => (c.display.morph === null ? "off" : `${c.display.morph}s`), asText);
+  // A number is seconds; true / false switch it on (8 s) and off; text goes by the attribute's rules.
+  const morphText = (value: unknown) =>
+    typeof value === "number" ? `${value}s` : typeof value === "boolean" ? (value ? "on" : "off") : String(value);
+  reflect("morph", "morph", (c) => (c.display.morph === null ? "off" : `${c.display.morph}s`), morphText);
   return names;
+}
+
+/**
+ * Properties set on the element before it was defined (a classic script runs before the module)
+ * are its own and shadow the prototype's accessors: move each through its accessor, so that it
+ * becomes the attribute it means.
+ */
+export function upgradeProperties(element: Element, names: readonly string[]): void {
+  const own = element as unknown as Record<string, unknown>;
+  for (const name of names) {
+    if (Object.prototype.hasOwnProperty.call(element, name)) {
+      const value = own[name];
+      delete own[name];
+      own[name] = value;
+    }
+  }
 }
 
 /**

@@ -1,9 +1,9 @@
-// <quintic-loop>: one live contour in a host page. Attributes (SPEC.md's URL keys plus display
-// ones) describe it; it draws with src/render like the app does, in its own shadow root, and
-// only while someone can see it. Nothing it does may throw into the host page: every entry
+// <quintic-loop>: one live contour in a host page. Attributes (docs/format.md's URL keys plus
+// display ones) describe it; it draws with src/render like the app does, in its own shadow root,
+// and only while someone can see it. Nothing it does may throw into the host page: every entry
 // point (callbacks, observers, frames) goes through guard().
 
-import { generate, randomSeedWord, toQuery, type Generated } from "../core/index.ts";
+import { generate, randomSeedWord, type Generated } from "../core/index.ts";
 import {
   ContourPainter,
   DEFAULT_DISPLAY,
@@ -12,58 +12,49 @@ import {
   fitView,
   prepareScene,
   themeFor,
-  type ColourBy,
   type DisplayOptions,
-  type DrawMode,
-  type Pacing,
   type Scene,
   type View,
   type Viewport,
 } from "../render/index.ts";
 import { appHref } from "./appLink.ts";
-import { OBSERVED_ATTRIBUTES, queryOf, readAttributes, type ThemeChoice, type WidgetConfig } from "./attributes.ts";
+import { OBSERVED_ATTRIBUTES, queryOf, readAttributes, type WidgetConfig } from "./attributes.ts";
 import { ConsoleOnce } from "./consoleOnce.ts";
 import { dispatchContourChange } from "./contourChange.ts";
 import { Controls, type ControlsHost } from "./controls.ts";
 import { WidgetDescription } from "./describe.ts";
 import { LEGEND_HEIGHT, Legend } from "./legend.ts";
 import { MorphCycle } from "./morphCycle.ts";
-import { installReflectedProperties } from "./properties.ts";
+import { installReflectedProperties, upgradeProperties, type ReflectedProperties } from "./properties.ts";
 import type { WidgetLap } from "./recordLap.ts";
+import { ElementBase, TAG } from "./base.ts";
 import { applyStyles } from "./styles.ts";
 import { Visibility, prefersReducedMotion } from "./visibility.ts";
 
 export type { ContourChangeDetail } from "./contourChange.ts";
 
-export const TAG = "quintic-loop";
-
-export class QuinticLoopElement extends HTMLElement implements ControlsHost {
+/**
+ * `<quintic-loop>`: one live loop on any page, drawn in its own shadow root. Its contour
+ * attributes are the share link's keys with the link's ranges and corrections (docs/format.md);
+ * display attributes set how it plays. Every attribute is also a property (reading gives the
+ * value in use, after correction). It never throws into the page: a bad value is one console
+ * warning naming the attribute and the value used instead.
+ *
+ * @example
+ * const loop = document.createElement("quintic-loop");
+ * loop.seed = "misty-heron-42";
+ * loop.n = 7;
+ * loop.addEventListener("contour-change", (e) => console.log(e.detail.query));
+ * document.body.append(loop);
+ */
+// eslint-disable-next-line @typescript-eslint/no-unsafe-declaration-merging -- the properties' types (end of file)
+export class QuinticLoopElement extends ElementBase implements ControlsHost {
   static get observedAttributes(): readonly string[] {
     return OBSERVED_ATTRIBUTES;
   }
 
-  // Reflecting properties, installed on the prototype below: reading gives the value in use.
-  declare seed: string;
-  declare n: number;
-  declare r: number;
-  declare T: number;
-  declare x0: number;
-  declare x1: number;
-  declare y0: number;
-  declare y1: number;
-  declare v: number;
-  declare a: number;
-  /** The via points set by hand as SPEC.md's `via` text (null: the seed's draw); settable as text or an array. */
-  declare via: string | null;
-  declare autoplay: boolean;
-  declare speed: number;
-  declare pacing: Pacing;
-  declare controls: boolean;
-  declare theme: ThemeChoice;
-  declare mode: DrawMode;
-  declare colourBy: ColourBy;
-  /** colourBy, as web authors spell it. */
-  declare colorBy: ColourBy;
+  // The attributes' properties (seed, n, …, morph): installed on the prototype below, typed by
+  // the interface of the same name at the end.
 
   private readonly frameEl: HTMLDivElement;
   private readonly painter: ContourPainter | null = null;
@@ -125,9 +116,10 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
 
   // ---- custom element callbacks ----
 
+  /** Custom element callback: starts drawing (while on screen) when the element joins a page. */
   connectedCallback(): void {
     this.guard(() => {
-      this.upgradeProperties();
+      upgradeProperties(this, [...QuinticLoopElement.propertyNames, "playing", "appUrl"]);
       this.connected = true;
       this.visibility.start();
       if (typeof ResizeObserver !== "undefined") {
@@ -143,6 +135,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     });
   }
 
+  /** Custom element callback: releases the page's observers and frames; the state stays. */
   disconnectedCallback(): void {
     this.guard(() => {
       // Release everything the element holds on the page; state stays for a reconnection.
@@ -157,6 +150,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     });
   }
 
+  /** Custom element callback: attribute changes are applied together, in one update. */
   attributeChangedCallback(_name: string, before: string | null, after: string | null): void {
     if (before !== after) this.scheduleUpdate();
   }
@@ -168,11 +162,12 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     return this.frames;
   }
 
-  /** Share query of the state the attributes describe. */
+  /** The share link's query of the loop the attributes describe (seed first, then non-default keys). */
   get query(): string {
     return queryOf(this.read().config);
   }
 
+  /** Whether the tracing point moves; set it to play or pause. */
   get playing(): boolean {
     return this.playback.playing;
   }
@@ -181,14 +176,17 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     this.guard(() => this.setPlaying(Boolean(value)));
   }
 
+  /** Plays (before the element is on the page too: then it does not wait for autoplay). */
   play(): void {
     this.playing = true;
   }
 
+  /** Pauses; a paused loop is still drawn whole (in mode="pen", what the pen has drawn, or the whole loop). */
   pause(): void {
     this.playing = false;
   }
 
+  /** Plays if paused, pauses if playing. */
   togglePlay(): void {
     this.playing = !this.playback.playing;
   }
@@ -196,14 +194,21 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   /** A new random loop: a new seed, and via points set by hand (`via`) dropped, as in the app. */
   newSeed(): void {
     this.removeAttribute("via");
-    this.seed = randomSeedWord(Math.random);
+    this.seed = randomSeedWord();
   }
 
+  /**
+   * Sets the speed attribute.
+   * @param speed - laps per 12 s, 0.05 to 8
+   */
   setSpeed(speed: number): void {
     this.speed = speed;
   }
 
-  /** Where "Open in app" points (its query is replaced by the state's); null: next to the module. */
+  /**
+   * Where "Open in app" points (its query is replaced by the loop's), the `app-url` attribute. From
+   * the npm package there is no link without it; the site's own copy links to the app beside it.
+   */
   get appUrl(): string | null {
     return this.getAttribute("app-url");
   }
@@ -213,7 +218,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     else this.setAttribute("app-url", String(value));
   }
 
-  /** The "Open in app" link's address, or null when it is turned off. */
+  /** The "Open in app" link's address, or null when there is none (turned off, or no app-url from npm). */
   get appLink(): string | null {
     const { config } = this.read();
     return appHref(config.display, queryOf(config), this.warn);
@@ -224,19 +229,8 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
   private read() {
     return readAttributes(
       (name) => this.getAttribute(name),
-      () => (this.randomSeed ??= randomSeedWord(Math.random)),
+      () => (this.randomSeed ??= randomSeedWord()),
     );
-  }
-
-  /** Properties set before the element was defined shadow the accessors: move them to attributes. */
-  private upgradeProperties(): void {
-    for (const name of [...QuinticLoopElement.propertyNames, "playing", "appUrl"]) {
-      if (Object.prototype.hasOwnProperty.call(this, name)) {
-        const value = (this as unknown as Record<string, unknown>)[name];
-        delete (this as unknown as Record<string, unknown>)[name];
-        (this as unknown as Record<string, unknown>)[name] = value;
-      }
-    }
   }
 
   /** Attribute changes arrive one by one (a parser sets all of them): apply them together. */
@@ -375,7 +369,10 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
       const scene = this.scene;
       if (scene === null || this.painter === null) return;
       const t = this.playback.tick(now);
-      this.painter.draw({ scene, view: this.view, t, options: this.display, theme: themeFor(this.dark) });
+      // A paused pen at the lap's start has drawn nothing: show the whole loop, not an empty box.
+      const blank = this.display.mode === "pen" && !this.playback.playing && t === 0;
+      const options = blank ? { ...this.display, mode: "trail" as const } : this.display;
+      this.painter.draw({ scene, view: this.view, t, options, theme: themeFor(this.dark) });
       this.frames++;
       if (this.playback.playing) this.requestFrame();
     });
@@ -396,3 +393,7 @@ export class QuinticLoopElement extends HTMLElement implements ControlsHost {
     (element) => element.read().config,
   );
 }
+
+// The reflected properties' types, merged into the class: defined on its prototype at run time.
+// eslint-disable-next-line @typescript-eslint/no-empty-object-type, @typescript-eslint/no-unsafe-declaration-merging -- see above
+export interface QuinticLoopElement extends ReflectedProperties {}

@@ -19,13 +19,15 @@ afterAll(async () => {
 
 const SIZES = [
   { width: 1280, height: 800 },
+  // A tablet in portrait: the middle range's layout (issue 22), the plots folding by the room.
+  { width: 768, height: 1024 },
   { width: 390, height: 844 },
 ] as const;
 
 describe("accessibility (axe-core, wcag2a/2aa/21aa/22aa)", () => {
   for (const colorScheme of ["light", "dark"] as const) {
     for (const viewport of SIZES) {
-      it(`the app, ${colorScheme}, ${viewport.width}×${viewport.height}: panel open and closed, help open`, async () => {
+      it(`the app, ${colorScheme}, ${viewport.width}×${viewport.height}: panel open and folded, plots toggled, help open`, async () => {
         const app = await openApp(browser, `${base}?seed=axe-check-1`, {
           viewport,
           colorScheme,
@@ -45,6 +47,12 @@ describe("accessibility (axe-core, wcag2a/2aa/21aa/22aa)", () => {
           await expect.poll(() => page.locator(".lil-gui.lil-root").getAttribute("class")).toContain("lil-closed");
           // Checked once lil-gui's closing transition has ended: mid-fade its text is half transparent.
           await page.waitForFunction(() => document.querySelector(".lil-gui.lil-transition") === null);
+          expect(await axeViolations(page)).toEqual([]);
+          // The plots' toggle, at every size: folded if they were open, unfolded if they were folded.
+          const plots = page.locator("#plots-button");
+          const expanded = await plots.getAttribute("aria-expanded");
+          await plots.click();
+          await expect.poll(() => plots.getAttribute("aria-expanded")).not.toBe(expanded);
           expect(await axeViolations(page)).toEqual([]);
           await page.locator("#help-button").click();
           await expect.poll(() => page.locator("#help").isVisible()).toBe(true);

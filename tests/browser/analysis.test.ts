@@ -5,6 +5,7 @@ import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import {
   contourStats,
+  fileMetadata,
   generate,
   toCoefficientCSV,
   toSVG,
@@ -70,7 +71,7 @@ describe("trajectory, coefficients and plotter exports", () => {
     expect(file.text.split("\n")[0]).toBe("t,s,x,y,vx,vy,ax,ay,jx,jy,speed,curvature");
   });
 
-  it("a lap duration rescales time in the JSON table and shows in the readout; a bad one is refused", async () => {
+  it("a lap duration rescales time in the JSON table and shows in the readout; letters are refused, out of range corrected", async () => {
     const { page } = app;
     await openFolder(page, "Analysis");
     await type(page, "lap duration (s)", "60");
@@ -80,10 +81,15 @@ describe("trajectory, coefficients and plotter exports", () => {
     const rows = JSON.parse(file.text).rows as number[][];
     expect(rows).toHaveLength(500);
 
-    await type(page, "lap duration (s)", "-3");
-    await expect.poll(() => page.locator("#toast").innerText()).toContain("lap duration (s) must be a number from");
-    expect(await page.locator("#toast").innerText()).toContain("got -3; keeping 60");
+    await type(page, "lap duration (s)", "abc");
+    await expect
+      .poll(() => page.locator("#toast").innerText())
+      .toContain('lap duration (s): "abc" is not a number; keeping 60 (allowed: a number from');
     expect((await download(page, "Export trajectory JSON")).text).toBe(file.text);
+    await type(page, "lap duration (s)", "-3");
+    await expect
+      .poll(() => page.locator("#toast").innerText())
+      .toContain(`lap duration (s): -3 is out of range; using ${24 / 1e9} (allowed: a number from ${24 / 1e9}`);
     await page.getByRole("button", { name: "lap = n·T", exact: true }).click();
     await expect.poll(() => page.locator("#readout").innerText()).not.toContain("lap ");
   });
@@ -103,9 +109,16 @@ describe("trajectory, coefficients and plotter exports", () => {
     await type(page, "pen width (mm)", "0.5");
     const file = await download(page, "Export plotter SVG");
     expect(file.name).toBe(`quintic-loop-${seed}-A3-portrait.svg`);
-    expect(file.text).toBe(
-      toSVG(contour, { size: "A3", orientation: "portrait", margin: 15, fit: true, strokeWidth: 0.5, seam: 0 }),
-    );
+    // The core's page, with the loop's link and JSON in its metadata (issue 20), and nothing else added.
+    const options = { size: "A3", orientation: "portrait", margin: 15, fit: true, strokeWidth: 0.5, seam: 0 } as const;
+    expect(file.text).toBe(toSVG(contour, { ...options, metadata: fileMetadata(generated, base) }));
+    expect(file.text.replace(/<metadata[\s\S]*<\/metadata>\n/, "")).toBe(toSVG(contour, options));
+    // Its plot time, written in the metadata, is said beside the export.
+    await expect
+      .poll(() => page.locator("#toast").innerText())
+      .toMatch(
+        /^Saved quintic-loop-working-loop-8-A3-portrait\.svg: pen down \d+\.\d\d m, pen up \d+\.\d\d m, about \d+ (min \d+ )?s at the AxiDraw's defaults$/,
+      );
     const parsed = await page.evaluate((text) => {
       const doc = new DOMParser().parseFromString(text, "image/svg+xml");
       const svg = doc.documentElement;
@@ -121,7 +134,7 @@ describe("trajectory, coefficients and plotter exports", () => {
     await type(page, "margin (mm)", "500");
     await expect
       .poll(() => page.locator("#toast").innerText())
-      .toContain("margin (mm) must be a number from 0 to 200, got 500");
+      .toContain("margin (mm): 500 is out of range; using 200 (allowed: a number from 0 to 200)");
     expect(app.errors).toEqual([]);
   });
 });

@@ -1,6 +1,7 @@
 // Phone and tablet sizes: the loop gets the screen (the panel a drawer behind "Controls", the plots
 // folded behind "Plots", the status line on one or two lines clear of the curve), opening the
-// drawer keeps the view and the animation, and touch works: one finger pans, two pinch-zoom about
+// drawer or the plots keeps the animation and moves an automatic view clear of them (and back
+// when they close), and touch works: one finger pans, two pinch-zoom about
 // their midpoint, a double tap fits the view. Touches go in through the DevTools protocol
 // (Input.dispatchTouchEvent), so Chromium turns them into touch PointerEvents as on a phone.
 
@@ -113,10 +114,23 @@ async function expectAnimating(page: Page): Promise<void> {
 }
 
 function expectSameView(after: Point[], before: Point[], tolerance = 0.01): void {
-  for (let k = 0; k < before.length; k++) {
-    expect(Math.abs(after[k].x - before[k].x)).toBeLessThan(tolerance);
-    expect(Math.abs(after[k].y - before[k].y)).toBeLessThan(tolerance);
-  }
+  expect(viewMoved(after, before)).toBeLessThan(tolerance);
+}
+
+/** How far the view has moved, as the largest move of a mark in x or y (CSS px). */
+function viewMoved(after: Point[], before: Point[]): number {
+  return Math.max(...before.map((b, k) => Math.max(Math.abs(after[k].x - b.x), Math.abs(after[k].y - b.y))));
+}
+
+/** How many of the curve's points are under the element or off the screen. */
+async function curveHiddenBy(page: Page, selector: string): Promise<number> {
+  const r = await rectOf(page, selector);
+  const { width, height } = page.viewportSize()!;
+  return (await curveOnScreen(page)).filter(
+    (p) =>
+      (p.x >= r.left && p.x <= r.right && p.y >= r.top && p.y <= r.bottom) ||
+      !(p.x >= 0 && p.x <= width && p.y >= 0 && p.y <= height),
+  ).length;
 }
 
 /** Fingers from `from` to `to` (one list per finger) in `steps` moves, then lifted. */
@@ -191,7 +205,7 @@ describe("phone and tablet layout", () => {
     ["portrait", PORTRAIT],
     ["landscape", LANDSCAPE],
   ] as const) {
-    it(`${name}: the drawer opens and closes without touching the view or the animation`, async () => {
+    it(`${name}: the drawer and the plots open and close with the animation going, the loop clear of them`, async () => {
       const app = await openApp(browser, `${base}?seed=mobile-drawer-1`, options);
       try {
         const { page } = app;
@@ -204,7 +218,8 @@ describe("phone and tablet layout", () => {
         expect(await controls.getAttribute("aria-expanded")).toBe("true");
         await expect.poll(() => page.locator(".lil-gui.lil-root").isVisible()).toBe(true);
         await expectAnimating(page);
-        expectSameView(await viewMarks(page), view);
+        // An automatic view fits the loop into what the drawer leaves.
+        await expect.poll(() => curveHiddenBy(page, "#gui-host")).toBe(0);
 
         // Finger-sized: every control row and button in the drawer's open folders is at least 44 px tall.
         const heights = await page.$$eval("#gui-host .lil-controller", (rows) =>
@@ -228,7 +243,7 @@ describe("phone and tablet layout", () => {
         expect(await controls.getAttribute("aria-expanded")).toBe("false");
         expect(await page.locator(".lil-gui.lil-root").isVisible()).toBe(false);
         await expectAnimating(page);
-        expectSameView(await viewMarks(page), view);
+        await expect.poll(async () => viewMoved(await viewMarks(page), view)).toBeLessThan(0.01);
 
         // By keyboard: the button takes focus and Enter opens; Escape closes and gives focus back.
         await controls.focus();
@@ -240,15 +255,17 @@ describe("phone and tablet layout", () => {
         expect(await controls.getAttribute("aria-expanded")).toBe("false");
         expect(await page.evaluate(() => document.activeElement?.id)).toBe("controls-button");
 
-        // The plots unfold behind their own toggle, and fold again; the view stays.
+        // The plots unfold behind their own toggle, the loop moving clear of them, and fold again.
+        await expect.poll(async () => viewMoved(await viewMarks(page), view)).toBeLessThan(0.01);
         const plots = page.getByRole("button", { name: "Plots", exact: true });
         await plots.tap();
         expect(await plots.getAttribute("aria-expanded")).toBe("true");
         await expect.poll(() => page.locator("#plots").isVisible()).toBe(true);
+        await expect.poll(() => curveHiddenBy(page, "#plots")).toBe(0);
         await plots.tap();
         expect(await page.locator("#plots").isVisible()).toBe(false);
         await expectAnimating(page);
-        expectSameView(await viewMarks(page), view);
+        await expect.poll(async () => viewMoved(await viewMarks(page), view)).toBeLessThan(0.01);
         expect(app.errors).toEqual([]);
       } finally {
         await app.close();

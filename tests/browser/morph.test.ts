@@ -54,14 +54,23 @@ function recordMorph(): Promise<void> {
 }
 
 describe("morph to next seed (app)", () => {
-  it("refuses a bad morph time with the value and the range, keeping the time in use", async () => {
-    for (const bad of ["abc", "-1", "1000"]) {
+  it("takes a morph time out of range as the nearest allowed one and refuses letters, each said with the range", async () => {
+    await morphField().fill("abc");
+    await morphField().press("Enter");
+    await expect
+      .poll(toast)
+      .toContain('morph time (s): "abc" is not a number; keeping 3 (allowed: a number from 0.1 to 60)');
+    expect(await morphField().inputValue()).toBe("3");
+    for (const [bad, used] of [
+      ["-1", "0.1"],
+      ["1000", "60"],
+    ]) {
       await morphField().fill(bad);
       await morphField().press("Enter");
-      await expect.poll(toast).toContain(`morph time (s) must be a number from 0.1 to 60, got`);
-      expect(await toast()).toContain(bad);
-      expect(await toast()).toContain("keeping 3");
-      expect(await morphField().inputValue()).toBe("3");
+      await expect
+        .poll(toast)
+        .toContain(`morph time (s): ${bad} is out of range; using ${used} (allowed: a number from 0.1 to 60)`);
+      expect(await morphField().inputValue()).toBe(used);
     }
   });
 

@@ -23,7 +23,7 @@ afterAll(async () => {
 async function choose(page: Page, name: string, text: string): Promise<void> {
   const [chooser] = await Promise.all([
     page.waitForEvent("filechooser"),
-    page.getByRole("button", { name: "Open JSON…", exact: true }).click(),
+    page.getByRole("button", { name: "Open file…", exact: true }).click(),
   ]);
   await chooser.setFiles({ name, mimeType: "application/json", buffer: Buffer.from(text) });
 }

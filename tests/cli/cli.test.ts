@@ -10,6 +10,7 @@ import { PassThrough } from "node:stream";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import {
   evenlySpacedPoints,
+  fileMetadata,
   fromJSON,
   generate,
   parseQuery,
@@ -20,7 +21,7 @@ import {
   type ContourParams,
   type Generated,
 } from "../../src/core/index.ts";
-import { Progress } from "../../src/cli/progress.ts";
+import { Progress, lineStart } from "../../src/cli/progress.ts";
 import { buildCli, ROOT, run } from "../support/cli.ts";
 
 let cli = "";
@@ -35,11 +36,14 @@ afterAll(() => {
   if (dir !== "") rmSync(dir, { recursive: true, force: true });
 });
 
-/** The app's Export SVG (src/app/files/exports.ts) with its default display. */
+/**
+ * The app's Export SVG (src/app/files/exports.ts) with its default display, and its metadata
+ * (issue 20): the command knows no address of the app, so its link is the query alone.
+ */
 function appSVG(g: Generated): string {
   const b = g.contour.bounds;
   const tolerance = Math.max(0.05, 1e-6 * Math.max(b.maxX - b.minX, b.maxY - b.minY));
-  return toSVG(g.contour, { tolerance, showViaPoints: true, randomPoints: g.randomPoints });
+  return toSVG(g.contour, { tolerance, showViaPoints: true, randomPoints: g.randomPoints, metadata: fileMetadata(g) });
 }
 
 const PARAMS: Partial<ContourParams> = { viaPointCount: 7, stepSize: 12.5, minX: -100, randPointCount: 5 };
@@ -230,6 +234,29 @@ describe.concurrent("bad input", () => {
     ["no seed", ["generate"], /--seed is required/],
     ["bad via", ["generate", "-s", "s", "--via", "1,2,3"], /^--via: via tuple 0 \("1,2,3"\) has 3 values, not 6$/],
     ["an unknown flag", ["generate", "-s", "s", "--colour", "red"], /^generate: unknown flag --colour$/],
+    ["a misspelt flag", ["generate", "--seeds", "s"], /^generate: unknown flag --seeds; did you mean --seed\?$/],
+    [
+      "--seed in a batch",
+      ["batch", "-c", "5", "-o", "x.jsonl", "--seed", "a"],
+      /^batch: unknown flag --seed: batch draws its seeds as P-0 … P-\(N-1\); set P with --seed-prefix \(-p\)$/,
+    ],
+    [
+      "a flag given twice",
+      ["generate", "-s", "a", "--seed", "b"],
+      /^generate: --seed is given twice \(as -s and --seed\); give each flag once$/,
+    ],
+    [
+      "a contour flag given twice",
+      ["generate", "-s", "a", "--n", "3", "--n", "4"],
+      /^generate: --n is given twice; give each flag once$/,
+    ],
+    [
+      "a flag without its value",
+      ["generate", "-s", "s", "--n"],
+      /^generate: --n needs a value \(allowed: a whole number from 1 to 10000\)$/,
+    ],
+    ["a short flag without its value", ["batch", "-o", "x.jsonl", "-c"], /^batch: --count needs a value$/],
+    ["a value for a switch", ["generate", "-s", "s", "--plain=yes", "-f", "svg"], /^generate: --plain takes no value/],
     [
       "a negative value without =",
       ["generate", "-s", "s", "--x0", "-5"],
@@ -238,7 +265,7 @@ describe.concurrent("bad input", () => {
     [
       "a bad format",
       ["batch", "-c", "5", "-o", "x", "-f", "json"],
-      /^--format json is not allowed \(allowed: jsonl, csv, svg-dir\)$/,
+      /^--format json is not allowed \(allowed: jsonl, csv, svg-dir, plot-sheet\)$/,
     ],
     [
       "a bad count",
@@ -313,7 +340,8 @@ describe("interruption", () => {
     });
     expect(sent).toBe(true);
     expect(result.status).toBe(130);
-    expect(result.stderr).toMatch(/interrupted \(SIGINT\); nothing written\n$/);
+    // stderr is a pipe here, not a terminal: the plain sentence, no escape code.
+    expect(result.stderr).toBe("quintic-loops: interrupted (SIGINT); nothing written\n");
     expect(readdirSync(cwd)).toEqual(["keep.jsonl"]);
     expect(readFileSync(existing, "utf8")).toBe("old\n");
     expect(existsSync(join(cwd, "keep.jsonl"))).toBe(true);
@@ -335,5 +363,21 @@ describe("progress line", () => {
     (pipe as unknown as PassThrough).on("data", (chunk: Buffer) => (piped += chunk.toString()));
     new Progress(10, pipe).update(10);
     expect(piped).toBe("");
+  });
+
+  it("uses no escape code under NO_COLOR or TERM=dumb: a carriage return and spaces", () => {
+    for (const env of [{ NO_COLOR: "1" }, { TERM: "dumb" }]) {
+      const tty = Object.assign(new PassThrough(), { isTTY: true }) as unknown as NodeJS.WriteStream;
+      let shown = "";
+      (tty as unknown as PassThrough).on("data", (chunk: Buffer) => (shown += chunk.toString()));
+      const progress = new Progress(1000, tty, true, env);
+      progress.update(1000);
+      progress.clear();
+      expect(shown).not.toContain("\x1b");
+      expect(shown).toMatch(/^\r1,000\/1,000 loops 100%.*\r {20,}\r$/);
+    }
+    expect(lineStart({ isTTY: true }, 5, {})).toBe("\r\x1b[2K");
+    expect(lineStart({ isTTY: true }, 5, { NO_COLOR: "1" })).toBe("\r     \r");
+    expect(lineStart({ isTTY: false }, 5, {})).toBe("");
   });
 });

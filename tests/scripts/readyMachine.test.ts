@@ -10,7 +10,13 @@ const SCRIPT = join(import.meta.dirname, "../../scripts/ready-machine.sh");
 const PRESENT = process.execPath; // an executable that exists on every machine running this test
 
 function ready(env: Record<string, string>) {
-  const all = { CHROME_PATH: PRESENT, FIREFOX_PATH: PRESENT, WEBKIT_DRIVER: PRESENT, MINIBROWSER_PATH: PRESENT };
+  const all = {
+    CHROME_PATH: PRESENT,
+    FIREFOX_PATH: PRESENT,
+    WEBKIT_DRIVER: PRESENT,
+    MINIBROWSER_PATH: PRESENT,
+    FFPROBE_PATH: PRESENT,
+  };
   return spawnSync("bash", [SCRIPT], { env: { ...process.env, XVFB_RUN: PRESENT, ...all, ...env }, encoding: "utf8" });
 }
 
@@ -30,6 +36,12 @@ describe("ready-machine.sh", () => {
     expect(run.status).toBe(1);
     expect(run.stderr).toContain("npm test needs chromium xvfb (Debian packages)");
     expect(run.stderr).toContain("sudo sh -c 'apt-get update && apt-get install -y chromium xvfb'");
+  });
+
+  it("names ffmpeg when ffprobe is missing (the recorded files' tags are read with it)", () => {
+    const run = ready({ FFPROBE_PATH: "/nonexistent/ffprobe", READY_MACHINE_AS: "1000" });
+    expect(run.status).toBe(1);
+    expect(run.stderr).toContain("sudo sh -c 'apt-get update && apt-get install -y ffmpeg'");
   });
 
   it("names WebKit's driver package when the MiniBrowser is missing", () => {

@@ -9,7 +9,7 @@ export const ROOT = resolve(import.meta.dirname, "../..");
 
 /**
  * Builds the package's JavaScript (no declarations) into node_modules/.cache/<name>/lib, with a
- * copy of package.json beside it (for --version), where seedrandom resolves from the repo.
+ * copy of package.json beside it (for --version).
  * @returns the path of cli.js
  */
 export function buildCli(name: string): string {
@@ -31,7 +31,7 @@ export function buildCli(name: string): string {
     ],
     {
       cwd: ROOT,
-      env: { ...process.env, QUINTIC_LIB_NO_TYPES: "1" },
+      env: { ...process.env, QUINTIC_LIB_QUICK: "1" },
       stdio: ["ignore", "ignore", "inherit"],
       timeout: 120_000,
     },

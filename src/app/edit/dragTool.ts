@@ -1,7 +1,9 @@
 // The edit mode's pointer tool: grab a via point, or the selected one's velocity or
 // acceleration handle, and drag it; double-click the curve to insert a via point there. Shift
 // keeps a drag horizontal or vertical; values snap to whole numbers (the seed's via points are
-// integers), or to 0.001 with Alt. A press that grabs nothing goes on to the pan/zoom tool.
+// integers), or to 0.001 with Alt, and only the components the drag moves are snapped. The view
+// holds still for the whole drag (host.holdView) and the pointer's travel is read in that view,
+// so the grabbed mark stays under the cursor. A press that grabs nothing goes on to the pan/zoom tool.
 
 import type { ViaPoint } from "../../core/index.ts";
 import {
@@ -22,7 +24,9 @@ interface Grab {
   readonly kind: GrabKind;
   readonly index: number;
   readonly start: Readonly<ViaPoint>;
-  readonly from: { readonly x: number; readonly y: number };
+  /** Where the press was, in CSS px, and the view it was made in (held until the release). */
+  readonly from: CanvasPoint;
+  readonly scale: number;
   readonly pointerId: number;
   last: ViaPoint | null;
 }
@@ -34,6 +38,8 @@ export interface DragHost {
   viaPoints(): readonly Readonly<ViaPoint>[];
   /** The curve on screen as a polyline (world x, y pairs and each point's t). */
   polyline(): { readonly xy: Float64Array; readonly t: Float64Array; readonly count: number };
+  /** Holds the view still (true) for a drag, or lets it follow the loop again (false). */
+  holdView(hold: boolean): void;
 }
 
 function snap(value: number, fine: boolean): number {
@@ -51,13 +57,14 @@ export class DragTool implements PointerTool {
     if (!edit.active || this.grab !== null || event.button > 0) return false;
     const hit = this.hitTest(at);
     if (hit === null) return false;
+    this.host.holdView(true); // before the selection: a new selection must not refit the view either
     edit.select(hit.index);
     edit.beginDrag(hit.index);
-    const world = screenToWorld(this.host.view(), this.host.viewport(), at.x, at.y);
     this.grab = {
       ...hit,
       start: this.host.viaPoints()[hit.index],
-      from: world,
+      from: { x: at.x, y: at.y },
+      scale: this.host.view().scale,
       pointerId: event.pointerId,
       last: null,
     };
@@ -67,9 +74,9 @@ export class DragTool implements PointerTool {
   move(event: PointerEvent, at: CanvasPoint): void {
     const grab = this.grab;
     if (grab === null || event.pointerId !== grab.pointerId) return;
-    const world = screenToWorld(this.host.view(), this.host.viewport(), at.x, at.y);
-    let dx = world.x - grab.from.x,
-      dy = world.y - grab.from.y;
+    // World units of the travel in the held view (screen y points down, world y up).
+    let dx = (at.x - grab.from.x) / grab.scale,
+      dy = (grab.from.y - at.y) / grab.scale;
     if (event.shiftKey) {
       if (Math.abs(dx) >= Math.abs(dy)) dy = 0;
       else dx = 0;
@@ -86,6 +93,7 @@ export class DragTool implements PointerTool {
     this.host.edit.endDrag();
     // One history entry for the whole drag; a click that did not move changes nothing.
     if (grab.last !== null) this.host.edit.setPoint(grab.index, grab.last, true);
+    this.host.holdView(false);
   }
 
   doubleClick(_event: MouseEvent, at: CanvasPoint): boolean {
@@ -99,15 +107,17 @@ export class DragTool implements PointerTool {
   private moved(grab: Grab, dx: number, dy: number, fine: boolean): ViaPoint {
     const p = { ...grab.start };
     const overlay = this.host.edit.overlay();
+    // A component the drag does not move keeps its value exactly (a fraction is not snapped away).
+    const step = (value: number, by: number) => (by === 0 ? value : snap(value + by, fine));
     if (grab.kind === "point" || overlay === null) {
-      p.x = snap(p.x + dx, fine);
-      p.y = snap(p.y + dy, fine);
+      p.x = step(p.x, dx);
+      p.y = step(p.y, dy);
     } else if (grab.kind === "velocity") {
-      p.vx = snap(p.vx + dx / overlay.velocityScale, fine);
-      p.vy = snap(p.vy + dy / overlay.velocityScale, fine);
+      p.vx = step(p.vx, dx / overlay.velocityScale);
+      p.vy = step(p.vy, dy / overlay.velocityScale);
     } else {
-      p.ax = snap(p.ax + dx / overlay.accelerationScale, fine);
-      p.ay = snap(p.ay + dy / overlay.accelerationScale, fine);
+      p.ax = step(p.ax, dx / overlay.accelerationScale);
+      p.ay = step(p.ay, dy / overlay.accelerationScale);
     }
     return p;
   }

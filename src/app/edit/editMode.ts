@@ -8,6 +8,7 @@ import { curveViaPoint } from "../../core/internal.ts";
 import type { ViewSettings } from "../store/viewSettings.ts";
 import { randomViaPoint, viaPointsOf, type DocumentStore } from "../store/index.ts";
 import type { Settings } from "../store/settings.ts";
+import { deviceWords } from "../page/device.ts";
 
 export interface EditHost {
   readonly store: DocumentStore;
@@ -39,9 +40,7 @@ export class EditMode {
   toggle(): void {
     const editing = !this.active;
     this.host.settings.update({ editing });
-    this.host.message(
-      editing ? "Edit mode: drag a via point or its arrows; double-click the curve to add one" : "Edit mode off",
-    );
+    this.host.message(editing ? deviceWords().editMode : "Edit mode off");
   }
 
   select(index: number | null): void {

@@ -5,7 +5,7 @@
 import { TOLERANCE_PX, type EditOverlay, type Scene } from "../../render/index.ts";
 import type { Stage } from "../stage/stage.ts";
 import type { ViewSettings } from "../store/viewSettings.ts";
-import type { DocumentStore, LoopDocument } from "../store/index.ts";
+import { viaPointsOf, type DocumentStore, type LoopDocument } from "../store/index.ts";
 import type { Settings } from "../store/settings.ts";
 import { DragTool } from "./dragTool.ts";
 import { EditMode } from "./editMode.ts";
@@ -43,12 +43,16 @@ export class Editing {
       viewport: () => stage.getViewport(),
       viaPoints: () => host.scene().contour.viaPoints,
       polyline: () => host.scene().polyline(TOLERANCE_PX / stage.getView().scale),
+      holdView: (hold) => stage.holdView(hold),
     });
     this.table = new ViaTable(host.tableRoot, {
       viaPoints: () => host.scene().contour.viaPoints,
       selected: () => settings.current.selected,
       select: (index) => this.mode.select(index),
-      setPoint: (index, point) => this.mode.setPoint(index, point, true),
+      setPoint: (index, point) => {
+        this.mode.setPoint(index, point, true);
+        return viaPointsOf(store.document)[index] ?? null; // the value in use: the document's, not the scene's yet
+      },
       message: host.message,
     });
     host.tableRoot.closest("details")?.addEventListener("toggle", () => this.table.update(this.edited()));

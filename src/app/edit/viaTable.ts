@@ -1,9 +1,12 @@
 // x, y, vx, vy, ax, ay of every via point, editable by typing. Rows exist only where the scroll
 // box shows them (10^4 via points would be 6·10^4 inputs), and are reused as it scrolls or the
 // loop changes, so a field being typed in keeps its focus and its text. A typed value goes to
-// the store like any edit: the same checks, the same sentences, one undo step.
+// the store like any edit: the same checks, the same sentences, one undo step; the field then
+// shows the value in use at once (the document's: the loop on screen follows a frame later).
+// A row selects its via point when it is worked on (typed in, or pressed with a pointer), not
+// when Tab passes through it: Delete must not land on a row that was only passed.
 
-import type { ViaPoint } from "../../core/index.ts";
+import { LIMITS, type ViaPoint } from "../../core/index.ts";
 import { scrollTable } from "../page/scrollTable.ts";
 import { isDecimalNumber, VIA_FIELDS, type ViaField } from "../../core/internal.ts";
 
@@ -14,7 +17,8 @@ export interface ViaTableHost {
   viaPoints(): readonly Readonly<ViaPoint>[];
   selected(): number | null;
   select(index: number): void;
-  setPoint(index: number, point: ViaPoint): void;
+  /** Sets via point `index`; returns the point now in use (clamped, perhaps), or null. */
+  setPoint(index: number, point: ViaPoint): Readonly<ViaPoint> | null;
   message(text: string): void;
 }
 
@@ -110,7 +114,8 @@ export class ViaTable {
       input.type = "text";
       input.inputMode = "decimal";
       input.spellcheck = false;
-      input.addEventListener("focus", () => this.host.select(row.index));
+      input.addEventListener("pointerdown", () => this.host.select(row.index));
+      input.addEventListener("input", () => this.host.select(row.index));
       input.addEventListener("change", () => this.commit(row.index, field, input));
       inputs[field] = input;
       element.append(input);
@@ -125,13 +130,16 @@ export class ViaTable {
     const text = input.value.trim();
     if (!isDecimalNumber(text)) {
       this.host.message(
-        `via point ${index} ${field}: ${JSON.stringify(text.slice(0, 20))} is not a number; keeping ${point[field]}`,
+        `via point ${index} ${field}: ${JSON.stringify(text.slice(0, 20))} is not a number; keeping ${point[field]} (allowed: a number from ${-LIMITS.maxViaValue} to ${LIMITS.maxViaValue})`,
       );
       input.value = String(point[field]);
       return;
     }
-    this.host.setPoint(index, { ...point, [field]: Number(text) });
-    // The value in use (it may have been clamped).
-    input.value = String(this.host.viaPoints()[index]?.[field] ?? point[field]);
+    this.host.select(index);
+    const used = this.host.setPoint(index, { ...point, [field]: Number(text) });
+    // The value in use (it may have been clamped, and then a sentence said so).
+    const value = used?.[field] ?? point[field];
+    input.value = String(value);
+    if (used !== null && value === Number(text)) this.host.message(`via point ${index} ${field} = ${value}`);
   }
 }

@@ -4,7 +4,7 @@
 import type { Generated } from "../../core/index.ts";
 import type { LayerCanvas } from "../../render/index.ts";
 import { exportCoefficientCSV, exportPlotterSVG, exportTrajectoryCSV, exportTrajectoryJSON } from "./tableExports.ts";
-import { exportCSV, exportJSON, exportPNG, exportSVG } from "./exports.ts";
+import { csvLinkLine, exportCSV, exportJSON, exportPNG, exportSVG } from "./exports.ts";
 import type { ViewSettings } from "../store/viewSettings.ts";
 
 export interface ExportHost {
@@ -32,7 +32,7 @@ export class ExportActions {
 
   png(): void {
     const { host } = this;
-    exportPNG(host.canvases(), host.generated().seed).catch((error: Error) => host.message(error.message));
+    exportPNG(host.canvases(), host.generated()).catch((error: Error) => host.message(error.message));
   }
 
   svg(): void {
@@ -48,7 +48,7 @@ export class ExportActions {
   }
 
   trajectoryCSV(): void {
-    this.guard((g, s) => exportTrajectoryCSV(g, s.tables));
+    this.guard((g, s) => exportTrajectoryCSV(g, s.tables, csvLinkLine(g, s)));
   }
 
   trajectoryJSON(): void {
@@ -56,10 +56,10 @@ export class ExportActions {
   }
 
   coefficientCSV(): void {
-    this.guard((g) => exportCoefficientCSV(g));
+    this.guard((g, s) => exportCoefficientCSV(g, csvLinkLine(g, s)));
   }
 
   plotterSVG(): void {
-    this.guard((g, s) => exportPlotterSVG(g, s.tables));
+    this.guard((g, s) => this.host.message(exportPlotterSVG(g, s.tables)));
   }
 }

@@ -1,6 +1,14 @@
 // The four exports. Each reads the current Generated result; none changes state.
 
-import { evenlySpacedPoints, toCSV, toJSON, toSVG, type Generated } from "../../core/index.ts";
+import {
+  evenlySpacedPoints,
+  fileMetadata,
+  linkComment,
+  toCSV,
+  toJSON,
+  toSVG,
+  type Generated,
+} from "../../core/index.ts";
 import { compositePNG, type LayerCanvas } from "../../render/index.ts";
 import { fileBase, saveBlob, saveText } from "./download.ts";
 import type { ViewSettings } from "../store/viewSettings.ts";
@@ -13,9 +21,22 @@ export function svgTolerance(generated: Generated): number {
 
 export const SVG_HINT = "SVG path within max(0.05, 10⁻⁶ × the loop's size) world units of the curve";
 
-/** The stacked canvases (bottom first) as one PNG at device resolution, named after the seed. */
-export async function exportPNG(layers: readonly LayerCanvas[], seed: string): Promise<void> {
-  saveBlob(`${fileBase(seed)}.png`, await compositePNG(layers));
+/** The share link on this page's address and the JSON: what every exported file carries. */
+export function metadataOf(generated: Generated): ReturnType<typeof fileMetadata> {
+  return fileMetadata(generated, location.href);
+}
+
+/** A CSV table's first line when "CSV with link" is on (else none): `# quintic-loops: <link>`. */
+export function csvLinkLine(generated: Generated, settings: Pick<ViewSettings, "csvLink">): string {
+  return settings.csvLink ? (linkComment(metadataOf(generated)) ?? "") : "";
+}
+
+/**
+ * The stacked canvases (bottom first) as one PNG at device resolution, named after the seed,
+ * with the loop's link and JSON in its text chunks.
+ */
+export async function exportPNG(layers: readonly LayerCanvas[], generated: Generated): Promise<void> {
+  saveBlob(`${fileBase(generated.seed)}.png`, await compositePNG(layers, metadataOf(generated)));
 }
 
 export function exportSVG(generated: Generated, settings: Pick<ViewSettings, "display">): void {
@@ -23,6 +44,7 @@ export function exportSVG(generated: Generated, settings: Pick<ViewSettings, "di
     tolerance: svgTolerance(generated),
     showViaPoints: settings.display.viaPoints,
     randomPoints: settings.display.randomPoints ? generated.randomPoints : undefined,
+    metadata: metadataOf(generated),
   });
   saveText(`${fileBase(generated.seed)}.svg`, svg, "image/svg+xml");
 }
@@ -31,9 +53,12 @@ export function exportJSON(generated: Generated): void {
   saveText(`${fileBase(generated.seed)}.json`, toJSON(generated), "application/json");
 }
 
-export function exportCSV(generated: Generated, settings: Pick<ViewSettings, "csvKind" | "csvCount">): void {
+export function exportCSV(
+  generated: Generated,
+  settings: Pick<ViewSettings, "csvKind" | "csvCount" | "csvLink">,
+): void {
   const even = settings.csvKind === "even";
   const points = even ? evenlySpacedPoints(generated.contour, settings.csvCount) : generated.randomPoints;
   const suffix = even ? `even-${settings.csvCount}` : "random";
-  saveText(`${fileBase(generated.seed)}-${suffix}.csv`, toCSV(points), "text/csv");
+  saveText(`${fileBase(generated.seed)}-${suffix}.csv`, csvLinkLine(generated, settings) + toCSV(points), "text/csv");
 }

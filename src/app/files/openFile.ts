@@ -1,14 +1,15 @@
-// Opening an exported JSON file, from a file picker or dropped on the page. The text goes to
-// core's fromJSON, which never throws and says what it refused or corrected; the app applies
-// the whole state or nothing.
+// Opening a file the app wrote (a JSON export, an SVG, a PNG, a video, a GIF, a CSV with its
+// link), from a file picker or dropped on the page. The bytes go to core's fromFile, which never
+// throws, never runs or expands what the file holds, and says what it refused or corrected; the
+// app applies the whole state or nothing.
 
-import { fromJSON, type ParsedJSON } from "../../core/index.ts";
+import { fromFile, type ParsedJSON } from "../../core/index.ts";
 import { makeDocument, type LoopDocument } from "../store/index.ts";
 
-/** Files past this are refused unread; fromJSON bounds the text itself (an export is about 20 MB at most). */
+/** Files past this are refused unread; fromFile bounds the rest itself (an export is about 20 MB at most). */
 const MAX_FILE_BYTES = 100 * 1024 * 1024;
 
-/** A file's text read as an export, never an exception. */
+/** A file's bytes read as an export (fromFile: its JSON, metadata, comment or link), never an exception. */
 export async function readExport(file: File): Promise<ParsedJSON> {
   const refused = (why: string): ParsedJSON => ({ params: null, seed: null, viaPoints: null, problems: [why] });
   // Before reading it: a 2 GB file must not be read whole to learn that it is no export.
@@ -16,15 +17,14 @@ export async function readExport(file: File): Promise<ParsedJSON> {
     return refused(`${file.name} is ${(file.size / 1e6).toFixed(0)} MB; an export is at most about 20 MB`);
   }
   try {
-    return fromJSON(await file.text());
+    return fromFile(new Uint8Array(await file.arrayBuffer()));
   } catch (error) {
     return refused(`${file.name} could not be read: ${(error as Error).message}`);
   }
 }
 
-/** Asks for a .json file; resolves with it, or null when the user cancels. */
 /**
- * An exported JSON as a document, whole, or null with a notice of why (nothing half-applied).
+ * An exported file as a document, whole, or null with a notice of why (nothing half-applied).
  * `corrected`: the file had values that were corrected, and the notice says which.
  */
 export async function openExport(
@@ -41,11 +41,13 @@ export async function openExport(
   return { document, corrected: parsed.problems.length > 0 };
 }
 
+/** Asks for a file the app writes; resolves with it, or null when the user cancels. */
 export function pickFile(): Promise<File | null> {
   return new Promise((resolve) => {
     const input = document.createElement("input");
     input.type = "file";
-    input.accept = ".json,application/json";
+    input.accept =
+      ".json,.svg,.png,.webm,.mp4,.gif,.csv,application/json,image/svg+xml,image/png,video/webm,video/mp4,image/gif,text/csv";
     input.addEventListener("change", () => resolve(input.files?.[0] ?? null), { once: true });
     input.addEventListener("cancel", () => resolve(null), { once: true });
     input.click();

@@ -14,7 +14,7 @@ function copy(text: string, done: string, fallback: string, say: (text: string) 
 /** Why this document cannot be shared as a link, or null when it can. */
 export function unlinkableReason(doc: LoopDocument): string | null {
   if (isLinkable(doc)) return null;
-  return `This edited loop has ${doc.viaPoints?.length} via points; a link holds at most ${MAX_LINK_VIA_POINTS}. Use Export JSON to keep or share it (Open JSON… reads it back).`;
+  return `This edited loop has ${doc.viaPoints?.length} via points; a link holds at most ${MAX_LINK_VIA_POINTS}. Use Export JSON to keep or share it (Open file… reads it back).`;
 }
 
 export function copyLink(doc: LoopDocument, say: (text: string) => void): void {

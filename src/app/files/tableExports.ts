@@ -11,6 +11,8 @@ import {
   type TrajectoryOptions,
 } from "../../core/index.ts";
 import { fileBase, saveBlob, saveText } from "./download.ts";
+import { metadataOf } from "./exports.ts";
+import { readPlotTime } from "../../core/internal.ts";
 import type { TableSettings } from "../store/viewSettings.ts";
 
 /** The lap's time in seconds: the one set, else n·T. */
@@ -26,8 +28,9 @@ function tableName(generated: Generated, tables: TableSettings, ext: string): st
   return `${fileBase(generated.seed)}-trajectory-${tables.trajectoryRows}-by-${tables.trajectoryBy}.${ext}`;
 }
 
-export function exportTrajectoryCSV(generated: Generated, tables: TableSettings): void {
-  const chunks = [...trajectoryCSVChunks(generated.contour, trajectoryOptions(generated, tables))];
+/** `firstLine`: the `# quintic-loops: <link>` line when "CSV with link" is on (exports.ts' csvLinkLine). */
+export function exportTrajectoryCSV(generated: Generated, tables: TableSettings, firstLine = ""): void {
+  const chunks = [firstLine, ...trajectoryCSVChunks(generated.contour, trajectoryOptions(generated, tables))];
   saveBlob(tableName(generated, tables, "csv"), new Blob(chunks, { type: "text/csv" }));
 }
 
@@ -36,11 +39,21 @@ export function exportTrajectoryJSON(generated: Generated, tables: TableSettings
   saveBlob(tableName(generated, tables, "json"), new Blob(chunks, { type: "application/json" }));
 }
 
-export function exportCoefficientCSV(generated: Generated): void {
-  saveText(`${fileBase(generated.seed)}-coefficients.csv`, toCoefficientCSV(generated.contour), "text/csv");
+export function exportCoefficientCSV(generated: Generated, firstLine = ""): void {
+  const table = firstLine + toCoefficientCSV(generated.contour);
+  saveText(`${fileBase(generated.seed)}-coefficients.csv`, table, "text/csv");
 }
 
-export function exportPlotterSVG(generated: Generated, tables: TableSettings): void {
+/** A plot time in words: "pen down 1.23 m, pen up 0.41 m, about 2 min 5 s at the AxiDraw's defaults". */
+export function plotTimeWords(time: { penDown: number; penUp: number; seconds: number }): string {
+  const m = (mm: number) => `${(mm / 1000).toFixed(2)} m`;
+  const s = Math.round(time.seconds);
+  const clock = s >= 60 ? `${Math.floor(s / 60)} min ${s % 60} s` : `${s} s`;
+  return `pen down ${m(time.penDown)}, pen up ${m(time.penUp)}, about ${clock} at the AxiDraw's defaults`;
+}
+
+/** Saves the plotter page; returns its plot time in words (written in its metadata too). */
+export function exportPlotterSVG(generated: Generated, tables: TableSettings): string {
   const svg = toSVG(generated.contour, {
     size: tables.paper,
     orientation: tables.orientation,
@@ -48,7 +61,10 @@ export function exportPlotterSVG(generated: Generated, tables: TableSettings): v
     fit: true,
     strokeWidth: tables.strokeWidth,
     seam: tables.seam,
+    metadata: metadataOf(generated),
   });
   const name = `${fileBase(generated.seed)}-${tables.paper}-${tables.orientation}.svg`;
   saveText(name, svg, "image/svg+xml");
+  const time = readPlotTime(svg);
+  return `Saved ${name}${time === null ? "" : `: ${plotTimeWords(time)}`}`;
 }

@@ -1,7 +1,8 @@
 // The query string mirrors the document (SPEC.md keys, defaults omitted, seed always, `via`
 // when the via points were set by hand). Writes are debounced: a drag would otherwise flood the
 // history API. An edit with more via points than a link holds cannot be a link: the address
-// bar then keeps the last state that could, and the app says so.
+// bar then names no loop at all (its query cleared, never the loop before, which a reload would
+// bring back in place of this one), and the app says so (linkState.ts).
 
 import { parseQuery, randomSeedWord, toQuery, type ContourParams, type ViaPoint } from "../../core/index.ts";
 
@@ -51,12 +52,13 @@ export class UrlWriter {
 
   constructor(private readonly delayMs = 250) {}
 
-  /** Returns false when the document cannot be a link (the address bar keeps what it has). */
+  /** Returns false when the document cannot be a link (the query is cleared at once). */
   schedule(doc: Linkable): boolean {
     if (this.timer !== null) clearTimeout(this.timer);
     this.timer = null;
     if (!isLinkable(doc)) {
       this.pending = null;
+      if (location.search !== "") history.replaceState(history.state, "", `${location.pathname}${location.hash}`);
       return false;
     }
     this.pending = queryOf(doc);

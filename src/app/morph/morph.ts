@@ -3,13 +3,16 @@
 // interpolated via points (so C² like any other); none is a document: no undo entry, no URL
 // write. Only the end is, one setSeed command, so the history gets one step and the URL the target.
 // Up to WORKER_MIN_WORK via points a frame is built in the page (about 1 ms at n = 100); above,
-// in a worker of its own, one frame at a time: the page never waits, the morph shows fewer frames.
+// in a worker of its own, one frame at a time: the page never waits, the morph shows fewer frames,
+// and those as often as the page can draw them and keep over 30 frames a second (pace.ts).
 
 import { drawViaPoints, generate, interpolateViaPoints, type Generated, type ViaPoint } from "../../core/index.ts";
 import { planMorph, smootherstep, type MorphPlan } from "../../core/internal.ts";
+import type { DisplayOptions } from "../../render/index.ts";
 import { WORKER_MIN_WORK } from "../stage/loopSource.ts";
 import type { DocumentStore, LoopDocument } from "../store/index.ts";
 import { GeneratorBridge, type GenerateJob, type Seeds } from "../worker/bridge.ts";
+import { FramePace } from "./pace.ts";
 
 /** The panel's "morph time (s)": how long a morph takes. */
 export const MORPH_TIME = { label: "morph time (s)", min: 0.1, max: 60, default: 3 } as const;
@@ -47,11 +50,30 @@ export class MorphController {
   private run: Run | null = null;
   private bridge: GeneratorBridge<GenerateJob> | null = null;
   private framesShown = 0;
+  /** The worker's newest frame, waiting for the pace to allow it. */
+  private ready: { generated: Generated; seeds: Seeds } | null = null;
+  private readonly pace = new FramePace();
 
   constructor(private readonly host: MorphHost) {}
 
   get running(): boolean {
     return this.run !== null;
+  }
+
+  /**
+   * How the loop shown is drawn: during a large loop's morph with a one-device-pixel curve, which
+   * a software rasterizer strokes several times faster than a wider line (each frame is a new
+   * curve); the width comes back with the morph's end.
+   */
+  frameDisplay(display: Readonly<DisplayOptions>, dpr: number): Readonly<DisplayOptions> {
+    if (!this.paced || display.lineWidth * dpr <= 1) return display;
+    return { ...display, lineWidth: 1 / dpr };
+  }
+
+  /** A morph of a large loop is under way: its frames come from the worker at the page's pace. */
+  get paced(): boolean {
+    const run = this.run;
+    return run !== null && run.plan.to.length + run.source.params.randPointCount / 50 >= WORKER_MIN_WORK;
   }
 
   /** Frames shown since the page started (the browser tests read it). */
@@ -73,8 +95,12 @@ export class MorphController {
   start(target: string): void {
     const source = this.host.store.document;
     const to = drawViaPoints(source.params, target);
-    const plan = planMorph(this.host.shownViaPoints(), to, source.params.stepSize);
+    // No rotation: t keeps its meaning (time from via point 0) from the first frame to the
+    // target's own loop, so the tracing point's t, on screen in the readout, never jumps.
+    const plan = planMorph(this.host.shownViaPoints(), to, source.params.stepSize, { rotate: false });
     this.bridge?.cancel();
+    this.ready = null;
+    this.pace.reset();
     this.run = { plan, source, target, start: null, first: true };
     this.host.requestDraw();
   }
@@ -83,6 +109,7 @@ export class MorphController {
   cancel(): boolean {
     const had = this.run !== null;
     this.run = null;
+    this.ready = null;
     this.bridge?.cancel();
     return had;
   }
@@ -92,6 +119,7 @@ export class MorphController {
     const run = this.run;
     if (run === null) return;
     run.start ??= now;
+    const may = this.pace.tick(now);
     const u = Math.min(1, (now - run.start) / (this.seconds * 1000));
     if (u >= 1) {
       this.cancel();
@@ -100,18 +128,28 @@ export class MorphController {
       return;
     }
     const { params, seed } = run.source;
-    const inPage = run.plan.to.length + params.randPointCount / 50 < WORKER_MIN_WORK;
-    // One frame in the worker at a time: a newer request would make its reply stale (latest wins).
-    if (inPage || !this.frameBridge().pending) {
-      const via = interpolateViaPoints(run.plan.from, run.plan.to, smootherstep(u));
-      if (inPage) this.show(run, generate(params, seed, via), null);
-      else this.frameBridge().request({ params, seed, viaPoints: via });
+    const via = () => interpolateViaPoints(run.plan.from, run.plan.to, smootherstep(u));
+    if (!this.paced) {
+      // A small loop: built and drawn within the frame, every frame.
+      this.show(run, generate(params, seed, via()), null);
+    } else {
+      const ready = this.ready;
+      if (may && ready !== null) {
+        this.ready = null;
+        this.show(run, ready.generated, ready.seeds);
+        this.pace.shown();
+      } else if (may && ready === null && !this.frameBridge().pending) {
+        // One frame in the worker at a time, asked for once the page may show it: while the
+        // page catches up after a frame, the worker leaves it the machine.
+        this.frameBridge().request({ params, seed, viaPoints: via() });
+      }
     }
     this.host.requestDraw();
   }
 
   dispose(): void {
     this.run = null;
+    this.ready = null;
     this.bridge?.dispose();
     this.bridge = null;
   }
@@ -126,7 +164,8 @@ export class MorphController {
   private frameBridge(): GeneratorBridge<GenerateJob> {
     this.bridge ??= new GeneratorBridge<GenerateJob>({
       result: (generated, _job, seeds) => {
-        if (this.run !== null) this.show(this.run, generated, seeds);
+        if (this.run === null) return;
+        this.ready = { generated, seeds }; // shown at an animation frame the pace allows
         this.host.requestDraw();
       },
       // A frame that cannot be built is skipped: the next one is asked for at the next frame.

@@ -1,15 +1,23 @@
-// The keyboard help overlay, built once from the shortcut table.
+// The help overlay, built once from the shortcut table and the gestures: on a touch screen the
+// gestures come first and the keys last (a phone rarely has keys), and Close sits at the top,
+// in view on a small screen however long the list.
 
-import { POINTER_HELP, SHORTCUTS } from "./keyboard.ts";
+import { MOUSE_HELP, SHORTCUTS, TOUCH_HELP } from "./keyboard.ts";
+import { touchFirst } from "./device.ts";
 
-export function buildHelp(root: HTMLElement, onClose: () => void): void {
-  const title = document.createElement("h2");
-  title.textContent = "Keyboard, mouse and touch";
+export interface HelpActions {
+  close(): void;
+  /** Brings the legend of the marks back (it can be put away). */
+  showLegend(): void;
+}
+
+type Rows = readonly (readonly [string, string])[];
+
+function section(title: string, rows: Rows): HTMLElement[] {
+  const heading = document.createElement("h3");
+  heading.className = "help-section";
+  heading.textContent = title;
   const list = document.createElement("dl");
-  const rows: (readonly [string, string])[] = [
-    ...SHORTCUTS.map((s) => [s.label, s.description] as const),
-    ...POINTER_HELP,
-  ];
   for (const [key, what] of rows) {
     const dt = document.createElement("dt");
     dt.textContent = key;
@@ -17,9 +25,32 @@ export function buildHelp(root: HTMLElement, onClose: () => void): void {
     dd.textContent = what;
     list.append(dt, dd);
   }
-  const close = document.createElement("button");
-  close.type = "button";
-  close.textContent = "Close";
-  close.addEventListener("click", onClose);
-  root.append(title, list, close);
+  return [heading, list];
+}
+
+function button(text: string, className: string, onClick: () => void): HTMLButtonElement {
+  const b = document.createElement("button");
+  b.type = "button";
+  b.className = className;
+  b.textContent = text;
+  b.addEventListener("click", onClick);
+  return b;
+}
+
+export function buildHelp(root: HTMLElement, actions: HelpActions): void {
+  const touch = touchFirst();
+  const head = document.createElement("div");
+  head.className = "help-head";
+  const title = document.createElement("h2");
+  title.textContent = touch ? "Touch, keyboard and mouse" : "Keyboard, mouse and touch";
+  head.append(title, button("Close", "help-close", actions.close));
+  const keys: Rows = SHORTCUTS.map((s) => [s.label, s.description] as const);
+  const parts = touch
+    ? [...section("Touch", TOUCH_HELP), ...section("Keys", keys), ...section("Mouse", MOUSE_HELP)]
+    : [...section("Keys", keys), ...section("Mouse", MOUSE_HELP), ...section("Touch", TOUCH_HELP)];
+  const legend = button("Show the legend of the marks", "help-legend", () => {
+    actions.showLegend();
+    actions.close();
+  });
+  root.append(head, ...parts, legend);
 }

@@ -116,16 +116,23 @@ export const SHORTCUTS: readonly Shortcut[] = [
   },
 ];
 
-/** Pointer gestures, listed in the help after the keys. */
-export const POINTER_HELP: readonly (readonly [string, string])[] = [
+/** Mouse gestures, listed in the help after the keys (touch first on a touch screen: help.ts). */
+export const MOUSE_HELP: readonly (readonly [string, string])[] = [
   ["Wheel, pinch", "zoom"],
   ["Drag", "pan (edit mode: on a via point or an arrow's square, move it)"],
   ["Shift / Alt while dragging", "keep it horizontal or vertical / steps of 0.001 instead of whole numbers"],
   ["Double-click", "reset the view (edit mode: on the curve, insert a via point)"],
+];
+
+/** Touch gestures. */
+export const TOUCH_HELP: readonly (readonly [string, string])[] = [
   ["One finger", "pan (edit mode: on a via point or an arrow's square, move it)"],
   ["Two fingers", "pinch to zoom about their midpoint, and pan"],
   ["Double tap", "reset the view (edit mode: on the curve, insert a via point)"],
 ];
+
+/** Every pointer gesture, mouse then touch. */
+export const POINTER_HELP: readonly (readonly [string, string])[] = [...MOUSE_HELP, ...TOUCH_HELP];
 
 function sameKey(a: string, b: string): boolean {
   return a.length === 1 && b.length === 1 ? a.toLowerCase() === b.toLowerCase() : a === b;

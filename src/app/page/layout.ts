@@ -1,38 +1,18 @@
-// Where the loop may go on screen: the canvas minus the panels that cover its edges, when the
-// screen is wide enough to spare the room. Pure: it works on rectangles measured by the caller.
+// Where the loop may go on screen, at every window size: the largest clear rectangle of the stage
+// (clearArea.ts) among what is over it now, measured from the page. The panel is expected at its
+// place, top right, before it is built, so that the first frame is already clear of it.
 
+import type { Box } from "../../core/index.ts";
 import type { Insets, Viewport } from "../../render/index.ts";
+import { boxAspect, clearRects, insetsOf, largestClearRect, roomy, type Rect } from "./clearArea.ts";
 
 /** The panel's width in CSS pixels. */
 export const PANEL_WIDTH = 300;
 
-export interface EdgeRect {
-  readonly left: number;
-  readonly right: number;
-  readonly width: number;
-}
-
-/** The status line's height across the top. */
-const STATUS_HEIGHT = 48;
-const GAP = 8;
-
 /**
- * `panel`: the settings panel (docked right when it sits in the right half); `plots`: the plots
- * box (docked left), or null when hidden. Below 45% of the width left for the loop, neither is
- * kept clear: the loop would be a sliver.
- */
-export function stageInsets(viewport: Viewport, panel: EdgeRect, plots: EdgeRect | null): Insets {
-  const insets = { top: STATUS_HEIGHT, right: 0, bottom: 0, left: 0 };
-  if (panel.width > 0 && panel.left > viewport.width / 2) insets.right = viewport.width - panel.left + GAP;
-  if (plots !== null && plots.width > 0) insets.left = plots.right + GAP;
-  if (viewport.width - insets.left - insets.right < 0.45 * viewport.width) insets.left = insets.right = 0;
-  return insets;
-}
-
-/**
- * Phones, landscape phones and small tablets: below 720 CSS px wide or 560 high the loop gets the
- * screen; the panel and the plots are overlays that open on demand (drawer.ts). The same query
- * as the stylesheet's.
+ * Phones, landscape phones and small tablets: below 720 CSS px wide or 560 high the panel is a
+ * drawer and the plots a sheet, both over the loop and closed at first (drawer.ts). The same
+ * query as the stylesheet's.
  */
 export const COMPACT_QUERY = "(max-width: 719.98px), (max-height: 559.98px)";
 
@@ -40,44 +20,60 @@ export function isCompact(): boolean {
   return typeof matchMedia === "function" && matchMedia(COMPACT_QUERY).matches;
 }
 
-export interface EdgeBand {
-  readonly top: number;
-  readonly bottom: number;
-}
-
-/**
- * On a compact screen: the panel and the plots open over the loop, so they take no room (opening
- * them leaves the view where it is); only the status line across the top (`status`, one or two
- * lines) and the bar of buttons at the bottom (`bar`) are kept clear. Null: not shown.
- */
-export function compactInsets(viewport: Viewport, status: EdgeBand | null, bar: EdgeBand | null): Insets {
-  const top =
-    status !== null && status.bottom > status.top ? Math.min(status.bottom + GAP / 2, viewport.height / 3) : 0;
-  const bottom =
-    bar !== null && bar.bottom > bar.top ? Math.min(viewport.height - bar.top + GAP / 2, viewport.height / 3) : 0;
-  return { top: Math.max(0, top), right: 0, bottom: Math.max(0, bottom), left: 0 };
-}
-
-export interface InsetElements {
+/** What may lie over the stage. Missing ones are not on this page. */
+export interface CoverElements {
   plots: HTMLElement;
+  /** The status line; the bar of toggles ("Plots", and "Controls" on a phone). */
   status?: HTMLElement;
   compactBar?: HTMLElement;
+  /** The panel's host (the drawer on a phone), a notice, the colour legend. */
+  guiHost?: HTMLElement;
+  notice?: HTMLElement;
+  colourLegend?: HTMLElement;
+}
+
+/** An element's box when it is rendered and not empty, else null. */
+function shown(el: HTMLElement | undefined): Rect | null {
+  if (el === undefined || el.getClientRects().length === 0) return null;
+  const r = el.getBoundingClientRect();
+  return r.width > 0 && r.height > 0 ? r : null;
 }
 
 /**
- * What the app's view keeps clear: at phone sizes the status line and the bar of buttons (the
- * drawer and the plots open over the loop, and the view stays when they do); else the panel,
- * where it is or, before it exists, where it is going to be (top right, PANEL_WIDTH wide), and
- * the plots when shown.
+ * The boxes over the stage now. Before the panel is built (`panelBuilt` false) on a wide screen,
+ * where it is going to be: the right PANEL_WIDTH, the full height (its most).
  */
-export function appInsets(
-  viewport: Viewport,
-  el: InsetElements,
-  panel: HTMLElement | null,
-  showPlots: boolean,
-): Insets {
-  const rect = (e?: HTMLElement | null) => e?.getBoundingClientRect() ?? null;
-  if (isCompact()) return compactInsets(viewport, rect(el.status), rect(el.compactBar));
-  const box = rect(panel) ?? { width: PANEL_WIDTH, left: viewport.width - PANEL_WIDTH, right: viewport.width };
-  return stageInsets(viewport, box, showPlots ? rect(el.plots) : null);
+export function coversOf(viewport: Viewport, el: CoverElements, panelBuilt: boolean): Rect[] {
+  const boxes = [el.status, el.compactBar, el.plots, el.notice, el.colourLegend].map(shown);
+  const panel =
+    panelBuilt || isCompact()
+      ? shown(el.guiHost)
+      : { left: viewport.width - PANEL_WIDTH, top: 0, right: viewport.width, bottom: viewport.height };
+  return [...boxes, panel].filter((r): r is Rect => r !== null);
+}
+
+/**
+ * What the view keeps clear to frame `box`: all but the clear rectangle that shows it largest.
+ * Nothing when the covers leave no rectangle at all.
+ */
+export function appInsets(viewport: Viewport, el: CoverElements, panelBuilt: boolean, box: Box): Insets {
+  const rects = clearRects(viewport, coversOf(viewport, el, panelBuilt));
+  return insetsOf(viewport, largestClearRect(rects, boxAspect(box.maxX - box.minX, box.maxY - box.minY)));
+}
+
+/** Whether the layout as it is leaves a clear rectangle of a third of the window each way. */
+export function hasRoom(viewport: Viewport, el: CoverElements, panelBuilt: boolean): boolean {
+  return roomy(clearRects(viewport, coversOf(viewport, el, panelBuilt)), viewport);
+}
+
+/**
+ * Calls `changed` whenever one of the covers changes size, opens or closes (a fold, a drawer, a
+ * notice, the legend, lil-gui's folders): an automatic view then refits into what is left.
+ * Returns a function that stops.
+ */
+export function observeCovers(el: CoverElements, changed: () => void): () => void {
+  const observer = new ResizeObserver(() => changed());
+  for (const e of [el.status, el.compactBar, el.plots, el.guiHost, el.notice, el.colourLegend])
+    if (e !== undefined) observer.observe(e);
+  return () => observer.disconnect();
 }

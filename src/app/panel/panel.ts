@@ -1,14 +1,16 @@
 // The lil-gui panel. lil-gui binds to plain field objects that belong to the panel; a change
 // goes out as a command to the document store, a patch to the view settings or a call to the
-// playback, and the fields are refreshed from those when they change. Number fields have no
-// lil-gui min/max on purpose: lil-gui would clamp silently, while the store corrects with a
-// sentence the user sees.
+// playback, and the fields are refreshed from those when they change. Every number field is
+// read by one rule (page/numberField.ts): out of range, the nearest allowed value with a
+// sentence naming the range; not a number, nothing changes, also said.
 
 import GUI, { type Controller, type NumberController } from "lil-gui";
-import { LIMITS, PARAM_SPECS, describeRange, type ContourParams } from "../../core/index.ts";
-import { isDecimalNumber } from "../../core/internal.ts";
+import { LIMITS, type ContourParams } from "../../core/index.ts";
 import { SPEED_RANGE, type DisplayOptions, type Pacing, type Playback } from "../../render/index.ts";
 import { TableFields, type TableFieldsHost } from "./tableFields.ts";
+import { ContourFields } from "./contourFields.ts";
+import { bindNumberField } from "../page/numberField.ts";
+import { deviceWords } from "../page/device.ts";
 import type { EditMode } from "../edit/editMode.ts";
 import type { ExportActions } from "../files/exportActions.ts";
 import { addMorphFields, type MorphFieldsHost } from "../morph/morphFields.ts";
@@ -41,6 +43,11 @@ export interface PanelHost extends TableFieldsHost, MorphFieldsHost {
   embed(): void;
   message(text: string): void;
 }
+
+/** The curve's width in CSS px. */
+const LINE_WIDTH = { label: "line width", min: 0.5, max: 6 } as const;
+/** The evenly spaced CSV's points (the export's own limit). */
+const CSV_COUNT = { label: "evenly spaced m", min: 1, max: 100_000, integer: true } as const;
 
 function hint(folder: GUI, text: string): void {
   const p = document.createElement("p");
@@ -75,8 +82,12 @@ export class Panel {
   private readonly tController: Controller;
   private readonly undoController: Controller;
   private readonly redoController: Controller;
+  /** Delete and re-randomise name the via point they act on. */
+  private readonly deleteController: Controller;
+  private readonly rerandomiseController: Controller;
   private readonly unsubscribe: (() => void)[];
   private readonly tables: TableFields;
+  private readonly contour: ContourFields;
 
   constructor(
     container: HTMLElement,
@@ -109,26 +120,8 @@ export class Panel {
     };
 
     const contour = this.gui.addFolder("Contour (seed document's constants)");
-    for (const spec of PARAM_SPECS) {
-      const c = contour.add(this.params, spec.name).name(spec.seedName);
-      c.domElement.title = `${spec.description} (URL key ${spec.key}; ${describeRange(spec)}, default ${spec.default})`;
-      // Arrow keys and drags move whole numbers; "false": do not snap typed values silently.
-      if (spec.integer) (c as NumberController).step(1, false);
-      // Typing applies the nearest valid value at once; its sentence waits for the typing to end.
-      c.onChange((value: number) => store.dispatch({ type: "setParam", name: spec.name, value }, false));
-      c.onFinishChange((value: number) => this.say(store.dispatch({ type: "setParam", name: spec.name, value })));
-      const input = (c as unknown as { $input?: HTMLInputElement }).$input;
-      input?.addEventListener("change", () => {
-        if (!isDecimalNumber(input.value)) {
-          const kept = store.document.params[spec.name];
-          host.message(
-            `${spec.seedName}: ${JSON.stringify(input.value.slice(0, 20))} is not a number; keeping ${kept}`,
-          );
-          c.updateDisplay();
-        }
-      });
-      this.controllers.push(c);
-    }
+    this.contour = new ContourFields(contour, this.params, host);
+    this.controllers.push(...this.contour.controllers);
 
     const seed = this.gui.addFolder("Seed");
     const seedController = seed
@@ -151,23 +144,36 @@ export class Panel {
         .name("Edit mode (E)")
         .onChange(() => host.edit.toggle()),
     );
-    edit.add(buttons, "deletePoint").name("Delete point (Del)");
-    edit.add(buttons, "rerandomise").name("Re-randomise point (R)");
+    this.deleteController = edit.add(buttons, "deletePoint").name("Delete point (Del)");
+    this.rerandomiseController = edit.add(buttons, "rerandomise").name("Re-randomise point (R)");
     edit.add(buttons, "reset").name("Reset to seed");
-    hint(
-      edit,
-      "Drag a via point, or the squares at the ends of its v and a arrows. Shift: straight; Alt: 0.001 steps. Double-click the curve to insert a point. Values: the via-point table under the plots.",
-    );
+    hint(edit, deviceWords().editHint);
 
     const anim = this.gui.addFolder("Animation");
     this.playController = anim.add(buttons, "play");
-    const speed = anim.add(this.playback, "speed", SPEED_RANGE.min, SPEED_RANGE.max, 0.05);
+    // Steps for the slider and the arrow keys only ("false"): typed values are not snapped silently.
+    const speed = (anim.add(this.playback, "speed", SPEED_RANGE.min, SPEED_RANGE.max) as NumberController).step(
+      0.05,
+      false,
+    );
     speed.name("speed (laps / 12 s)").onChange((v: number) => (host.playback.speed = v));
+    bindNumberField(speed, {
+      rule: () => ({ label: "speed (laps / 12 s)", min: SPEED_RANGE.min, max: SPEED_RANGE.max }),
+      current: () => host.playback.speed,
+      apply: (v) => (host.playback.speed = v),
+      message: (text) => host.message(text),
+    });
     this.tController = anim
       .add(this.playback, "t", 0, 1, 0.001)
       .name("t")
       .decimals(2)
       .onChange((v: number) => host.scrub(v));
+    bindNumberField(this.tController, {
+      rule: () => ({ label: "t", min: 0, max: host.period() }),
+      current: () => host.playback.t,
+      apply: (v) => host.scrub(v),
+      message: (text) => host.message(text),
+    });
     const pacings = { "by t (real, uneven speed)": "time", "by arc length (constant speed)": "length" };
     anim
       .add(this.playback, "pacing", pacings)
@@ -203,11 +209,18 @@ export class Panel {
           .onChange((on: boolean) => setDisplay({ [flag]: on })),
       );
     }
+    const lineWidth = (display.add(this.display, "lineWidth", LINE_WIDTH.min, LINE_WIDTH.max) as NumberController)
+      .step(0.25, false)
+      .name(LINE_WIDTH.label)
+      .onChange((lineWidth: number) => setDisplay({ lineWidth }));
+    bindNumberField(lineWidth, {
+      rule: () => LINE_WIDTH,
+      current: () => settings.current.display.lineWidth,
+      apply: (lineWidth) => setDisplay({ lineWidth }),
+      message: (text) => host.message(text),
+    });
     this.controllers.push(
-      display
-        .add(this.display, "lineWidth", 0.5, 6, 0.25)
-        .name("line width")
-        .onChange((lineWidth: number) => setDisplay({ lineWidth })),
+      lineWidth,
       display
         .add(this.view, "showPlots")
         .name("plots and coefficients")
@@ -223,16 +236,17 @@ export class Panel {
     exp.add(buttons, "svg").name("Export SVG");
     exp.add(buttons, "json").name("Export JSON");
     exp.add(buttons, "csv").name("Export CSV");
-    exp.add(buttons, "open").name("Open JSON…");
+    exp.add(buttons, "open").name("Open file…");
     this.controllers.push(
       exp
         .add(this.view, "csvKind", { "random points": "random", "evenly spaced points": "even" })
         .name("CSV points")
         .onChange((csvKind: ViewSettings["csvKind"]) => settings.update({ csvKind })),
+      this.csvCountField(exp),
       exp
-        .add(this.view, "csvCount", 1, 100_000, 1)
-        .name("evenly spaced m")
-        .onChange((csvCount: number) => settings.update({ csvCount })),
+        .add(this.view, "csvLink")
+        .name("CSV with link")
+        .onChange((csvLink: boolean) => settings.update({ csvLink })),
     );
     addRecordFolder(this.gui.addFolder("Record").close(), host.record);
     const analysis = this.gui.addFolder("Analysis").close();
@@ -243,7 +257,7 @@ export class Panel {
     );
     hint(
       exp,
-      `PNG: the canvas at device resolution. ${SVG_HINT}. JSON: the whole state, identical for the same link; Open JSON… (or drop a file on the page) reads one back. CSV: x, y, t, s.`,
+      `PNG: the canvas at device resolution. ${SVG_HINT}. JSON: the whole state, identical for the same link. Every file carries its loop: Open file… (or drop a file on the page) reads a JSON, SVG, PNG, WebM, MP4, GIF or linked CSV back. CSV: x, y, t, s.`,
     );
 
     // Mid-typing changes are the panel's own echo: refreshing then would rewrite the field being typed in.
@@ -256,6 +270,21 @@ export class Panel {
     this.setPeriod(1);
     this.syncPlaying();
     this.refresh();
+  }
+
+  private csvCountField(folder: GUI): Controller {
+    const { settings } = this.host;
+    const c = (folder.add(this.view, "csvCount", CSV_COUNT.min, CSV_COUNT.max) as NumberController)
+      .step(1, false)
+      .name(CSV_COUNT.label)
+      .onChange((csvCount: number) => settings.update({ csvCount }));
+    bindNumberField(c, {
+      rule: () => CSV_COUNT,
+      current: () => settings.current.csvCount,
+      apply: (csvCount) => settings.update({ csvCount }),
+      message: (text) => this.host.message(text),
+    });
+    return c;
   }
 
   private say(notes: readonly string[]): void {
@@ -271,15 +300,18 @@ export class Panel {
     Object.assign(this.view, settings.current);
     for (const c of this.controllers) c.updateDisplay();
     this.tables.refresh();
+    this.contour.refresh();
     this.undoController.enable(store.canUndo);
     this.redoController.enable(store.canRedo);
+    // The point they act on, by number: a keyboard user knows which one goes before pressing.
+    const selected = settings.current.editing ? settings.current.selected : null;
+    const which = selected === null ? "point" : `point ${selected}`;
+    this.deleteController.name(`Delete ${which} (Del)`);
+    this.rerandomiseController.name(`Re-randomise ${which} (R)`);
   }
 
   setPeriod(period: number): void {
-    this.tController
-      .min(0)
-      .max(period)
-      .step(period / 10_000);
+    (this.tController.min(0).max(period) as NumberController).step(period / 10_000, false);
     this.updateTime();
   }
 

@@ -1,10 +1,12 @@
-// The panel's fields for the table exports and the lap duration. Like the parameter fields they
-// have no lil-gui min/max (which would clamp silently): a value out of range is refused with a
-// sentence naming it and the range, and the field shows the value still in use.
+// The panel's fields for the table exports and the lap duration, each a number field under the
+// panel's one rule (page/numberField.ts): a value out of range becomes the nearest allowed one
+// with a sentence naming the range, text that is no number changes nothing (said too), and the
+// field shows the value in use.
 
 import type GUI from "lil-gui";
 import type { Controller } from "lil-gui";
-import { isDecimalNumber } from "../../core/internal.ts";
+import type { NumberRule } from "../../core/internal.ts";
+import { bindNumberField } from "../page/numberField.ts";
 import type { ExportActions } from "../files/exportActions.ts";
 import type { Settings } from "../store/settings.ts";
 import type { TableSettings, ViewSettings } from "../store/viewSettings.ts";
@@ -17,34 +19,11 @@ export interface TableFieldsHost {
   readonly exports: Pick<ExportActions, "trajectoryCSV" | "trajectoryJSON" | "coefficientCSV" | "plotterSVG">;
 }
 
-interface NumberRule {
-  label: string;
-  min: number;
-  max: number;
-  integer?: boolean;
-}
-
 // Core samples up to 10^7 rows, but a file built in a tab holds every row in memory at once
 // (about 220 bytes each as CSV): a million rows is about 220 MB, as far as a page should go.
 export const TRAJECTORY_ROWS = { label: "rows", min: 1, max: 1_000_000, integer: true } as const;
 const MARGIN = { label: "margin (mm)", min: 0, max: 200 } as const;
 const STROKE = { label: "pen width (mm)", min: 0.01, max: 10 } as const;
-
-function rangeText(rule: NumberRule): string {
-  const kind = rule.integer ? "a whole number" : "a number";
-  return `${kind} from ${rule.min} to ${rule.max}`;
-}
-
-/** The problem with `value` under `rule`, or null when it may be used. */
-export function numberProblem(value: unknown, rule: NumberRule): string | null {
-  const ok =
-    typeof value === "number" &&
-    Number.isFinite(value) &&
-    value >= rule.min &&
-    value <= rule.max &&
-    (!rule.integer || Number.isInteger(value));
-  return ok ? null : `${rule.label} must be ${rangeText(rule)}, got ${String(value)}`;
-}
 
 /** The rule for a lap duration on a loop of period n·T (core's range, computed as core does: n·T / 1e9 … n·T · 1e9). */
 export function lapRule(period: number): NumberRule {
@@ -92,7 +71,7 @@ export class TableFields {
           "by time (t evenly spaced)": "time",
           "by arc length (s evenly spaced)": "length",
         })
-        .name("rows")
+        .name("rows spaced")
         .onChange((trajectoryBy: TableSettings["trajectoryBy"]) => this.set({ trajectoryBy })),
     );
     exp.add(actions, "coefficients").name("Export coefficients CSV");
@@ -142,19 +121,7 @@ export class TableFields {
     apply: (value: number) => void,
   ): void {
     const c = folder.add(this.fields, key).name(rule().label);
-    c.domElement.title = rangeText(rule());
-    const input = (c as unknown as { $input?: HTMLInputElement }).$input;
-    c.onFinishChange((value: number) => {
-      const typed = input?.value ?? String(value);
-      const problem = isDecimalNumber(typed.trim())
-        ? numberProblem(value, rule())
-        : `${rule().label} must be ${rangeText(rule())}, got ${JSON.stringify(typed.slice(0, 20))}`;
-      if (problem === null) apply(value);
-      else {
-        this.host.message(`${problem}; keeping ${this.kept(key)}`);
-        this.refresh();
-      }
-    });
+    bindNumberField(c, { rule, current: () => this.kept(key), apply, message: (text) => this.host.message(text) });
     this.controllers.push(c);
   }
 

@@ -70,6 +70,7 @@ export class RecordActions {
       theme: stage.theme,
       speed: playback.speed,
       pacing: playback.pacing,
+      linkBase: location.href,
       ...this.choice,
     };
   }

@@ -37,6 +37,9 @@ export interface Framing {
 /** How often the plots follow a drag (ms): about ten times a second. */
 const PLOT_DRAG_MS = 100;
 
+/** A plot redraw dearer than this (ms) would make a drag's frames uneven: the plots wait for its end. */
+const LIVE_PLOT_MS = 8;
+
 /** Loop margin around the fitted box, as a fraction of its size. */
 const FIT_MARGIN = 0.05;
 
@@ -45,6 +48,10 @@ export class Stage implements ViewControl {
   readonly plots: PlotsPanel;
   private view: View = { cx: 0, cy: 0, scale: 1 };
   private followsLoop = true;
+  /** A drag under way: an automatic view holds still until it ends (holdView). */
+  private held = false;
+  /** The loop shown is a passing frame (a morph's): the plots wait for the morph's end. */
+  private passing = false;
   private currentTheme: Theme;
   private framesDrawn = 0;
   private plotted: Scene | null = null;
@@ -87,9 +94,26 @@ export class Stage implements ViewControl {
     this.followsLoop = true;
   }
 
-  /** Refits the view when it follows the loop. */
+  /**
+   * While a via point or a handle is dragged the view holds still, even one that follows the
+   * loop: refitted at every step, the same mouse step would mean more world units each time and
+   * the grabbed mark would run from the cursor. It catches up when the drag ends.
+   */
+  holdView(hold: boolean): void {
+    this.held = hold;
+    if (hold) return;
+    this.refit();
+    this.requestDraw();
+  }
+
+  /** A morph under way (true) or over: its frames pass by, and the plots keep to their own pace. */
+  setPassing(passing: boolean): void {
+    this.passing = passing;
+  }
+
+  /** Refits the view when it follows the loop (not while it is held for a drag). */
   refit(): void {
-    if (!this.followsLoop) return;
+    if (!this.followsLoop || this.held) return;
     const viewport = this.painter.getViewport();
     this.view = fitView(this.framing.box(), viewport, FIT_MARGIN, this.framing.insets(viewport));
   }
@@ -116,7 +140,11 @@ export class Stage implements ViewControl {
       const shown = this.plotScene(scene, edit);
       const started = performance.now();
       this.plots.draw(shown.scene, t, unshifted, this.currentTheme);
-      if (shown.fresh) this.plotCost = performance.now() - started;
+      if (shown.fresh) {
+        // Rasterized now, to count what they truly cost (the same work, done at this frame's end anyway).
+        this.plots.painter.ctx.getImageData(0, 0, 1, 1);
+        this.plotCost = performance.now() - started;
+      }
     }
     if (this.framesDrawn++ === 0) performance.mark("quintic:first-frame");
   }
@@ -124,12 +152,16 @@ export class Stage implements ViewControl {
   /**
    * The loop the plots show. During a drag they follow at most every PLOT_DRAG_MS, or four times
    * what redrawing them took, whichever is longer: their curves cost more than the canvas's whole
-   * drag frame in a software rasterizer. The drag's end (no live edit) brings them up to date.
+   * drag frame in a software rasterizer; when one redraw costs more than LIVE_PLOT_MS (a large
+   * loop) they wait for the drag's end, which brings them up to date.
+   * A morph's frames are on screen for a fraction of a second each: the plots keep the loop they
+   * show (its cursor still moving) until the morph is over.
    */
   private plotScene(scene: Scene, edit: EditOverlay | null): { scene: Scene; fresh: boolean } {
     const now = performance.now();
     const wait = Math.max(PLOT_DRAG_MS, 4 * this.plotCost);
-    if (edit?.live && this.plotted !== null && now - this.plottedAt < wait)
+    if (this.passing && this.plotted !== null) return { scene: this.plotted, fresh: false };
+    if (edit?.live && this.plotted !== null && (this.plotCost > LIVE_PLOT_MS || now - this.plottedAt < wait))
       return { scene: this.plotted, fresh: false };
     const fresh = this.plotted !== scene;
     if (fresh) {

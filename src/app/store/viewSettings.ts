@@ -30,6 +30,8 @@ export interface ViewSettings {
   unshifted: boolean;
   csvKind: CsvKind;
   csvCount: number;
+  /** The CSV tables begin with a `# quintic-loops: <link>` line (off: SPEC's tables, header first). */
+  csvLink: boolean;
   /** Edit mode: via points are handles. */
   editing: boolean;
   /** The selected via point in edit mode, or null. */
@@ -45,6 +47,7 @@ export function initialViewSettings(): ViewSettings {
     unshifted: false,
     csvKind: "random",
     csvCount: 200,
+    csvLink: false,
     editing: false,
     selected: null,
     tables: Object.freeze({

@@ -16,9 +16,11 @@
 // Why it is the curve's count: each edge's arc lies within e_k = h²·max|P''|/8 of its chord (the
 // flattening bound), so chords farther apart than e_a + e_b hold disjoint arcs. A close pair is
 // settled when its chords cross with every endpoint more than e_a + e_b from the other chord's
-// line, and are transversal, |sin θ| > 8e_a/|a| + 8e_b/|b| (more than the arcs can turn): then
-// each arc runs from one side of the other's tube to the other, so the arcs meet, and arcs with
-// disjoint cones of tangents meet at most once, as the chords do. Every other close pair is
+// line, and are transversal, |sin θ| > τ_a + τ_b, τ a bound on |sin| of the angle between an
+// arc's tangents and its chord (loopPolyline.ts's chordTurn, from the parts of P'' across and
+// along the chord, so that a near-stall's acceleration along the path does not count as turning):
+// then each arc runs from one side of the other's tube to the other, so the arcs meet, and arcs
+// with disjoint cones of tangents meet at most once, as the chords do. Every other close pair is
 // unsettled: its edges are cut in four (errors fall 16-fold) and looked at again, until settled
 // or below FLOOR_TOLERANCE. Near-tangent crossings (down to about 1e-3 radian) and near misses
 // settle in a few rounds; what cannot (an exact tangency, a crossing within rounding of a
@@ -33,13 +35,32 @@
 
 import type { ContourData } from "../contour/contourData.ts";
 import { EdgeGrid } from "./edgeGrid.ts";
-import { cutEdges, edgeErrors, edgeErrorsAfterCut, flattenLoop, type LoopPolyline } from "./loopPolyline.ts";
-import { orientation } from "../math/predicates.ts";
+import {
+  cutEdges,
+  edgeErrors,
+  edgeErrorsAfterCut,
+  edgeTurns,
+  edgeTurnsAfterCut,
+  flattenLoop,
+  type LoopPolyline,
+} from "./loopPolyline.ts";
+import { edgesCross } from "./edgeRule.ts";
+
+export { edgesCross };
 
 /** First flattening, relative to the loop's size: coarse, as close pairs are refined anyway. */
 const INITIAL_TOLERANCE = 1e-4;
-/** Unsettled edges are cut until their error bound is below this, relative to the loop's size. */
-const FLOOR_TOLERANCE = 1e-9;
+/**
+ * Unsettled edges are cut until their error bound is below this many times the rounding slack
+ * of the vertices (refine's `slack`, 1e-12 of the largest coordinate): below it the tubes are
+ * the slack's, and cutting further changes nothing. A floor well above rounding (it was 1e-9 of
+ * the loop's size) leaves whole features unseen: beside a near-stall the loop can make a loop of
+ * its own 4e-6 long and 1e-8 wide (measured, at speed 7e-5), and two branches crossing at a small
+ * angle there stay within each other's tubes.
+ */
+const FLOOR_SLACKS = 4;
+/** Nor is an edge cut once shorter than this many slacks (see cuttable). */
+const SHORTEST = 256;
 /** Beyond this many the loop is a scribble: counting stops (and the pairs list stays small). */
 export const MAX_CROSSINGS = 100_000;
 /** A safety net: the floor ends refinement within 6 rounds. */
@@ -47,65 +68,19 @@ const MAX_ROUNDS = 16;
 /** Root pairs are found with tubes this much wider, so that they hold every descendant pair. */
 const ROOT_REACH = 1.5;
 
-/** The side of the path q → v → r that point p is on: +1 left, −1 right, 0 along it (near v). */
-function sideOfPath(x: Float64Array, y: Float64Array, q: number, v: number, r: number, p: number): number {
-  const before = orientation(x[q], y[q], x[v], y[v], x[p], y[p]);
-  const after = orientation(x[v], y[v], x[r], y[r], x[p], y[p]);
-  if (before === 0 || after === 0) return 0;
-  const turn = orientation(x[q], y[q], x[v], y[v], x[r], y[r]);
-  // Left of a left turn is inside both half-planes; left of a right turn, inside either.
-  if (turn > 0) return before > 0 && after > 0 ? 1 : -1;
-  if (turn < 0) return before > 0 || after > 0 ? 1 : -1;
-  return before;
-}
-
-/** Whether p, on the line of the segment a → b, lies strictly between its ends. */
-function between(x: Float64Array, y: Float64Array, a: number, b: number, p: number): boolean {
-  const along = Math.abs(x[b] - x[a]) >= Math.abs(y[b] - y[a]) ? x : y;
-  return (along[p] - along[a]) * (along[p] - along[b]) < 0;
-}
-
-/**
- * Whether edges i and j (not sharing a vertex) of the closed polyline x, y of M vertices cross
- * by the rule in the header, properly or at a contact that their starts own: exact, and the same
- * for (i, j) and (j, i).
- */
-export function edgesCross(x: Float64Array, y: Float64Array, M: number, i: number, j: number): boolean {
-  const i0 = i > 0 ? i - 1 : M - 1;
-  const i1 = i + 1 < M ? i + 1 : 0;
-  const j0 = j > 0 ? j - 1 : M - 1;
-  const j1 = j + 1 < M ? j + 1 : 0;
-  // Contacts: a shared start, or one's start inside the other (their ends belong to later pairs).
-  if (x[i] === x[j] && y[i] === y[j]) {
-    return sideOfPath(x, y, i0, i, i1, j0) * sideOfPath(x, y, i0, i, i1, j1) < 0;
-  }
-  // A start inside the other edge lies on its line: c and a, needed below anyway, come first.
-  const c = orientation(x[j], y[j], x[j1], y[j1], x[i], y[i]);
-  if (c === 0 && between(x, y, j, j1, i)) {
-    return sideOfPath(x, y, i0, i, i1, j) * sideOfPath(x, y, i0, i, i1, j1) < 0;
-  }
-  const a = orientation(x[i], y[i], x[i1], y[i1], x[j], y[j]);
-  if (a === 0 && between(x, y, i, i1, j)) {
-    return sideOfPath(x, y, j0, j, j1, i) * sideOfPath(x, y, j0, j, j1, i1) < 0;
-  }
-  if (a === 0 || c === 0) return false;
-  const b = orientation(x[i], y[i], x[i1], y[i1], x[j1], y[j1]);
-  if (b === 0 || a === b) return false;
-  const d = orientation(x[j], y[j], x[j1], y[j1], x[i1], y[i1]);
-  return d !== 0 && c !== d;
-}
-
-/** The polyline the count is made on, with each edge's chord error bound. */
+/** The polyline the count is made on, with each edge's chord error bound and turn bound. */
 export interface CrossingPolyline {
   readonly count: number;
   readonly x: Float64Array;
   readonly y: Float64Array;
   readonly error: Float64Array;
+  /** A bound on |sin| of the angle between the arc's tangents and its chord (loopPolyline.ts). */
+  readonly turn: Float64Array;
 }
 
-/** |sin θ| of edges a and b above what their arcs can turn (8e/length each). */
+/** |sin θ| of edges a and b above what their arcs can turn away from their chords. */
 function transversal(c: CrossingPolyline, a: number, b: number): boolean {
-  const { x, y, count: M, error } = c;
+  const { x, y, count: M, turn } = c;
   const a1 = a + 1 < M ? a + 1 : 0;
   const b1 = b + 1 < M ? b + 1 : 0;
   const ux = x[a1] - x[a],
@@ -114,7 +89,7 @@ function transversal(c: CrossingPolyline, a: number, b: number): boolean {
     vy = y[b1] - y[b];
   const la = Math.sqrt(ux * ux + uy * uy);
   const lb = Math.sqrt(vx * vx + vy * vy);
-  return Math.abs(ux * vy - uy * vx) / (la * lb) > (8 * error[a]) / la + (8 * error[b]) / lb;
+  return Math.abs(ux * vy - uy * vx) / (la * lb) > turn[a] + turn[b];
 }
 
 /**
@@ -146,6 +121,20 @@ interface Round {
   readonly marked: Uint8Array;
   /** Crossing pairs, as a·M + b. */
   readonly found: number[];
+}
+
+/**
+ * Whether an unsettled edge is cut again: while its error is above the floor and it is long
+ * against the slack (its turn bound holds 2·slack/length: a shorter edge could no longer be
+ * transversal to anything, and a crossing found on its parent would be lost).
+ */
+function cuttable(r: Round, k: number): boolean {
+  if (!(r.c.error[k] > r.floor)) return false;
+  const { x, y, count: M } = r.c;
+  const k1 = k + 1 < M ? k + 1 : 0;
+  const dx = x[k1] - x[k];
+  const dy = y[k1] - y[k];
+  return dx * dx + dy * dy > SHORTEST * SHORTEST * r.slack * r.slack;
 }
 
 /** Tests one pair a < b: records it if it counts, marks its edges if it is unsettled. */
@@ -196,8 +185,8 @@ function testPair(r: Round, a: number, b: number): void {
       return;
     }
   }
-  if (error[a] > r.floor) r.marked[a] = 1;
-  if (error[b] > r.floor) r.marked[b] = 1;
+  if (cuttable(r, a)) r.marked[a] = 1;
+  if (cuttable(r, b)) r.marked[b] = 1;
 }
 
 /** Roots that came within ROOT_REACH tubes of each other, as adjacency lists (compressed rows). */
@@ -350,10 +339,11 @@ function refine(data: ContourData): { polyline: CrossingPolyline; crossings: num
   // Crossing pairs (a·M + b) between edges no round has cut since.
   let pairs: number[] = [];
   let error = edgeErrors(data, p);
+  let turn = edgeTurns(data, p);
   for (let round = 0; ; round++) {
-    const c = { count: p.count, x: p.x, y: p.y, error };
+    const c = { count: p.count, x: p.x, y: p.y, error, turn };
     if (!(size > 0) || p.count < 4) return { polyline: c, crossings: 0 };
-    const r: Round = { c, slack, floor: FLOOR_TOLERANCE * size, marked: new Uint8Array(p.count), found: pairs };
+    const r: Round = { c, slack, floor: FLOOR_SLACKS * slack, marked: new Uint8Array(p.count), found: pairs };
     if (roots === null || fresh === null) roots = firstRound(r);
     else if (countOnes(fresh) > p.count / 8) gridRound(r, fresh);
     else laterRound(r, p, fresh, roots, rootCount);
@@ -375,6 +365,7 @@ function refine(data: ContourData): { polyline: CrossingPolyline; crossings: num
     }
     pairs = kept;
     error = edgeErrorsAfterCut(data, cut, error);
+    turn = edgeTurnsAfterCut(data, cut, turn);
     p = cut.polyline;
     fresh = cut.fresh;
   }

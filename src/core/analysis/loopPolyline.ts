@@ -81,6 +81,84 @@ function chordError(coef: Float64Array, i: number, a: number, b: number): number
   return (h * h * Math.sqrt(bx * bx + by * by)) / 8;
 }
 
+// Scratch for chordTurn: the quintic's coefficients across and along a chord.
+const turnScratch = new Float64Array(12);
+
+/**
+ * A bound on how far a vertex of segment i can be from the curve: Horner's rule in w ∈ [0, 1]
+ * errs by at most about 10 ulps of Σ|c_k| (Higham's γ_2n), taken four times over.
+ */
+function vertexRounding(coef: Float64Array, o: number): number {
+  let sum = 0;
+  for (let j = 0; j < 6; j++) sum += Math.abs(coef[o + j]) + Math.abs(coef[o + 6 + j]);
+  return 4e-15 * sum;
+}
+
+/**
+ * A bound on |sin| of the angle between the tangent of the arc over [a, b] of segment i and its
+ * computed chord (dx, dy), whose ends are within δ (vertexRounding) of the curve's. With u the
+ * chord's direction, f = (P − P(a))·u⊥ and g = (P − P(a))·u: f' vanishes somewhere up to 2δ/h
+ * and g' reaches (l − 2δ)/h, each moving by at most h·max|f''|, h·max|g''| over the edge, so
+ * |sin| ≤ (2δ + h²·max|f''|) / (l − 2δ − h²·max|g''|). The components of P'' across and along
+ * the chord count separately because near a stall the acceleration runs along the path and is
+ * large against the speed: |P''| as a whole (what the chord error uses) then promises a turn
+ * hundreds of times the real one, and a crossing at a small angle beside a near-stall was left
+ * unsettled and dropped. The 2δ term keeps a stretch the loop runs along twice from crossing by
+ * rounding. Infinity when the arc may turn back.
+ */
+function chordTurn(coef: Float64Array, i: number, a: number, b: number, dx: number, dy: number): number {
+  const o = i * SEGMENT_STRIDE;
+  const l = Math.sqrt(dx * dx + dy * dy);
+  if (!(l > 0)) return Infinity;
+  const ux = dx / l;
+  const uy = dy / l;
+  const c = turnScratch;
+  for (let j = 2; j < 6; j++) {
+    c[j] = coef[o + j] * uy - coef[o + 6 + j] * ux;
+    c[6 + j] = coef[o + j] * ux + coef[o + 6 + j] * uy;
+  }
+  const h = b - a;
+  const m = 0.5 * (a + b);
+  // The rounding of the two combinations above: far below 1e-14 of the axes' own bounds.
+  const pad = 1e-14 * (secondDerivativeBound(coef, o, m, 0.5 * h) + secondDerivativeBound(coef, o + 6, m, 0.5 * h));
+  const across = h * h * (secondDerivativeBound(c, 0, m, 0.5 * h) + pad);
+  const along = h * h * (secondDerivativeBound(c, 6, m, 0.5 * h) + pad);
+  const delta = vertexRounding(coef, o);
+  const room = l - 2 * delta - along;
+  return room > 0 ? (2 * delta + across) / room : Infinity;
+}
+
+/** Each edge's turn bound (chordTurn), its chord taken from the polyline's own vertices. */
+export function edgeTurns(data: ContourData, p: LoopPolyline): Float64Array {
+  const turn = new Float64Array(p.count);
+  for (let k = 0; k < p.count; k++) turn[k] = edgeTurn(data, p, k);
+  return turn;
+}
+
+function edgeTurn(data: ContourData, p: LoopPolyline, k: number): number {
+  const k1 = k + 1 < p.count ? k + 1 : 0;
+  return chordTurn(data.coef, p.segment[k], p.w[k], endW(p, k), p.x[k1] - p.x[k], p.y[k1] - p.y[k]);
+}
+
+/**
+ * Each edge's turn bound after a cut: kept from before for an edge the cut left as it was (as
+ * edgeErrorsAfterCut keeps its error), computed for the others.
+ */
+export function edgeTurnsAfterCut(data: ContourData, cut: Cut, before: Float64Array): Float64Array {
+  const p = cut.polyline;
+  const { fresh, origin } = cut;
+  const M = p.count;
+  const previous = before.length;
+  const turn = new Float64Array(M);
+  for (let k = 0; k < M; k++) {
+    const o = origin[k];
+    const next = origin[k + 1 < M ? k + 1 : 0];
+    if (fresh[k] === 0 && o >= 0 && next === (o + 1 < previous ? o + 1 : 0)) turn[k] = before[o];
+    else turn[k] = edgeTurn(data, p, k);
+  }
+  return turn;
+}
+
 /** Each edge's chord error bound: its arc lies within this of its chord. */
 export function edgeErrors(data: ContourData, p: LoopPolyline): Float64Array {
   const error = new Float64Array(p.count);

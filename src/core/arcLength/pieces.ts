@@ -33,7 +33,7 @@ import {
 import { coordinatePolynomial, SEGMENT_STRIDE, type Segments } from "../spline/segments.ts";
 import { arcScale, MAX_DEPTH, QUADRATURE_TOLERANCE, SpeedIntegrand } from "./speed.ts";
 
-/** Error of the inverse at σ = ¼, ½, ¾ of a piece, in s, relative to L (SPEC.md promises 1e-9). */
+/** Error of the inverse at σ = ¼, ½, ¾ of a piece, in s, relative to L (docs/format.md promises 1e-9). */
 const INVERSE_TOLERANCE = 1e-10;
 // A lap shorter than about 1e-298 (via points typed as subnormals) would get a tolerance that
 // underflows to 0, which no piece can meet: every piece would halve to MAX_DEPTH. Lengths that

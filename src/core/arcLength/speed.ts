@@ -16,7 +16,7 @@ const GAUSS_WEIGHTS = Float64Array.from(GAUSS_W);
 
 /**
  * Kronrod–Gauss disagreement allowed on a piece, relative to the piece's own length: then every
- * partial sum, and so lengthAt, is accurate relative to its value, however short (SPEC: 1e-10).
+ * partial sum, and so lengthAt, is accurate relative to its value, however short (docs/format.md: 1e-10).
  */
 export const QUADRATURE_TOLERANCE = 1e-10;
 /** Halvings of [0, 1] before w runs out of bits (52): no refinement goes deeper. */

@@ -7,8 +7,7 @@
 // cell) and one polynomial in s: no iteration, no allocation.
 
 import { buildPieces } from "./pieces.ts";
-import { INVERSE_DEGREE, INVERSE_STRIDE } from "./inverseSeptic.ts";
-import { horner } from "../math/polynomial.ts";
+import { INVERSE_STRIDE } from "./inverseSeptic.ts";
 import { quintic, SEGMENT_STRIDE, type Segments } from "../spline/segments.ts";
 import { arcScale, integrateAdaptively, SpeedIntegrand } from "./speed.ts";
 import { wrapModulo } from "../math/wrap.ts";
@@ -189,16 +188,60 @@ function gridScale(table: ArcLengthTable): number {
   return table.length > 0 ? table.grid.length / table.length : 0;
 }
 
-/** Record offset of the piece holding s ∈ [0, L). */
+/**
+ * s taken modulo L (L > 0, finite): wrapModulo's result, without its division for s already
+ * inside (0, L), the usual case. The same bits: there s ≤ L − ulp(L), so s / L rounds to at most
+ * 1 − 2⁻⁵³, wrapModulo's floor is 0 and it returns s − 0·L = s.
+ */
+function wrapLength(s: number, L: number): number {
+  return s > 0 && s < L ? s : wrapModulo(s, L);
+}
+
+/**
+ * RECORD as a constant of this module alone: the optimising compiler folds it into the look-ups,
+ * where it reads the exported binding through its module cell (with a check that it is set) at
+ * every use.
+ */
+const STEP = RECORD;
+
+/** Record offset of the piece holding s ∈ [0, L), for L > 0. */
 function find(table: ArcLengthTable, s: number): number {
   const { grid, records } = table;
   const cells = grid.length;
-  let c = Math.floor(s * gridScale(table));
+  // gridScale(table), whose test for L = 0 the callers have made already. The cell is below
+  // cells + 1 < 2³¹, so | 0 keeps it whole (an integer from here on, not a double to convert).
+  let c = Math.floor(s * (cells / table.length)) | 0;
   if (c >= cells) c = cells - 1;
   else if (c < 0) c = 0;
   let o = grid[c];
-  while (records[o + RECORD] <= s) o += RECORD;
+  while (records[o + STEP] <= s) o += STEP;
   return o;
+}
+
+/**
+ * w at s on the piece whose record is at o, clamped to [0, 1]: the septic by Horner's rule
+ * written out, in horner()'s order (q7 first), so that the same w comes out to the bit.
+ */
+function inverseAt(records: Float64Array, o: number, s: number): number {
+  const x = (s - records[o]) * records[o + 1];
+  let w = records[o + 10];
+  w = w * x + records[o + 9];
+  w = w * x + records[o + 8];
+  w = w * x + records[o + 7];
+  w = w * x + records[o + 6];
+  w = w * x + records[o + 5];
+  w = w * x + records[o + 4];
+  w = w * x + records[o + 3];
+  return w < 0 ? 0 : w > 1 ? 1 : w;
+}
+
+/**
+ * The offset of the piece's segment in coef (segment · SEGMENT_STRIDE, stored as a double), as a
+ * small integer: quintic() and the callers' scratch, shared with the samplers by time, then only
+ * ever see integers there, not a double to convert on every call.
+ */
+function coefOffsetOf(records: Float64Array, o: number): number {
+  return records[o + 2] | 0;
 }
 
 // Scratch for lengthAt's partial piece: the core runs one call at a time, and none re-enters.
@@ -230,12 +273,28 @@ export function locate(table: ArcLengthTable, s: number, out: SegmentTime): void
     out.w = 0;
     return;
   }
-  const r = wrapModulo(s, L);
+  const r = wrapLength(s, L);
   const { records } = table;
   const o = find(table, r);
-  const w = horner(records, o + 3, INVERSE_DEGREE, (r - records[o]) * records[o + 1]);
-  out.segment = records[o + 2] / SEGMENT_STRIDE;
-  out.w = w < 0 ? 0 : w > 1 ? 1 : w;
+  out.segment = coefOffsetOf(records, o) / SEGMENT_STRIDE;
+  out.w = inverseAt(records, o, r);
+}
+
+/**
+ * The point at arc length s (any real, taken modulo L; the start when L = 0) of the contour
+ * whose coefficients are coef, as a new { x, y }: locate and both quintics in one, with no
+ * scratch written and read back and nothing else allocated. The same arithmetic as locate and
+ * quintic, so the same point to the bit.
+ */
+export function pointAtArcLength(table: ArcLengthTable, coef: Float64Array, s: number): { x: number; y: number } {
+  const L = table.length;
+  if (L === 0) return { x: quintic(coef, 0, 0), y: quintic(coef, 6, 0) };
+  const r = wrapLength(s, L);
+  const { records } = table;
+  const o = find(table, r);
+  const w = inverseAt(records, o, r);
+  const so = coefOffsetOf(records, o);
+  return { x: quintic(coef, so, w), y: quintic(coef, so + 6, w) };
 }
 
 /**
@@ -319,7 +378,7 @@ function pointsInOrderOfLength(
     let w = records[o + 10];
     for (let k = o + 9; k >= o + 3; k--) w = w * x + records[k];
     w = w < 0 ? 0 : w > 1 ? 1 : w;
-    const so = records[o + 2];
+    const so = coefOffsetOf(records, o);
     out[2 * j] = quintic(coef, so, w);
     out[2 * j + 1] = quintic(coef, so + 6, w);
   }
@@ -345,7 +404,7 @@ export function pointsAtLengthFractionsDirect(
     let w = records[o + 10];
     for (let k = o + 9; k >= o + 3; k--) w = w * x + records[k];
     w = w < 0 ? 0 : w > 1 ? 1 : w;
-    const so = records[o + 2];
+    const so = coefOffsetOf(records, o);
     out[2 * j] = quintic(coef, so, w);
     out[2 * j + 1] = quintic(coef, so + 6, w);
   }

@@ -7,6 +7,7 @@ import { checkContour } from "../contour/contourData.ts";
 import { generate, generatedOf, type Generated } from "./generate.ts";
 import { checkHandViaPoints, packHandViaPoints, VIA_FIELDS } from "./handViaPoints.ts";
 import { checkSeed, LIMITS, resolveParams } from "../params/params.ts";
+import { checkOptionNames } from "../params/names.ts";
 import { show } from "../params/show.ts";
 import { movedViaPoints, rebuildContourData } from "./rebuild.ts";
 import { VIA_STRIDE, viaPointAt, type ViaPoint } from "../spline/segments.ts";
@@ -33,6 +34,7 @@ function checkOptions(options: unknown): boolean {
   if (options === null || typeof options !== "object") {
     throw new TypeError(`options must be an object { reuse?: boolean }, got ${show(options)}`);
   }
+  checkOptionNames(options, ["reuse"]);
   const reuse = (options as { reuse?: unknown }).reuse;
   if (reuse !== undefined && typeof reuse !== "boolean") {
     throw new TypeError(`options.reuse must be true or false, got ${show(reuse)}`);

@@ -5,7 +5,7 @@ import { checkSeed, resolveParams, type ContourParams } from "../params/params.t
 import { randomPoints, type ContourPoint } from "../sampling/points.ts";
 import { drawViaPoints } from "./drawViaPoints.ts";
 
-/** Generator format this release writes and reads (SPEC.md's `fv`). */
+/** Generator format this release writes and reads (docs/format.md's `fv`). */
 export const FORMAT_VERSION = 1;
 
 /** Everything one seed and one set of parameters mean (frozen). */
@@ -15,7 +15,7 @@ export interface Generated {
   readonly seed: string;
   readonly viaPoints: readonly ViaPoint[];
   /**
-   * True when the via points were set by hand (SPEC.md's `via`) instead of drawn from the seed:
+   * True when the via points were set by hand (docs/format.md's `via`) instead of drawn from the seed:
    * then toQuery and toJSON carry them.
    */
   readonly edited: boolean;
@@ -24,10 +24,10 @@ export interface Generated {
 }
 
 /**
- * Everything SPEC.md derives from parameters and a seed: the via points, the contour and the
+ * Everything docs/format.md derives from parameters and a seed: the via points, the contour and the
  * random points. The same arguments give the same result, to the bit, in every engine.
  *
- * Via points set by hand (SPEC.md's edited contours) replace the seed's draw: then
+ * Via points set by hand (docs/format.md's edited contours) replace the seed's draw: then
  * params.viaPointCount is their count, whatever params says, the seed still draws the random
  * points (`seed + "/points"`), and −0 is taken as 0 (the same contour).
  *
@@ -64,13 +64,19 @@ export function generate(
   return generatedOf(p, seed, contourOf(buildContourData(packHandViaPoints(viaPoints), p.stepSize)), true);
 }
 
-/** The frozen result around a contour already built from these parameters and seed. */
+/**
+ * The frozen result around a contour already built from these parameters and seed. Frozen all
+ * through (the random points too): toJSON and toSVG write what it holds, so a change to it would
+ * make a file disagree with its own loop.
+ */
 export function generatedOf(
   params: Readonly<ContourParams>,
   seed: string,
   contour: Contour,
   edited: boolean,
 ): Generated {
+  const points = randomPoints(contour, params.randPointCount, seed);
+  for (const p of points) Object.freeze(p);
   return Object.freeze({
     formatVersion: FORMAT_VERSION,
     params,
@@ -78,6 +84,6 @@ export function generatedOf(
     viaPoints: contour.viaPoints,
     edited,
     contour,
-    randomPoints: Object.freeze(randomPoints(contour, params.randPointCount, seed)),
+    randomPoints: Object.freeze(points),
   });
 }

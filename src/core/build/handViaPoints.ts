@@ -1,11 +1,11 @@
-// Via points set by hand (SPEC.md's edited contours, the `via` key): what generate, toQuery and
+// Via points set by hand (docs/format.md's edited contours, the `via` key): what generate, toQuery and
 // withViaPoints accept instead of the seed's draw, checked like every other argument.
 
 import { LIMITS } from "../params/params.ts";
 import { show } from "../params/show.ts";
 import { VIA_STRIDE, type ViaPoint } from "../spline/segments.ts";
 
-/** A via point's fields in SPEC.md's order: the order of a `via` tuple and of the packed data. */
+/** A via point's fields in docs/format.md's order: the order of a `via` tuple and of the packed data. */
 export const VIA_FIELDS = ["x", "y", "vx", "vy", "ax", "ay"] as const;
 export type ViaField = (typeof VIA_FIELDS)[number];
 

@@ -3,7 +3,7 @@
 // makes it, so nothing here can break continuity). Two loops of different n are first given the
 // same count by inserting via points on the smaller one's own curve.
 
-import seedrandom from "seedrandom";
+import { arc4 } from "../params/arc4.ts";
 import { checkHandViaPoints, packHandViaPoints, VIA_FIELDS } from "./handViaPoints.ts";
 import { LIMITS } from "../params/params.ts";
 import { show } from "../params/show.ts";
@@ -37,7 +37,7 @@ function clampValue(v: number): number {
  * The via point the curve itself is at on `segment` at normalised time w ∈ [0, 1]: its position,
  * velocity and acceleration, as contour.pointAt, velocityAt and accelerationAt give them (the
  * same arithmetic, so the same bits). Not clamped: the curve may run faster between via points
- * than SPEC's ±1e6 allows at them.
+ * than docs/format.md's ±1e6 allows at them.
  */
 export function viaPointOnSegments(s: Segments, segment: number, w: number): ViaPoint {
   const c = s.coef;
@@ -88,7 +88,7 @@ function gained(i: number, n: number, extra: number): number {
  * point, by the mean of its two segments' factors). When every segment gains alike (m a multiple
  * of n) each piece is the old segment's piece re-timed, exactly (a quintic is fixed by its end
  * values): the same curve, to rounding. Otherwise the curve bends near where k_i changes, by up to
- * about a quarter of the loop's size (measured). Values are clamped to ±1e6, as SPEC's via key allows.
+ * about a quarter of the loop's size (measured). Values are clamped to ±1e6, as docs/format.md's via key allows.
  *
  * @param viaPoints - 1 to 10 000 via points { x, y, vx, vy, ax, ay }, every value finite and within ±1e6
  * @param count - a whole number from viaPoints.length to 10 000
@@ -299,8 +299,16 @@ export function commonCount(na: number, nb: number): number {
  * tracing point. b is never rotated: the last frame is b's own loop, bit for bit, when b's count
  * is the common count (equal counts, or a's divides b's); otherwise it is b's curve with more
  * via points (the same shape, to rounding, when the common count is a multiple of b's).
+ * `rotate: false` pairs a's via point i with b's (shift 0): every frame then keeps a's time
+ * origin, so a tracing point's t runs on without a jump from a's loop to b's (the app's morph,
+ * whose t is on screen), at the cost of longer travel for the points.
  */
-export function planMorph(a: readonly ViaPoint[], b: readonly ViaPoint[], stepSize: number): MorphPlan {
+export function planMorph(
+  a: readonly ViaPoint[],
+  b: readonly ViaPoint[],
+  stepSize: number,
+  { rotate = true }: { rotate?: boolean } = {},
+): MorphPlan {
   checkHandViaPoints(a, "a");
   checkHandViaPoints(b, "b");
   const T = checkStepSize(stepSize);
@@ -309,7 +317,7 @@ export function planMorph(a: readonly ViaPoint[], b: readonly ViaPoint[], stepSi
   const count = commonCount(na, nb);
   const subA = na < count ? subdivideViaPoints(a, count, T) : a.slice();
   const to = nb < count ? subdivideViaPoints(b, count, T) : b.slice();
-  const shift = bestCyclicShift(subA, to);
+  const shift = rotate ? bestCyclicShift(subA, to) : 0;
   const period = count * T;
   return {
     from: rotateViaPoints(subA, shift),
@@ -325,8 +333,9 @@ export function planMorph(a: readonly ViaPoint[], b: readonly ViaPoint[], stepSi
 
 /**
  * The k-th seed of a cycle of morphs that starts at `seed` (k ≥ 1): a readable word drawn from
- * seedrandom(`${seed}/morph/${k}`), so the same widget shows the same sequence everywhere.
+ * format v1's generator seeded with `${seed}/morph/${k}` (seedrandom's ARC4), so the same widget
+ * shows the same sequence everywhere.
  */
 export function morphSeedAt(seed: string, k: number): string {
-  return randomSeedWord(seedrandom(`${seed}/morph/${k}`));
+  return randomSeedWord(arc4(`${seed}/morph/${k}`));
 }

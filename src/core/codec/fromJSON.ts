@@ -1,7 +1,7 @@
 // Reading an exported JSON file (toJSON's) back into the state it describes. A file comes from
 // anywhere: this never throws, bounds the work before parsing, reads only the fields that define
 // the state and takes none of them on trust. Either the whole state comes back, corrected where
-// SPEC's readers correct (values clamped or rounded, each with a sentence), or nothing does.
+// docs/format.md's readers correct (values clamped or rounded, each with a sentence), or nothing does.
 
 import { FORMAT_VERSION } from "../build/generate.ts";
 import { VIA_FIELDS } from "../build/handViaPoints.ts";
@@ -16,6 +16,7 @@ import {
 } from "../params/params.ts";
 import { show } from "../params/show.ts";
 import { truncateSeed } from "./query.ts";
+import { isTrajectoryTable, trajectoryTableProblem } from "./trajectoryFile.ts";
 import type { ViaPoint } from "../spline/segments.ts";
 
 /** What an exported JSON file says: the state to generate, or nulls and the reason. */
@@ -174,6 +175,7 @@ function read(text: unknown): ParsedJSON {
   }
   if (holdsProtoKey(parsed)) refuse('the file holds a "__proto__" key, which no export has');
   const root = record(parsed, "the file");
+  if (isTrajectoryTable(root)) return readTrajectoryTable(root, problems);
   const format = field(root, "format");
   if (format !== FORMAT)
     refuse(`the file is not a Quintic Loops export (its format is ${show(format)}, not "${FORMAT}")`);
@@ -199,7 +201,27 @@ function read(text: unknown): ParsedJSON {
 }
 
 /**
- * Reads an exported JSON file (toJSON's) back into the state it describes, for generate. Only
+ * The app's trajectory table (toTrajectoryJSON's): its seed and parameters when its rows are the
+ * seed's own loop (trajectoryFile.ts); an edited loop's table holds no via points to read.
+ */
+function readTrajectoryTable(root: Record<string, unknown>, problems: string[]): ParsedJSON {
+  const version = field(root, "formatVersion");
+  if (version !== FORMAT_VERSION) {
+    refuse(`the trajectory table's formatVersion is ${show(version)}; this release reads format ${FORMAT_VERSION}`);
+  }
+  const seed = readSeed(field(root, "seed"), problems);
+  const params = readParams(field(root, "params"), problems);
+  // Corrected values describe another loop than the one sampled: the rows cannot be checked.
+  if (problems.length > 0) refuse(`the trajectory table's ${problems[0]}`);
+  const problem = trajectoryTableProblem(root, params, seed);
+  if (problem !== null) refuse(problem);
+  return { params, seed, viaPoints: null, problems };
+}
+
+/**
+ * Reads an exported JSON file (toJSON's) back into the state it describes, for generate; the
+ * app's trajectory table (toTrajectoryJSON's) too, as the seed's loop it was sampled from (an
+ * edited loop's table is refused: it holds no via points). Only
  * format, formatVersion, seed, params, edited and (when edited) viaPoints are read; the rest is
  * derived from them and written anew by toJSON, so `toJSON(generate(params, seed, viaPoints))`
  * gives the file's bytes again. Values out of range are corrected as a share link's are, each

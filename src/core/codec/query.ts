@@ -1,4 +1,4 @@
-// The share URL codec of SPEC.md: the query string holds the seed always and every parameter
+// The share URL codec of docs/format.md: the query string holds the seed always and every parameter
 // that differs from its default. Reading never throws: whatever arrives, it returns a valid
 // state and says, in words, what it corrected or ignored.
 
@@ -18,8 +18,11 @@ import {
   type ContourParams,
   type ParamSpec,
 } from "../params/params.ts";
+import { unknownParamMessage } from "../params/names.ts";
 import { show } from "../params/show.ts";
 import type { ViaPoint } from "../spline/segments.ts";
+import type { RetimeLimits } from "../retime/limits.ts";
+import { isRetimeKey, readRetimeQuery, writeRetimeQuery } from "./retimeQuery.ts";
 import { VIA_KEY, readViaInto, writeVia } from "./viaQuery.ts";
 
 /** The share link's key of the seed. */
@@ -35,17 +38,22 @@ export interface ParsedQuery {
   seed: string | null;
   formatVersion: number;
   /**
-   * The via points set by hand (SPEC.md's `via`; params.viaPointCount is then their count), or
+   * The via points set by hand (docs/format.md's `via`; params.viaPointCount is then their count), or
    * null when the query has none or they were ignored: the contour is the seed's draw.
    */
   viaPoints: ViaPoint[] | null;
+  /**
+   * The retiming limits (docs/format.md's `vmax`, `alat`, `along`, `adec`, `grip`), or null when the
+   * link has no valid vmax: the loop keeps its own timing.
+   */
+  retime: RetimeLimits | null;
   /** One sentence for each key corrected or ignored. */
   problems: string[];
 }
 
 /**
  * The share link's query: the seed first, then the parameters that differ from the defaults,
- * in SPEC.md's order, then the via points when they were set by hand (SPEC.md's `via`, last:
+ * in docs/format.md's order, then the via points when they were set by hand (docs/format.md's `via`, last:
  * n is then their count, and each number the shortest decimal that reads back to the same
  * double, −0 written "-0").
  *
@@ -53,25 +61,34 @@ export interface ParsedQuery {
  * @param seed - 1 to 64 characters
  * @param viaPoints - optional: 1 to 1 000 via points set by hand (a link holds no more), each
  *   value finite and within ±1e6; null or absent: the seed's draw
+ * @param extras - optional: `retime`, the limits of a retimed lap (docs/format.md's Retiming keys,
+ *   written after the parameters and before `via`; null or absent: none)
  * @returns the query, without "?"
  * @throws TypeError or RangeError naming the parameter, the value and the allowed range
  * @example
  * toQuery({ viaPointCount: 7 }, "misty-heron-42"); // "seed=misty-heron-42&n=7"
  * toQuery({}, "s", [{ x: 0, y: 0, vx: 1, vy: 0, ax: 0, ay: 0.5 }]); // "seed=s&n=1&via=0,0,1,0,0,0.5"
+ * toQuery({}, "s", null, { retime: { vmax: 30, alat: 9.81 } }); // "seed=s&vmax=30&alat=9.81"
  */
-export function toQuery(params: Partial<ContourParams>, seed: string, viaPoints?: readonly ViaPoint[] | null): string {
+export function toQuery(
+  params: Partial<ContourParams>,
+  seed: string,
+  viaPoints?: readonly ViaPoint[] | null,
+  extras?: { retime?: RetimeLimits | null },
+): string {
   const p = resolveParams(params);
   checkSeed(seed);
   const edited = viaPoints !== undefined && viaPoints !== null;
   if (edited) {
     const max = LIMITS.maxLinkViaPoints;
-    const why = ` for a share link (SPEC.md: a link holds at most ${max}; a JSON export holds up to ${LIMITS.maxViaPoints})`;
+    const why = ` for a share link (docs/format.md: a link holds at most ${max}; a JSON export holds up to ${LIMITS.maxViaPoints})`;
     checkHandViaPoints(viaPoints, "viaPoints", max, why);
     p.viaPointCount = viaPoints.length;
   }
-  const rest = paramsQuery(p);
+  const retime = writeRetimeQuery(extras?.retime);
+  const rest = [paramsQuery(p), retime].filter((part) => part !== "").join("&");
   const out = `${new URLSearchParams({ [SEED_KEY]: seed }).toString()}${rest === "" ? "" : `&${rest}`}`;
-  // Written by hand, not through URLSearchParams: SPEC lets `,` and `;` stay unescaped, and its
+  // Written by hand, not through URLSearchParams: docs/format.md lets `,` and `;` stay unescaped, and its
   // digits, ".", "-" and "e" need no escaping either (no "+": |v| ≤ 1e6 never takes "e+").
   return edited ? `${out}&${VIA_KEY}=${writeVia(viaPoints)}` : out;
 }
@@ -132,15 +149,58 @@ export function orderPairs(params: ContourParams, problems: string[]): void {
   }
 }
 
+/** A scheme ("https:", "file:", …): the text is an absolute URL. */
+const SCHEME = /^[a-z][a-z\d+.-]*:/i;
+
+/** A query without its fragment: a raw "#" ends it (a link writes a seed's "#" as %23). */
+function withoutFragment(query: string): string {
+  const hash = query.indexOf("#");
+  return hash === -1 ? query : query.slice(0, hash);
+}
+
+function absoluteURL(text: string): URL | null {
+  try {
+    return new URL(text);
+  } catch {
+    return null;
+  }
+}
+
 /**
- * Reads a share link's query. Never throws: whatever arrives, it returns a valid state and says,
- * in one sentence each, what it corrected or ignored.
+ * The query of a share link however it comes: a whole URL ("https://example.org/loops/?seed=…"),
+ * a relative one ("embed.html?seed=…"), "?seed=…", a bare "seed=…", or the hash form "#seed=…"
+ * (also "#?seed=…", and a URL whose query is empty but whose hash holds the keys). A bare query's
+ * first key comes before any "?" or "#", with its "="; a URL's path has none before its "?".
+ */
+export function linkQuery(link: string): string {
+  const text = link.trim();
+  // No bare query starts with a scheme (its first key is a word followed by "=").
+  const url = SCHEME.test(text) ? absoluteURL(text) : null;
+  if (url !== null) return url.search !== "" ? url.search.slice(1) : url.hash.slice(1).replace(/^\?/, "");
+  if (text.startsWith("#")) return text.slice(1).replace(/^\?/, "");
+  if (text.startsWith("?")) return withoutFragment(text.slice(1));
+  const mark = text.indexOf("?");
+  const hash = text.indexOf("#");
+  const end = Math.min(mark === -1 ? text.length : mark, hash === -1 ? text.length : hash);
+  const head = text.slice(0, end);
+  // No "?" or "#", or a key before them: a bare query.
+  if (end === text.length || /[=&]/.test(head)) return withoutFragment(text);
+  const query = mark !== -1 && (hash === -1 || mark < hash) ? withoutFragment(text.slice(mark + 1)) : "";
+  if (query !== "" || hash === -1) return query;
+  return text.slice(hash + 1).replace(/^\?/, "");
+}
+
+/**
+ * Reads a share link. Never throws: whatever arrives, it returns a valid state and says, in one
+ * sentence each, what it corrected or ignored.
  *
- * @param query - the query, with or without "?", or its URLSearchParams
+ * @param query - the link as it comes: a whole URL, a relative one, "?seed=…", a bare query,
+ *   the hash form "#seed=…", or its URLSearchParams
  * @returns the parameters, the seed (null when there is none to use) and the problems
  * @example
- * const { params, seed, problems } = parseQuery(location.search);
- * const result = generate(params, seed ?? randomSeedWord(Math.random));
+ * const { params, seed, problems } = parseQuery(location.href);
+ * const result = generate(params, seed ?? randomSeedWord());
+ * parseQuery("https://example.org/loops/?seed=misty-heron-42&n=7").seed; // "misty-heron-42"
  */
 export function parseQuery(query: string | URLSearchParams): ParsedQuery {
   const problems: string[] = [];
@@ -148,7 +208,7 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
   let seed: string | null = null;
   let search: URLSearchParams;
   try {
-    if (typeof query === "string") search = new URLSearchParams(query.startsWith("?") ? query.slice(1) : query);
+    if (typeof query === "string") search = new URLSearchParams(linkQuery(query));
     else if (query instanceof URLSearchParams) search = query;
     else throw new TypeError("not a query");
   } catch {
@@ -157,6 +217,7 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
   }
 
   const seen = new Map<string, number>();
+  const retimeTexts = new Map<string, string>();
   let viaText: string | null = null;
   let countKey: number | null = null;
   for (const [key, value] of search) {
@@ -187,6 +248,10 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
       viaText = value;
       continue;
     }
+    if (isRetimeKey(key)) {
+      retimeTexts.set(key, value);
+      continue;
+    }
     const spec = PARAM_SPECS.find((s) => s.key === key);
     if (spec === undefined) {
       problems.push(`unknown key ${show(key)} ignored`);
@@ -200,12 +265,13 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
 
   orderPairs(params, problems);
   const viaPoints = viaText === null ? null : readViaInto(viaText, params, countKey, problems);
+  const retime = readRetimeQuery(retimeTexts, problems);
 
   if (problems.length > MAX_PROBLEMS) {
     const more = problems.length - (MAX_PROBLEMS - 1);
     problems.splice(MAX_PROBLEMS - 1, problems.length, `and ${more} more problems`);
   }
-  return { params, seed, formatVersion: FORMAT_VERSION, viaPoints, problems };
+  return { params, seed, formatVersion: FORMAT_VERSION, viaPoints, retime, problems };
 }
 
 /**
@@ -216,9 +282,11 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
  * @returns the value to use, and the sentence if it is not what was typed
  */
 export function correctParam(name: keyof ContourParams, input: unknown): { value: number; problem?: string } {
-  const spec = PARAM_SPEC[name];
+  const spec = typeof name === "string" && Object.hasOwn(PARAM_SPEC, name) ? PARAM_SPEC[name] : undefined;
   if (spec === undefined) {
-    throw new TypeError(`name must be one of ${PARAM_SPECS.map((s) => s.name).join(", ")}, got ${show(name)}`);
+    if (typeof name !== "string")
+      throw new TypeError(`name must be a parameter's name such as "viaPointCount", got ${show(name)}`);
+    throw new TypeError(unknownParamMessage(name, PARAM_SPECS));
   }
   const text = typeof input === "number" ? String(input) : typeof input === "string" ? input : "";
   if (typeof input !== "number" && typeof input !== "string") {

@@ -178,7 +178,7 @@ export function generatedFromData(data: GeneratedData): Generated {
       if (!Number.isFinite(packed[j]))
         throw new RangeError(`data.randomPoints[${j}] must be a finite number, got ${packed[j]}`);
     }
-    randomPoints.push({ x: packed[k], y: packed[k + 1], t: packed[k + 2], s: packed[k + 3] });
+    randomPoints.push(Object.freeze({ x: packed[k], y: packed[k + 1], t: packed[k + 2], s: packed[k + 3] }));
   }
   const contour = contourOf(contourData);
   return Object.freeze({

@@ -1,6 +1,6 @@
-// SPEC.md's `via` key: every via point of an edited contour in a share link,
+// docs/format.md's `via` key: every via point of an edited contour in a share link,
 // `x,y,vx,vy,ax,ay;x,y,…`. Written with the shortest decimal that reads back to the same double,
-// so that a link round-trips exactly; read by SPEC's rules, never throwing.
+// so that a link round-trips exactly; read by docs/format.md's rules, never throwing.
 
 import { isDecimal } from "../params/decimal.ts";
 import { VIA_FIELDS } from "../build/handViaPoints.ts";
@@ -11,7 +11,7 @@ import { VIA_STRIDE, viaPointAt, type ViaPoint } from "../spline/segments.ts";
 /** The share link's key of the via points set by hand. */
 export const VIA_KEY = "via";
 
-/** String(v), except that −0 is "-0" (String gives "0"): SPEC.md says a link round-trips exactly. */
+/** String(v), except that −0 is "-0" (String gives "0"): docs/format.md says a link round-trips exactly. */
 function viaNumber(v: number): string {
   return Object.is(v, -0) ? "-0" : String(v);
 }
@@ -48,7 +48,7 @@ function tupleCount(text: string): number {
 }
 
 /**
- * A `via` value read by SPEC.md's rules: a tuple with the wrong count or a non-number ignores
+ * A `via` value read by docs/format.md's rules: a tuple with the wrong count or a non-number ignores
  * the whole key, naming the first bad tuple (from 0); more than 1 000 tuples ignore it too; a
  * value beyond ±1e6 is clamped. Never throws.
  */

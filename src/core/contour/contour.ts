@@ -14,6 +14,7 @@ import type { Box } from "../spline/bounds.ts";
 import { curvatureAtTime, writeJerkAt } from "./derivatives.ts";
 import {
   lengthAtTime,
+  pointAtLength,
   timeAtLength,
   writeAccelerationAt,
   writePointAt,
@@ -173,23 +174,43 @@ const xy = [0, 0];
 class QuinticContour implements Contour {
   // Own, but not enumerable or writable: a spread or Object.assign copy is not a contour.
   declare readonly [CONTOUR_DATA]: ContourData;
-  readonly viaPoints: readonly ViaPoint[];
-  readonly viaPointCount: number;
-  readonly stepSize: number;
-  readonly period: number;
-  readonly length: number;
-  readonly bounds: Box;
+  /** The via points as frozen objects, made once: read through the getter. */
+  readonly #viaPoints: readonly ViaPoint[];
   // Derived on demand from the via points (exact arithmetic is slow), so not part of the data.
   private coefficientCache: (SegmentCoefficients | undefined)[] = [];
 
   constructor(data: ContourData, viaPoints?: readonly ViaPoint[]) {
     Object.defineProperty(this, CONTOUR_DATA, { value: data });
-    this.viaPoints = viaPoints ?? unpackViaPoints(data.viaPoints);
-    this.viaPointCount = data.count;
-    this.stepSize = data.stepSize;
-    this.period = data.count * data.stepSize;
-    this.length = data.arcLength.length;
-    this.bounds = data.bounds;
+    this.#viaPoints = viaPoints ?? unpackViaPoints(data.viaPoints);
+    // Nothing may be added or replaced: toJSON, toSVG and every sampler read the same contour.
+    Object.freeze(this);
+  }
+
+  // The readable fields are getters over the (frozen) data, with no setter: assigning one throws
+  // in strict code and changes nothing, so a file can never state a length the contour lacks.
+  get viaPoints(): readonly ViaPoint[] {
+    return this.#viaPoints;
+  }
+
+  get viaPointCount(): number {
+    return this[CONTOUR_DATA].count;
+  }
+
+  get stepSize(): number {
+    return this[CONTOUR_DATA].stepSize;
+  }
+
+  get period(): number {
+    const data = this[CONTOUR_DATA];
+    return data.count * data.stepSize;
+  }
+
+  get length(): number {
+    return this[CONTOUR_DATA].arcLength.length;
+  }
+
+  get bounds(): Box {
+    return this[CONTOUR_DATA].bounds;
   }
 
   /** The data, unless its buffers were transferred away (then every read would be NaN). */
@@ -260,8 +281,7 @@ class QuinticContour implements Contour {
   }
 
   pointAtLength(s: number): Vec2 {
-    writePointAtLength(this.data(), checkReal("s", s), xy, 0);
-    return { x: xy[0], y: xy[1] };
+    return pointAtLength(this.data(), checkReal("s", s));
   }
 }
 

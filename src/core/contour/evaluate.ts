@@ -3,12 +3,23 @@
 // holding only a ContourData (a worker, a rehydrated result) share them. No argument checks
 // here: callers check once, so that batches pay nothing per point.
 
-import { lengthAt, locate, pointsAtLengthFractions, type SegmentTime } from "../arcLength/table.ts";
+import { lengthAt, locate, pointAtArcLength, pointsAtLengthFractions, type SegmentTime } from "../arcLength/table.ts";
 import type { ContourData } from "./contourData.ts";
 import { locateTime, quintic, quinticSecondDerivative, quinticSlope, SEGMENT_STRIDE } from "../spline/segments.ts";
 
+/**
+ * The scratch (segment, w) as an object of its own class: a literal { segment, w } shares its
+ * hidden class with every other such literal in the realm (another copy of this library, or
+ * anyone's), and one of them storing a double segment would turn this one's field into a boxed
+ * double, slowing every sampler that uses it.
+ */
+class SegmentTimeScratch implements SegmentTime {
+  segment = 0;
+  w = 0;
+}
+
 // Scratch: the core runs one call at a time, and none of these re-enters another.
-const at: SegmentTime = { segment: 0, w: 0 };
+const at: SegmentTime = new SegmentTimeScratch();
 
 /** x, y at global time t (any real, taken modulo the lap) into out[offset], out[offset + 1]. */
 export function writePointAt(data: ContourData, t: number, out: Float64Array | number[], offset: number): void {
@@ -63,6 +74,11 @@ export function writePointAtLength(data: ContourData, s: number, out: Float64Arr
   out[offset] = quintic(data.coef, o, at.w);
   out[offset + 1] = quintic(data.coef, o + 6, at.w);
   return timeOf(data, at);
+}
+
+/** The point at arc length s as a new { x, y } (what Contour.pointAtLength returns). */
+export function pointAtLength(data: ContourData, s: number): { x: number; y: number } {
+  return pointAtArcLength(data.arcLength, data.coef, s);
 }
 
 /** (x, y) pairs into out at s = u·L for each u in fractions (u ∈ [0, 1)). */

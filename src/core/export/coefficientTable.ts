@@ -1,4 +1,4 @@
-// SPEC.md's coefficient table: c0…c5 of every segment in its local time u ∈ [0, T], the numbers
+// docs/format.md's coefficient table: c0…c5 of every segment in its local time u ∈ [0, T], the numbers
 // segmentCoefficients gives (each within one rounding of exact), as shortest decimals.
 
 import type { Contour } from "../contour/contour.ts";
@@ -9,7 +9,7 @@ import { exactNumber } from "./exactNumber.ts";
 export const COEFFICIENT_CSV_HEADER = "segment,axis,t0,T,c0,c1,c2,c3,c4,c5";
 
 /**
- * The contour's polynomials as CSV (SPEC.md's coefficient table): two rows a segment, axis x then
+ * The contour's polynomials as CSV (docs/format.md's coefficient table): two rows a segment, axis x then
  * y, t0 = i·T where segment i starts, and c0…c5 of x(u) or y(u) = c0 + c1·u + … + c5·u⁵ for
  * local time u ∈ [0, T], each number the shortest decimal that reads back to the same double.
  *

@@ -9,7 +9,7 @@ import { toQuery } from "../codec/query.ts";
  * fromJSON reads it back.
  *
  * A contour edited by hand (result.edited) adds `"edited": true` after `query`, and its `query`
- * carries `via`; with more than 1 000 via points no link can hold it (SPEC.md), so `query` is
+ * carries `via`; with more than 1 000 via points no link can hold it (docs/format.md), so `query` is
  * null and the file alone keeps the edit, in `viaPoints`. Without edits the document is exactly
  * what format 1 always wrote.
  *

@@ -8,6 +8,8 @@ import { flattenContour } from "../sampling/flatten.ts";
 import { show } from "../params/show.ts";
 import { escapeAttribute } from "../codec/embed.ts";
 import { roundedNumber } from "./exactNumber.ts";
+import { svgMetadata } from "./metadata.ts";
+import { plotTime } from "./plotTime.ts";
 import { checkColour, DECIMALS, ROUNDING, type PaperSize, type SVGOptions } from "./svgParts.ts";
 
 export type { PaperSize };
@@ -35,7 +37,7 @@ function checkPositive(name: string, value: unknown, what: string, max = Infinit
 }
 
 /** The page's width and height in mm, turned as asked. */
-function pageSize(size: unknown, orientation: unknown): [number, number] {
+export function pageSize(size: unknown, orientation: unknown): [number, number] {
   let width: number;
   let height: number;
   const named = Object.keys(PAPER).join(", ");
@@ -165,13 +167,27 @@ export function toPlotterSVG(contour: Contour, options: SVGOptions): string {
   }
   if (path.length === 0) path.push(`M${px(line.xy[0])} ${py(line.xy[1])}`);
   const mm = (v: number) => roundedNumber(v, DECIMALS);
+  // The plot time of the path as written (its rounded numbers, Z back to the start).
+  const plot = options.metadata === undefined ? undefined : plotTime([writtenPoints(path)]);
   return `${[
     `<?xml version="1.0" encoding="UTF-8"?>`,
     `<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="${mm(W)}mm" height="${mm(H)}mm" viewBox="0 0 ${mm(W)} ${mm(H)}">`,
     `<title>Quintic loop: ${contour.viaPointCount} via points, length ${roundedNumber(contour.length, 3)}</title>`,
+    ...(options.metadata === undefined ? [] : [svgMetadata(options.metadata, plot)]),
     `<g inkscape:groupmode="layer" inkscape:label="${escapeAttribute(layer)}" id="layer1">`,
     `<path d="${path.join("")}Z" fill="none" stroke="${stroke}" stroke-width="${mm(strokeWidth)}" stroke-linecap="round" stroke-linejoin="round"/>`,
     `</g>`,
     `</svg>`,
   ].join("\n")}\n`;
+}
+
+/** The numbers of a path's M/L commands, and its first point again (the Z). */
+function writtenPoints(path: readonly string[]): number[] {
+  const xy: number[] = [];
+  for (const command of path) {
+    const space = command.indexOf(" ");
+    xy.push(Number(command.slice(1, space)), Number(command.slice(space + 1)));
+  }
+  xy.push(xy[0], xy[1]);
+  return xy;
 }

@@ -3,8 +3,10 @@ import { flattenContour } from "../sampling/flatten.ts";
 import { checkContour } from "../contour/contourData.ts";
 import { show } from "../params/show.ts";
 import { roundedNumber } from "./exactNumber.ts";
+import { svgMetadata } from "./metadata.ts";
 import { PHYSICAL_OPTIONS, toPlotterSVG } from "./plotterSvg.ts";
-import { checkColour, DECIMALS, ROUNDING, type SVGOptions } from "./svgParts.ts";
+import { checkOptionNames } from "../params/names.ts";
+import { checkColour, DECIMALS, ROUNDING, SVG_OPTION_NAMES, type SVGOptions } from "./svgParts.ts";
 
 export type { SVGOptions };
 
@@ -24,6 +26,7 @@ export function toSVG(contour: Contour, options: SVGOptions = {}): string {
   checkContour(contour);
   if (options === null || typeof options !== "object")
     throw new TypeError(`options must be an object, got ${show(options)}`);
+  checkOptionNames(options, SVG_OPTION_NAMES);
   if (options.size !== undefined) return toPlotterSVG(contour, options);
   for (const name of PHYSICAL_OPTIONS) {
     if (options[name] !== undefined) throw new TypeError(`${name} needs size (plotter output), got size undefined`);
@@ -44,7 +47,7 @@ export function toSVG(contour: Contour, options: SVGOptions = {}): string {
   const line = flattenContour(contour, tolerance - ROUNDING);
 
   const b = contour.bounds;
-  // A contour of length 0 (SPEC: valid) still gets a picture one world unit wide around its point.
+  // A contour of length 0 (docs/format.md: valid) still gets a picture one world unit wide around its point.
   const size = Math.max(b.maxX - b.minX, b.maxY - b.minY) || 1;
   const margin = 0.05 * size;
   const x0 = b.minX - margin;
@@ -62,6 +65,7 @@ export function toSVG(contour: Contour, options: SVGOptions = {}): string {
     `<?xml version="1.0" encoding="UTF-8"?>`,
     `<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${roundedNumber((width * h) / w, 1)}" viewBox="${f(x0)} ${f(y0)} ${f(w)} ${f(h)}">`,
     `<title>Quintic loop: ${contour.viaPointCount} via points, length ${roundedNumber(contour.length, 3)}</title>`,
+    ...(options.metadata === undefined ? [] : [svgMetadata(options.metadata)]),
     `<rect x="${f(x0)}" y="${f(y0)}" width="${f(w)}" height="${f(h)}" fill="${background}"/>`,
     `<path d="${path.join("")}Z" fill="none" stroke="${stroke}" stroke-width="2" vector-effect="non-scaling-stroke" stroke-linejoin="round"/>`,
   ];

@@ -2,6 +2,7 @@
 
 import { show } from "../params/show.ts";
 import type { ContourPoint } from "../sampling/points.ts";
+import type { FileMetadata } from "../codec/fileMeta.ts";
 
 /** Coordinates are written with 3 decimals. */
 export const DECIMALS = 3;
@@ -50,4 +51,25 @@ export interface SVGOptions {
   seam?: number;
   /** The Inkscape layer's label (default "Quintic loop"). */
   layer?: string;
+  /** The loop's share link and JSON (fileMetadata's), written in a <metadata> element. */
+  metadata?: FileMetadata;
 }
+
+/** Every option's name (both kinds of picture): a key not here is refused, since it would be ignored. */
+export const SVG_OPTION_NAMES: readonly string[] = Object.keys({
+  tolerance: true,
+  showViaPoints: true,
+  randomPoints: true,
+  stroke: true,
+  background: true,
+  width: true,
+  size: true,
+  orientation: true,
+  margin: true,
+  fit: true,
+  scale: true,
+  strokeWidth: true,
+  seam: true,
+  layer: true,
+  metadata: true,
+} satisfies Record<keyof SVGOptions, true>);

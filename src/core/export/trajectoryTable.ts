@@ -1,4 +1,4 @@
-// SPEC.md's trajectory table as CSV and as JSON, written a block of rows at a time: a block is
+// docs/format.md's trajectory table as CSV and as JSON, written a block of rows at a time: a block is
 // sampled into small columns, its numbers written as ASCII bytes (writeShortest: String(v)'s
 // digits without a string per number), and the bytes decoded into one string per block. So a
 // table of 10^7 rows streams through a few MB, and the whole-string forms are those blocks
@@ -15,6 +15,7 @@ import {
   type TrajectoryOptions,
 } from "../sampling/trajectoryColumns.ts";
 import { TrajectorySampler } from "../sampling/trajectorySampler.ts";
+import { show } from "../params/show.ts";
 import { MAX_NUMBER_BYTES, writeShortest } from "./shortestDecimal.ts";
 
 /** Rows a block: its columns and bytes stay in cache, and a string is one block's text. */
@@ -24,7 +25,7 @@ const COLUMN_COUNT = TRAJECTORY_COLUMNS.length;
 const COMMA = 44;
 const NEWLINE = 10;
 
-/** The CSV's header line (SPEC.md's columns, in order). */
+/** The CSV's header line (docs/format.md's columns, in order). */
 export const TRAJECTORY_CSV_HEADER = TRAJECTORY_COLUMNS.join(",");
 
 type Style = "csv" | "json";
@@ -92,6 +93,23 @@ function* jsonChunks(result: Generated, options: CheckedTrajectoryOptions): Gene
   yield "  ]\n}\n";
 }
 
+/**
+ * The contour of a Generated result, or (deprecated through 0.x) a contour given as it is: the
+ * CSV needs nothing else, but every table export takes a Generated, as the JSON must.
+ */
+function contourOfTable(source: unknown): ContourData {
+  const r = source as Partial<Generated> | null;
+  if (r !== null && typeof r === "object" && "contour" in r && typeof r.seed === "string")
+    return checkContour(r.contour);
+  try {
+    return checkContour(source);
+  } catch {
+    throw new TypeError(
+      `result must be the result of generate(params, seed) (or, deprecated, a contour), got ${show(source)}`,
+    );
+  }
+}
+
 function checkGenerated(result: unknown): Generated {
   const r = result as Generated | null;
   if (r === null || typeof r !== "object" || typeof r.seed !== "string" || typeof r.params !== "object") {
@@ -106,38 +124,42 @@ function checkGenerated(result: unknown): Generated {
 }
 
 /**
- * The trajectory table (SPEC.md) as CSV, a piece at a time: the header line, then one string
- * for each block of rows. For tables too long for one string (engines cap a string near 2^29
- * characters, about 2·10^6 rows here): `new Blob([...chunks])` in a browser, a stream in Node.
- * The arguments are checked at the call, not at the first chunk.
+ * The trajectory table (docs/format.md) as CSV, a piece at a time: the header line, then one
+ * string for each block of rows. For tables too long for one string (engines cap a string near
+ * 2^29 characters, about 2·10^6 rows here): `new Blob([...chunks])` in a browser, a stream in
+ * Node. The arguments are checked at the call, not at the first chunk.
  *
- * @param contour - the contour
+ * @param result - the result of generate (its contour), as toTrajectoryJSON takes it. A Contour
+ *   is still accepted through 0.x, but deprecated: pass the Generated result.
  * @param options - count, by and duration, as sampleTrajectory takes them
  * @returns the chunks in order; joined, they are toTrajectoryCSV's text
  * @throws TypeError or RangeError naming the option, the value and the allowed range
  * @example
- * const file = new Blob([...trajectoryCSVChunks(contour, { count: 5e6, by: "time" })], { type: "text/csv" });
+ * const loop = generate({}, "misty-heron-42");
+ * const file = new Blob([...trajectoryCSVChunks(loop, { count: 5e6, by: "time" })], { type: "text/csv" });
  */
-export function trajectoryCSVChunks(contour: Contour, options: TrajectoryOptions): IterableIterator<string> {
-  const data = checkContour(contour);
+export function trajectoryCSVChunks(result: Generated | Contour, options: TrajectoryOptions): IterableIterator<string> {
+  const data = contourOfTable(result);
   return csvChunks(data, checkTrajectoryOptions(data, options));
 }
 
 /**
- * The trajectory table (SPEC.md) as CSV: the header `t,s,x,y,vx,vy,ax,ay,jx,jy,speed,curvature`,
- * one line a row, each number the shortest decimal that reads back to the same double, the
- * curvature cell empty where the speed is 0.
+ * The trajectory table (docs/format.md) as CSV: the header
+ * `t,s,x,y,vx,vy,ax,ay,jx,jy,speed,curvature`, one line a row, each number the shortest decimal
+ * that reads back to the same double, the curvature cell empty where the speed is 0.
  *
- * @param contour - the contour
+ * @param result - the result of generate (its contour), as toTrajectoryJSON takes it. A Contour
+ *   is still accepted through 0.x, but deprecated: pass the Generated result.
  * @param options - count (1 to 10 000 000 rows), by ("time" or "length"), duration (a lap's time,
  *   default n·T)
  * @returns the text, ending in a newline
  * @throws TypeError or RangeError naming the option, the value and the allowed range
  * @example
- * const csv = toTrajectoryCSV(contour, { count: 1000, by: "length" }); // evenly spaced by arc length
+ * const loop = generate({}, "misty-heron-42");
+ * const csv = toTrajectoryCSV(loop, { count: 1000, by: "length" }); // evenly spaced by arc length
  */
-export function toTrajectoryCSV(contour: Contour, options: TrajectoryOptions): string {
-  return [...trajectoryCSVChunks(contour, options)].join("");
+export function toTrajectoryCSV(result: Generated | Contour, options: TrajectoryOptions): string {
+  return [...trajectoryCSVChunks(result, options)].join("");
 }
 
 /**
@@ -154,7 +176,7 @@ export function trajectoryJSONChunks(result: Generated, options: TrajectoryOptio
 }
 
 /**
- * The trajectory table (SPEC.md) as JSON: `{ "formatVersion", "seed", "params", "columns",
+ * The trajectory table (docs/format.md) as JSON: `{ "formatVersion", "seed", "params", "columns",
  * "rows" }`, one array of twelve numbers a row in the columns' order, null for an empty curvature
  * (speed 0). Numbers as in the CSV, so both read back to the same doubles.
  *

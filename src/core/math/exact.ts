@@ -1,6 +1,6 @@
 // Error-free transformations (Dekker, Knuth, Shewchuk) for the few places where double rounding
 // is not good enough: the coefficient formulas subtract nearly equal terms for some inputs, and
-// SPEC.md promises 1e-12 relative error against exact arithmetic whatever the cancellation.
+// docs/format.md promises 1e-12 relative error against exact arithmetic whatever the cancellation.
 // An "expansion" is an array of doubles whose exact sum is the value, smallest magnitude first.
 
 const SPLITTER = 134217729; // 2^27 + 1, Veltkamp's constant for 53-bit doubles

@@ -1,4 +1,4 @@
-// The decimal grammar of SPEC.md's URL keys (no hex, no "Infinity", no blanks), shared by the
+// The decimal grammar of docs/format.md's URL keys (no hex, no "Infinity", no blanks), shared by the
 // parameter keys and the `via` key.
 
 // `\d+(?:\.\d*)?`, not the same language's `\d+\.?\d*`: that form backtracks quadratically on a

@@ -1,8 +1,10 @@
-// The nine generator parameters of SPEC.md, their ranges and defaults: the one place they live.
+// The nine generator parameters of docs/format.md, their ranges and defaults: the one place they live.
 // The library, the URL reader, the panel and the widget all read these tables.
 
+import { checkParamNames } from "./names.ts";
 import { show } from "./show.ts";
-/** The nine generator parameters of SPEC.md (the seed's names in PARAM_SPECS[k].seedName). */
+
+/** The nine generator parameters of docs/format.md (the original design's names in PARAM_SPECS[k].seedName). */
 export interface ContourParams {
   viaPointCount: number;
   randPointCount: number;
@@ -21,9 +23,9 @@ export type ParamName = keyof ContourParams;
 /** What one parameter is: its names, kind, range, default and a phrase for a label. */
 export interface ParamSpec {
   readonly name: ParamName;
-  /** URL key and widget attribute (SPEC.md). */
+  /** URL key and widget attribute (docs/format.md). */
   readonly key: string;
-  /** The seed document's constant, so that its readers recognise the knob. */
+  /** The constant of the original design (docs/format.md lists them), so that its readers recognise the knob. */
   readonly seedName: string;
   readonly integer: boolean;
   readonly min: number;
@@ -33,13 +35,13 @@ export interface ParamSpec {
 }
 
 /**
- * The ranges every reader enforces (SPEC.md's Parameters). Upper limits are ours (SPEC.md leaves
+ * The ranges every reader enforces (docs/format.md's Parameters). Upper limits are ours (docs/format.md leaves
  * them to the project). They keep the app interactive: build cost grows with the via point count
  * only, never with the step size, and 10^5 random points still draw in one frame. T has a floor
  * because c5 grows like 1/T^5: much below 1e-3 the coefficients leave the range where double
- * arithmetic keeps SPEC's accuracy.
+ * arithmetic keeps docs/format.md's accuracy.
  */
-export const LIMITS = {
+export const LIMITS = /* @__PURE__ */ Object.freeze({
   maxViaPoints: 10_000,
   maxRandPoints: 100_000,
   minStepSize: 0.001,
@@ -48,18 +50,27 @@ export const LIMITS = {
   maxThreshold: 100_000,
   /** Largest |value| of a via point's position, velocity or acceleration in buildContour. */
   maxViaMagnitude: 1e9,
-  /** Largest |value| in via points set by hand (SPEC.md's `via` key, generate's viaPoints). */
+  /** Largest |value| in via points set by hand (docs/format.md's `via` key, generate's viaPoints). */
   maxViaValue: 1_000_000,
-  /** Most via points a share link carries (SPEC.md: a URL holds 1–1 000 tuples). */
+  /** Most via points a share link carries (docs/format.md: a URL holds 1–1 000 tuples). */
   maxLinkViaPoints: 1_000,
   minSeedLength: 1,
   maxSeedLength: 64,
-} as const;
+} as const);
 
 const C = LIMITS.maxCoordinate;
 
-/** Every parameter, in SPEC.md's order (the order of a share link's keys). */
-export const PARAM_SPECS: readonly ParamSpec[] = [
+/** An array frozen with each of its elements (one level: the tables' rows are flat). */
+function freezeAll<T extends object>(rows: T[]): readonly Readonly<T>[] {
+  for (const row of rows) Object.freeze(row);
+  return Object.freeze(rows);
+}
+
+/**
+ * Every parameter, in docs/format.md's order (the order of a share link's keys). Frozen, as are
+ * all the exported tables: every reader in the process relies on them, so none may change them.
+ */
+export const PARAM_SPECS: readonly ParamSpec[] = /* @__PURE__ */ freezeAll([
   {
     name: "viaPointCount",
     key: "n",
@@ -150,23 +161,23 @@ export const PARAM_SPECS: readonly ParamSpec[] = [
     default: 100,
     description: "via accelerations drawn in [-a, a]",
   },
-];
+]);
 
-/** PARAM_SPECS by name. */
-export const PARAM_SPEC: Readonly<Record<ParamName, ParamSpec>> = Object.fromEntries(
-  PARAM_SPECS.map((spec) => [spec.name, spec]),
-) as Record<ParamName, ParamSpec>;
+/** PARAM_SPECS by name (frozen). */
+export const PARAM_SPEC: Readonly<Record<ParamName, ParamSpec>> = /* @__PURE__ */ Object.freeze(
+  Object.fromEntries(PARAM_SPECS.map((spec) => [spec.name, spec])) as Record<ParamName, ParamSpec>,
+);
 
-/** The seed document's values: what a link without a key means. */
-export const DEFAULT_PARAMS: Readonly<ContourParams> = Object.freeze(
+/** The original design's values (docs/format.md): what a link without a key means (frozen). */
+export const DEFAULT_PARAMS: Readonly<ContourParams> = /* @__PURE__ */ Object.freeze(
   Object.fromEntries(PARAM_SPECS.map((spec) => [spec.name, spec.default])) as unknown as ContourParams,
 );
 
-/** The pairs that must be ordered, with the names a message uses for them. */
-export const ORDERED_PAIRS: readonly (readonly [ParamName, ParamName])[] = [
+/** The pairs that must be ordered, with the names a message uses for them (frozen). */
+export const ORDERED_PAIRS: readonly (readonly [ParamName, ParamName])[] = /* @__PURE__ */ freezeAll([
   ["minX", "maxX"],
   ["minY", "maxY"],
-];
+]);
 
 /**
  * The allowed values in words, for labels and messages.
@@ -199,15 +210,22 @@ export function nearestAllowed(spec: ParamSpec, value: number): number {
 }
 
 /**
- * Complete and check parameters for the library: missing fields take their defaults, unknown
- * fields are ignored, anything else wrong throws a TypeError or RangeError naming the field.
- * @param params - any subset of the parameters
+ * Complete and check parameters for the library: missing fields take their defaults; a field
+ * that is no parameter's name throws a TypeError naming it and the parameter it most likely means
+ * ("unknown parameter n; did you mean viaPointCount (n in a link)?"); a bad value throws a
+ * TypeError or RangeError naming the field, the value and the allowed range.
+ * @param params - any subset of the parameters, by their names (viaPointCount, not n)
  * @returns all nine, a new object
+ * @throws TypeError or RangeError naming the field
+ * @example
+ * resolveParams({ viaPointCount: 7 }).stepSize; // 10, the default
+ * resolveParams({ n: 7 }); // TypeError: unknown parameter n; did you mean viaPointCount (n in a link)?
  */
 export function resolveParams(params: Partial<ContourParams> = {}): ContourParams {
-  if (params === null || typeof params !== "object") {
+  if (params === null || typeof params !== "object" || Array.isArray(params)) {
     throw new TypeError(`params must be an object of contour parameters, got ${show(params)}`);
   }
+  checkParamNames(params, PARAM_SPECS);
   const out = { ...DEFAULT_PARAMS } as ContourParams;
   for (const spec of PARAM_SPECS) {
     const value = (params as Record<string, unknown>)[spec.name];

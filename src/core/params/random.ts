@@ -1,19 +1,20 @@
-// The two random streams of SPEC.md, both seedrandom's default (ARC4) generator.
+// The two random streams of docs/format.md, both seedrandom's default generator (ARC4), which
+// arc4.ts reproduces to the bit; and the readable seed words.
 
-import seedrandom from "seedrandom";
+import { arc4 } from "./arc4.ts";
 
 /** A source of uniform numbers in [0, 1), such as Math.random or a seeded generator. */
 export type Random = () => number;
 
 export function viaPointStream(seed: string): Random {
-  return seedrandom(seed);
+  return arc4(seed);
 }
 
 export function randomPointStream(seed: string): Random {
-  return seedrandom(`${seed}/points`);
+  return arc4(`${seed}/points`);
 }
 
-/** An integer in [lo, hi], exactly as SPEC.md draws it. */
+/** An integer in [lo, hi], exactly as docs/format.md draws it. */
 export function randomInteger(random: Random, lo: number, hi: number): number {
   return lo + Math.floor(random() * (hi - lo + 1));
 }
@@ -105,10 +106,13 @@ const NOUNS = [
 
 /**
  * A readable seed such as "misty-heron-42".
- * @param random - any source of uniform numbers in [0, 1), e.g. Math.random
+ * @param random - any source of uniform numbers in [0, 1); default Math.random (a new word each
+ *   call); a seeded generator gives the same word every time
  * @returns adjective-noun-number, 1 of 40 · 40 · 90
+ * @example
+ * randomSeedWord(); // e.g. "misty-heron-42"
  */
-export function randomSeedWord(random: Random): string {
+export function randomSeedWord(random: Random = Math.random): string {
   if (typeof random !== "function")
     throw new TypeError(
       `random must be a function returning numbers in [0, 1), such as Math.random, got ${typeof random}`,

@@ -1,4 +1,4 @@
-// Points on a contour: uniform in arc length (the seed document's goal), evenly spaced, and the
+// Points on a contour: uniform in arc length (docs/format.md's random points), evenly spaced, and the
 // naive uniform-in-t sample that shows why the seed normalises by length.
 
 import type { Contour } from "../contour/contour.ts";
@@ -85,7 +85,7 @@ function pointsAtLengths(data: ContourData, lengths: Float64Array): ContourPoint
 }
 
 /**
- * SPEC.md's random points: u_k from the "/points" stream, at arc length s_k = u_k·L.
+ * docs/format.md's random points: u_k from the "/points" stream, at arc length s_k = u_k·L.
  *
  * @param contour - the contour
  * @param count - how many, 0 to 100 000 (raising it keeps the earlier points)
@@ -105,7 +105,7 @@ export function randomPoints(contour: Contour, count: number, seed: string): Con
 
 /**
  * The same u_k spent the naive way, at t_k = u_k·n·T: dense where the tracing point is slow.
- * Not SPEC.md's random points; the app draws it beside them for comparison.
+ * Not docs/format.md's random points; the app draws it beside them for comparison.
  *
  * @param contour - the contour
  * @param count - how many, 0 to 100 000

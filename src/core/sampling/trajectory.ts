@@ -1,4 +1,4 @@
-// SPEC.md's trajectory table: one lap sampled by time or by length, twelve columns, each its own
+// docs/format.md's trajectory table: one lap sampled by time or by length, twelve columns, each its own
 // Float64Array. Rows are filled in order by a resumable sampler, so that the exports can stream
 // a table of 10^7 rows through a small buffer while sampleTrajectory fills whole columns.
 // How the rows are filled, and how s is integrated by time: trajectorySampler.ts; the columns and
@@ -12,7 +12,7 @@ import { TrajectorySampler } from "./trajectorySampler.ts";
 export { TRAJECTORY_COLUMNS, type TrajectoryColumn, type TrajectoryOptions } from "./trajectoryColumns.ts";
 
 /**
- * SPEC.md's trajectory table as columns: row k of every column is one sample. Time, velocities,
+ * docs/format.md's trajectory table as columns: row k of every column is one sample. Time, velocities,
  * accelerations and jerks are in the lap duration's time (τ = t·(D/(n·T)); with q = n·T/D,
  * v·q, a·q², j·q³); x, y, s and curvature do not depend on it.
  */
@@ -37,12 +37,12 @@ export interface Trajectory {
   readonly jy: Float64Array;
   /** |v|. */
   readonly speed: Float64Array;
-  /** Signed curvature (positive turning left, y up); NaN where the speed is 0 (SPEC: an empty cell). */
+  /** Signed curvature (positive turning left, y up); NaN where the speed is 0 (docs/format.md: an empty cell). */
   readonly curvature: Float64Array;
 }
 
 /**
- * SPEC.md's trajectory table of one lap: m rows at t_k = k·n·T/m (by time) or at s_k = k·L/m (by
+ * docs/format.md's trajectory table of one lap: m rows at t_k = k·n·T/m (by time) or at s_k = k·L/m (by
  * length), the lap's end not repeated, as twelve Float64Arrays. Each row's x, y, v, a and j are
  * those of pointAt, velocityAt, accelerationAt and jerkAt to the bit (times q, q², q³ with a
  * duration); s by time is within 1e-10 of lengthAt.

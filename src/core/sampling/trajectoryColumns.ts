@@ -2,10 +2,11 @@
 // (trajectory.ts) and its sampler (trajectorySampler.ts), which both use it.
 
 import type { ContourData } from "../contour/contourData.ts";
+import { checkOptionNames } from "../params/names.ts";
 import { show } from "../params/show.ts";
 
-/** SPEC.md's trajectory columns, in order. */
-export const TRAJECTORY_COLUMNS = [
+/** docs/format.md's trajectory columns, in order (frozen). */
+export const TRAJECTORY_COLUMNS = /* @__PURE__ */ Object.freeze([
   "t",
   "s",
   "x",
@@ -18,9 +19,9 @@ export const TRAJECTORY_COLUMNS = [
   "jy",
   "speed",
   "curvature",
-] as const;
+] as const);
 
-/** One of SPEC.md's trajectory columns. */
+/** One of docs/format.md's trajectory columns. */
 export type TrajectoryColumn = (typeof TRAJECTORY_COLUMNS)[number];
 
 /** How to sample a trajectory table. */
@@ -32,6 +33,12 @@ export interface TrajectoryOptions {
   /** D, the time one lap takes: n·T·1e-9 to n·T·1e9; default n·T, no rescaling. */
   duration?: number;
 }
+
+/** Every option's name: a key not here is refused (names.ts), since it would be ignored. */
+const OPTION_NAMES = Object.keys({ count: true, by: true, duration: true } satisfies Record<
+  keyof TrajectoryOptions,
+  true
+>);
 
 /** The twelve columns, as the sampler fills them. */
 export type TrajectoryColumns = Record<TrajectoryColumn, Float64Array>;
@@ -51,6 +58,7 @@ export function checkTrajectoryOptions(data: ContourData, options: unknown): Che
   if (options === null || typeof options !== "object") {
     throw new TypeError(`options must be an object { count, by, duration? }, got ${show(options)}`);
   }
+  checkOptionNames(options, OPTION_NAMES);
   const { count, by, duration } = options as Record<string, unknown>;
   const rows = `a whole number from 1 to ${MAX_TRAJECTORY_ROWS}`;
   if (typeof count !== "number") throw new TypeError(`count must be ${rows}, got ${show(count)}`);

@@ -1,6 +1,6 @@
-// The seed document's coefficient formulas. Two forms of one idea:
+// The coefficient formulas of docs/format.md. Two forms of one idea:
 // - quinticCoefficients: the published c0…c5 in local time u ∈ [0, T], correctly rounded from
-//   exact arithmetic (SPEC.md: relative error ≤ 1e-12, which plain doubles miss when the
+//   exact arithmetic (docs/format.md: relative error ≤ 1e-12, which plain doubles miss when the
 //   numerator's terms cancel);
 // - unitQuintic: the same Hermite interpolant on w ∈ [0, 1] in plain doubles, for evaluation.
 //   With f' and f'' scaled by T and T², its coefficients are c_k·T^k, which keeps Horner's rule

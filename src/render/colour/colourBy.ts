@@ -7,6 +7,7 @@ import type { Contour } from "../../core/index.ts";
 import { contourSegments, wrapModulo } from "../../core/internal.ts";
 import { VIRIDIS_STOPS } from "./colourMap.ts";
 
+/** What colours the loop: nothing ("none"), its speed or its curvature (a perceptual map). */
 export type ColourBy = "none" | "speed" | "curvature";
 export type ColourQuantity = Exclude<ColourBy, "none">;
 

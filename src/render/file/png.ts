@@ -1,10 +1,20 @@
 // The picture as a file: stacked layers composited, bottom first, into one PNG at the layers'
-// own (device) resolution. Separate from the painter, which only ever draws frames.
+// own (device) resolution, with the loop's link and JSON in its text chunks when given (the
+// encoder's bytes are kept; the chunks go in after IHDR). Separate from the painter, which only
+// ever draws frames.
 
+import { withPNGMetadata, type FileMetadata } from "../../core/index.ts";
 import { createLayer, type LayerCanvas } from "../frame/layer.ts";
 
-/** `layers` bottom to top, all the size of the first. */
-export async function compositePNG(layers: readonly LayerCanvas[]): Promise<Blob> {
+/** `layers` bottom to top, all the size of the first; `metadata`: what the file carries (fileMetadata's). */
+export async function compositePNG(layers: readonly LayerCanvas[], metadata?: FileMetadata): Promise<Blob> {
+  const png = await encodePNG(layers);
+  if (metadata === undefined) return png;
+  const bytes = withPNGMetadata(new Uint8Array(await png.arrayBuffer()), metadata);
+  return new Blob([bytes], { type: "image/png" });
+}
+
+async function encodePNG(layers: readonly LayerCanvas[]): Promise<Blob> {
   if (layers.length === 0) throw new Error("no layers to save as PNG");
   const { width, height } = layers[0];
   const out = createLayer(width, height);

@@ -7,7 +7,8 @@
 import type { DisplayOptions } from "../scene/options.ts";
 import type { Scene, ScenePolyline } from "../scene/scene.ts";
 import { drawHandles, type EditOverlay, type LiveEdit } from "./handles.ts";
-import { drawViaPoints, strokeRange } from "./marks.ts";
+import { drawViaPoints, ROUND_DOTS, strokeRange } from "./marks.ts";
+import type { MarkStyle } from "./markStyle.ts";
 import type { Surface } from "./layer.ts";
 import type { Theme } from "../colour/theme.ts";
 import { growBox, traceDots, type DirtyBox } from "./polylinePath.ts";
@@ -62,9 +63,10 @@ export function drawStillViaPoints(
   live: LiveEdit,
   options: DisplayOptions,
   theme: Theme,
+  style: MarkStyle,
 ): void {
-  drawViaPoints(s, scene, options, theme, 0, live.index);
-  drawViaPoints(s, scene, options, theme, live.index + 1, scene.contour.viaPointCount);
+  drawViaPoints(s, scene, options, theme, style, 0, live.index);
+  drawViaPoints(s, scene, options, theme, style, live.index + 1, scene.contour.viaPointCount);
 }
 
 /** Grows `box` to cover every (x, y) pair of `xy`, in device pixels, padded. */
@@ -82,6 +84,7 @@ export function drawLiveParts(
   live: LiveEdit,
   options: DisplayOptions,
   theme: Theme,
+  style: MarkStyle,
   box: DirtyBox,
 ): void {
   const { ctx, dpr } = s;
@@ -95,18 +98,21 @@ export function drawLiveParts(
     box[2] += pad;
     box[3] += pad;
   }
-  if (options.viaPoints) drawViaPoints(s, scene, options, theme, live.index, live.index + 1);
+  if (options.viaPoints) drawViaPoints(s, scene, options, theme, style, live.index, live.index + 1);
   const via = scene.via.subarray(2 * live.index, 2 * live.index + 2);
   // The point, its number and its handles' labels reach this far from it.
   coverPoints(box, via, s, 60 * dpr);
   if (options.randomPoints) {
     const dots = scene.random;
-    const round = dots.length / 2 <= 5000;
-    const radius = (round ? 3.5 : 1.25) * dpr;
+    const round = dots.length / 2 <= ROUND_DOTS;
+    const radius = (round ? style.dotRadius : 1.25) * dpr;
+    ctx.save();
+    ctx.globalAlpha = style.dotAlpha;
     ctx.beginPath();
     traceDots(ctx, dots, s.toDevice, s.width, s.height, radius, round);
     ctx.fillStyle = theme.randomPoint;
     ctx.fill();
+    ctx.restore();
     coverPoints(box, dots, s, radius + 2 * dpr);
   }
   drawHandles(s, scene, edit, theme);

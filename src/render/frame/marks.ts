@@ -1,9 +1,11 @@
 // The still parts of the picture: the via-point box, the whole curve, via points with their
-// numbers, and the random points. Each kind of mark is one path, filled or stroked once.
+// numbers, and the random points. Each kind of mark is one path, filled or stroked once, in the
+// style the view's density allows (markStyle.ts: thinned when crowded).
 
 import { strokeColoured } from "./colourRuns.ts";
 import type { Surface } from "./layer.ts";
-import { MAX_NUMBERED_VIA_POINTS, type DisplayOptions } from "../scene/options.ts";
+import type { DisplayOptions } from "../scene/options.ts";
+import { FULL_MARKS, type MarkStyle } from "./markStyle.ts";
 import type { Scene, ScenePolyline } from "../scene/scene.ts";
 import type { Theme } from "../colour/theme.ts";
 import { PixelSet, traceDots, tracePolyline, type DirtyBox } from "./polylinePath.ts";
@@ -98,21 +100,24 @@ export function drawViaBox(s: Surface, scene: Scene, theme: Theme): void {
   ctx.restore();
 }
 
-/** Via points from..to − 1 (all by default) with their numbers. */
+/** Via points from..to − 1 (all by default) with their numbers, in `style`. */
 export function drawViaPoints(
   s: Surface,
   scene: Scene,
   options: DisplayOptions,
   theme: Theme,
+  style: MarkStyle = FULL_MARKS,
   from = 0,
   to = scene.contour.viaPointCount,
 ): void {
   const { ctx, dpr } = s;
-  const n = scene.contour.viaPointCount;
-  const many = n > 2000;
+  ctx.save();
+  ctx.globalAlpha = style.viaAlpha;
   ctx.beginPath();
-  traceDots(ctx, scene.via.subarray(2 * from, 2 * to), s.toDevice, s.width, s.height, (many ? 1.5 : 4) * dpr, !many);
-  if (many) {
+  const via = scene.via.subarray(2 * from, 2 * to);
+  // Small marks as squares: 10 000 arcs cost far more to fill, and at 1–3 px look the same.
+  traceDots(ctx, via, s.toDevice, s.width, s.height, style.viaRadius * dpr, style.viaRings);
+  if (!style.viaRings) {
     ctx.fillStyle = theme.viaPoint;
     ctx.fill();
   } else {
@@ -122,7 +127,8 @@ export function drawViaPoints(
     ctx.lineWidth = 1.5 * dpr;
     ctx.stroke();
   }
-  if (!options.viaNumbers || n > MAX_NUMBERED_VIA_POINTS) return;
+  ctx.restore();
+  if (!options.viaNumbers || !style.labels) return;
   const [a, d, e, f] = s.toDevice;
   ctx.fillStyle = theme.viaLabel;
   ctx.font = `${11 * dpr}px system-ui, sans-serif`;
@@ -135,15 +141,26 @@ export function drawViaPoints(
   }
 }
 
+/** Up to this many random points are round; more are one-pixel squares, one per pixel. */
+export const ROUND_DOTS = 5000;
+
 /** Pixels taken by the squares of a large sample (drawing is synchronous: one set serves all). */
 const taken = new PixelSet();
 
 /** Random points as the seed's figure draws them (red dots); the naive sample beside them. */
-export function drawSamples(s: Surface, scene: Scene, options: DisplayOptions, theme: Theme): void {
+export function drawSamples(
+  s: Surface,
+  scene: Scene,
+  options: DisplayOptions,
+  theme: Theme,
+  style: MarkStyle = FULL_MARKS,
+): void {
   const { ctx, dpr } = s;
   const dots = (xy: Float64Array, colour: string, scale: number) => {
     const count = xy.length / 2;
-    const round = count <= 5000;
+    const round = count <= ROUND_DOTS;
+    ctx.save();
+    ctx.globalAlpha = style.dotAlpha; // one fill: overlapping dots do not add up
     ctx.beginPath();
     traceDots(
       ctx,
@@ -151,12 +168,13 @@ export function drawSamples(s: Surface, scene: Scene, options: DisplayOptions, t
       s.toDevice,
       s.width,
       s.height,
-      (round ? 3.5 * scale : 1.25) * dpr,
+      (round ? style.dotRadius * scale : 1.25) * dpr,
       round,
       round ? undefined : taken,
     );
     ctx.fillStyle = colour;
     ctx.fill();
+    ctx.restore();
   };
   if (options.naivePoints) dots(scene.naive(), theme.naivePoint, 0.8);
   if (options.randomPoints) dots(scene.random, theme.randomPoint, 1);

@@ -13,6 +13,7 @@ import type { Ctx2D, LayerCanvas, PainterLayers, Surface } from "./layer.ts";
 import { drawHandles, type EditOverlay, type LiveEdit } from "./handles.ts";
 import { drawLiveParts, drawStillViaPoints, strokeStill } from "./liveEdit.ts";
 import { drawSamples, drawViaBox, drawViaPoints, strokeRange } from "./marks.ts";
+import { FULL_MARKS, markStyleFor, screenSpacing, type MarkStyle } from "./markStyle.ts";
 import { layerOptions, type DisplayOptions } from "../scene/options.ts";
 import { indexAtTime, type Scene, type ScenePolyline } from "../scene/scene.ts";
 import type { Theme } from "../colour/theme.ts";
@@ -147,6 +148,7 @@ export class ContourPainter {
   /** The curve layer still lacks part of the curve (or, pen mode, of the trace so far). */
   private partial = false;
   private lastFrame: Frame | null = null;
+  private style: MarkStyle = FULL_MARKS;
 
   constructor(target: Ctx2D | PainterLayers) {
     this.single = !("curve" in target);
@@ -162,6 +164,11 @@ export class ContourPainter {
   /** The canvases it draws on, bottom to top (one when it was given one): what a PNG composites. */
   canvases(): LayerCanvas[] {
     return this.contexts().map((ctx) => ctx.canvas);
+  }
+
+  /** How the marks layer last drew the via points and the random points (thinned when crowded). */
+  get marksStyle(): MarkStyle {
+    return this.style;
   }
 
   /** Whether the last frame left part of the curve to the next ones: draw another frame. */
@@ -307,12 +314,17 @@ export class ContourPainter {
     if (fresh) return;
     if (!this.single) this.layers.marks.clearRect(0, 0, width, height);
     const marks = step.surface(this.layers.marks);
+    const { dpr } = this.viewport;
+    const style = (this.style = markStyleFor(
+      screenSpacing(scene.via, marks.toDevice, width, height, dpr),
+      options.randomPoints ? screenSpacing(scene.random, marks.toDevice, width, height, dpr) : Infinity,
+    ));
     if (options.viaBox) drawViaBox(marks, scene, theme);
     if (live !== null) {
-      if (options.viaPoints) drawStillViaPoints(marks, scene, live, options, theme);
+      if (options.viaPoints) drawStillViaPoints(marks, scene, live, options, theme, style);
     } else {
-      if (options.viaPoints) drawViaPoints(marks, scene, options, theme);
-      drawSamples(marks, scene, options, theme);
+      if (options.viaPoints) drawViaPoints(marks, scene, options, theme, style);
+      drawSamples(marks, scene, options, theme, style);
       if (edit !== null) drawHandles(marks, scene, edit, theme);
     }
     this.marks = drawnFrom(frame, width, height, null, 0, live);
@@ -331,7 +343,7 @@ export class ContourPainter {
     }
     emptyBox(box);
     const moving = step.surface(ctx);
-    if (live !== null && edit !== null) drawLiveParts(moving, scene, line, edit, live, options, theme, box);
+    if (live !== null && edit !== null) drawLiveParts(moving, scene, line, edit, live, options, theme, this.style, box);
     const reach = Math.max(options.lineWidth + 2, 8) * dpr;
     if (options.mode === "pen") {
       // The last bit, from the polyline to the exact tracing point.

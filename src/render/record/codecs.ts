@@ -4,14 +4,14 @@
 export interface VideoCodec {
   /** WebCodecs codec string. */
   codec: string;
-  /** The muxer's name for it. */
-  muxerCodec: string;
+  /** The muxer's (Mediabunny's) name for it. */
+  muxerCodec: "vp9" | "vp8" | "avc";
 }
 
 /** VP9 (profile 0, 8 bit), then VP8. */
 export const WEBM_CODECS: readonly VideoCodec[] = [
-  { codec: "vp09.00.40.08", muxerCodec: "V_VP9" },
-  { codec: "vp8", muxerCodec: "V_VP8" },
+  { codec: "vp09.00.40.08", muxerCodec: "vp9" },
+  { codec: "vp8", muxerCodec: "vp8" },
 ];
 
 /** H.264 High then Baseline, level 4.0 (up to 1080p at 30 fps; 5.1 for more). */

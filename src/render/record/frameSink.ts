@@ -13,6 +13,8 @@ export interface SinkSpec {
   sample?: Uint8ClampedArray;
   /** Colours ("#rrggbb") the palette must hold exactly: the curve's, the marks', the background. */
   keyColours?: readonly string[];
+  /** What the file carries to lead back to its loop (its share link, or its JSON): title and comment tags. */
+  comment?: string;
 }
 
 export interface FrameSink {

@@ -1,9 +1,11 @@
 // An animated GIF through gifenc: one palette for the whole lap (so colours do not flicker
 // between frames), holding the theme's own colours exactly (so the curve stays crisp) and the
 // rest quantised from a few frames (the antialiased edges, colour-by gradients). Each frame is
-// mapped and compressed on its own, one per add(): the recorder yields to the page between.
+// mapped and compressed on its own, one per add(): the recorder yields to the page between. The
+// loop's link goes in a comment extension.
 
 import { GIFEncoder, applyPalette, quantize, type Palette } from "gifenc";
+import { withGIFComment } from "../../core/internal.ts";
 import { gifDelay } from "./plan.ts";
 import type { FrameSink, SinkSpec } from "./frameSink.ts";
 
@@ -59,7 +61,9 @@ export function openGIF(spec: SinkSpec): FrameSink {
     },
     async finish() {
       gif.finish();
-      return new Blob([gif.bytes()], { type: "image/gif" });
+      // The loop's link in a comment extension after the palette (gifenc writes none).
+      const bytes = spec.comment === undefined ? gif.bytes() : withGIFComment(gif.bytes(), spec.comment);
+      return new Blob([bytes], { type: "image/gif" });
     },
     cancel() {},
   };

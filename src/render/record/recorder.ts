@@ -2,6 +2,8 @@
 // sink one at a time, yielding to the page every few frames (SLICE_MS) so that it stays
 // responsive and the progress bar moves. Loaded on the first recording, with the sinks it needs.
 
+import { fileMetadata } from "../../core/index.ts";
+import { mediaComment } from "../../core/internal.ts";
 import { lapTimes, OffscreenFrames } from "../time/frameAt.ts";
 import type { Frame } from "../frame/painter.ts";
 import { fitView } from "../scene/view.ts";
@@ -91,7 +93,9 @@ export async function recordLap(
   const frameAt = (k: number): Frame => ({ scene, view, t: times[k], options, theme, edit: null });
 
   progress(0, plan.count);
-  const spec = { width: frames.width, height: frames.height, plan };
+  // The file leads back to its loop: the share link, or the JSON of a loop no link can hold.
+  const comment = mediaComment(fileMetadata(scene.generated, request.linkBase));
+  const spec = { width: frames.width, height: frames.height, plan, comment };
   const sink: FrameSink = await openSink(
     format,
     format === "gif"

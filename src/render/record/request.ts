@@ -22,4 +22,6 @@ export interface RecordRequest {
   pacing: Pacing;
   size: RecordSize;
   fps: RecordFps;
+  /** The app's address for the share link the file carries (location.href); absent: the query alone. */
+  linkBase?: string;
 }

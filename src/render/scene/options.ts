@@ -2,6 +2,7 @@
 
 import type { ColourBy } from "../colour/colourBy.ts";
 
+/** How the loop is drawn: "trail" (the whole loop and a fading trail) or "pen" (drawn behind the point). */
 export type DrawMode = "pen" | "trail";
 
 export interface DisplayOptions {
@@ -38,9 +39,6 @@ export const DEFAULT_DISPLAY: Readonly<DisplayOptions> = Object.freeze({
   acceleration: false,
   lineWidth: 1.5,
 });
-
-/** Via point numbers are drawn up to this many via points; beyond, they are a grey smear. */
-export const MAX_NUMBERED_VIA_POINTS = 300;
 
 /** The painter's cached layers. The moving parts are redrawn every frame and need no entry. */
 export type CachedLayer = "curve" | "marks";

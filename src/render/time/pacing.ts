@@ -4,6 +4,7 @@
 import type { Contour } from "../../core/index.ts";
 import { wrapModulo } from "../../core/internal.ts";
 
+/** How the tracing point moves: at the loop's own pace in t ("time"), or at constant speed along it ("length"). */
 export type Pacing = "time" | "length";
 
 export const LAP_SECONDS = 12;

@@ -1,27 +1,38 @@
-// The table-export fields' checks: a value out of range is named with the range, never used.
+// The table-export fields' rules, read by the panel's one rule for number fields (core's
+// readNumberField): out of range, the nearest allowed value and a sentence with the range.
 
 import { describe, expect, it } from "vitest";
-import { lapRule, numberProblem, TRAJECTORY_ROWS } from "../../../src/app/panel/tableFields.ts";
+import { readNumberField } from "../../../src/core/internal.ts";
+import { lapRule, TRAJECTORY_ROWS } from "../../../src/app/panel/tableFields.ts";
 import { formatFigure } from "../../../src/app/stage/statsBox.ts";
 
 describe("table export fields", () => {
-  it("accept rows from 1 to a million, whole numbers only, and name what they refuse", () => {
-    expect(numberProblem(1, TRAJECTORY_ROWS)).toBeNull();
-    expect(numberProblem(1_000_000, TRAJECTORY_ROWS)).toBeNull();
-    expect(numberProblem(0, TRAJECTORY_ROWS)).toBe("rows must be a whole number from 1 to 1000000, got 0");
-    expect(numberProblem(2.5, TRAJECTORY_ROWS)).toBe("rows must be a whole number from 1 to 1000000, got 2.5");
-    expect(numberProblem(NaN, TRAJECTORY_ROWS)).toBe("rows must be a whole number from 1 to 1000000, got NaN");
-    expect(numberProblem(Infinity, TRAJECTORY_ROWS)).toContain("got Infinity");
-    expect(numberProblem("12", TRAJECTORY_ROWS)).toContain("got 12");
+  it("take rows from 1 to a million, whole numbers only, and name what they correct", () => {
+    expect(readNumberField(TRAJECTORY_ROWS, "1", 500)).toEqual({ value: 1, note: null });
+    expect(readNumberField(TRAJECTORY_ROWS, "1000000", 500)).toEqual({ value: 1_000_000, note: null });
+    expect(readNumberField(TRAJECTORY_ROWS, "0", 500)).toEqual({
+      value: 1,
+      note: "rows: 0 is out of range; using 1 (allowed: a whole number from 1 to 1000000)",
+    });
+    expect(readNumberField(TRAJECTORY_ROWS, "2.5", 500).note).toBe(
+      "rows: 2.5 is not a whole number; using 3 (allowed: a whole number from 1 to 1000000)",
+    );
+    expect(readNumberField(TRAJECTORY_ROWS, "1e999", 500)).toMatchObject({ value: 1_000_000 });
+    expect(readNumberField(TRAJECTORY_ROWS, "NaN", 500)).toEqual({
+      value: null,
+      note: 'rows: "NaN" is not a number; keeping 500 (allowed: a whole number from 1 to 1000000)',
+    });
   });
 
   it("take a lap duration within core's range around n·T", () => {
     const rule = lapRule(50);
-    expect(numberProblem(60, rule)).toBeNull();
-    expect(numberProblem(50e-9, rule)).toBeNull();
-    expect(numberProblem(50e9, rule)).toBeNull();
-    expect(numberProblem(-3, rule)).toBe(`lap duration (s) must be a number from ${50 / 1e9} to ${50 * 1e9}, got -3`);
-    expect(numberProblem(0, rule)).not.toBeNull();
+    expect(readNumberField(rule, "60", 50).note).toBeNull();
+    expect(readNumberField(rule, "5e-8", 50).note).toBeNull();
+    expect(readNumberField(rule, "50e9", 50).note).toBeNull();
+    expect(readNumberField(rule, "-3", 60)).toEqual({
+      value: 50 / 1e9,
+      note: `lap duration (s): -3 is out of range; using ${50 / 1e9} (allowed: a number from ${50 / 1e9} to ${50 * 1e9})`,
+    });
   });
 
   it("write figures to five digits, with ∞ for a stall's curvature", () => {

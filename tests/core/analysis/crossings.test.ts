@@ -1,6 +1,9 @@
 // The self-intersection count: the grid-and-refine count against a brute-force O(N²) test of
 // every pair of edges on the same polyline, against a much finer flattening, and on loops whose
-// count is known by construction (crossings and touches at via points, a figure eight, a lens).
+// count is known by construction (crossings and touches at via points, a figure eight, a lens),
+// and beside stalls and cusps, where the loop can make a loop of its own far smaller than the
+// rest: against counts checked with shapely and exact rational arithmetic, and against a
+// reference sampled densely in time around the stall.
 
 import { describe, expect, it } from "vitest";
 import {
@@ -160,4 +163,138 @@ describe("self-intersections", () => {
     const still = generate({ minX: 5, maxX: 5, minY: 7, maxY: 7, velThresh: 0, accThresh: 0 }, "still").contour;
     expect(crossings(still)).toBe(0);
   });
+});
+
+/**
+ * Crossings of a reference polyline: a flattening at 1e-7 × the loop's size, with 4 000 more
+ * points either side of via point j, evenly spaced in time from 2e-5 to 0.01 of it (where a
+ * stall's small loop lies), counted pair by pair through the grid by the chord rule alone.
+ */
+function stallReference(contour: Contour, j: number): number {
+  const b = contour.bounds;
+  const line = flattenContour(contour, 1e-7 * Math.max(b.maxX - b.minX, b.maxY - b.minY), 2e7);
+  const P = contour.period;
+  const times: number[] = [];
+  for (let q = 0; q < line.count - 1; q++) times.push(line.t[q]);
+  const dense = new Set<number>();
+  // From 2e-5 on: nearer a cusp's tip its two branches are within rounding of each other.
+  for (let q = 8; q <= 4000; q++) {
+    for (const t of [j * contour.stepSize + q * 2.5e-6, j * contour.stepSize - q * 2.5e-6]) {
+      const wrapped = ((t % P) + P) % P;
+      dense.add(wrapped);
+      times.push(wrapped);
+    }
+  }
+  times.sort((u, v) => u - v);
+  const x: number[] = [];
+  const y: number[] = [];
+  let at = 0;
+  for (const t of times) {
+    let px: number, py: number;
+    if (dense.has(t)) ({ x: px, y: py } = contour.pointAt(t));
+    else {
+      while (line.t[at] !== t) at++;
+      [px, py] = [line.xy[2 * at], line.xy[2 * at + 1]];
+    }
+    if (x.length > 0 && x[x.length - 1] === px && y[y.length - 1] === py) continue;
+    x.push(px);
+    y.push(py);
+  }
+  const M = x.length;
+  const [xs, ys] = [Float64Array.from(x), Float64Array.from(y)];
+  let count = 0;
+  new EdgeGrid(xs, ys, M, new Float64Array(M)).forEachPair(null, (a, q) => {
+    if (q !== a + 1 && !(a === 0 && q === M - 1) && edgesCross(xs, ys, M, a, q)) count++;
+    return false;
+  });
+  return count;
+}
+
+describe("self-intersections beside stalls and cusps", () => {
+  it("count the small loop at the near-stall of client-x5 (n = 8, T = 3): 34, not 33", () => {
+    const contour = generate({ viaPointCount: 8, stepSize: 3 }, "client-x5").contour;
+    expect(contourStats(contour).selfIntersections).toBe(34);
+    // The crossing found by shapely at about (569.0245, 376.0688) is one of the counted pairs:
+    // the two branches there meet at about 3e-3 radian, each with the speed in the hundreds of
+    // its acceleration (all along the path), which the old turn bound took for turning.
+    const c = polylineOf(contour);
+    let found = 0;
+    for (let a = 0; a < c.count; a++) {
+      if (Math.abs(c.x[a] - 569.0245) > 0.01 || Math.abs(c.y[a] - 376.0688) > 0.01) continue;
+      for (let q = a + 2; q < c.count; q++) {
+        if (Math.abs(c.x[q] - 569.0245) > 0.01 || Math.abs(c.y[q] - 376.0688) > 0.01) continue;
+        if (countsAsCrossing(c, a, q)) found++;
+      }
+    }
+    expect(found).toBe(1);
+    expect(stallReference(contour, 6)).toBe(34);
+  });
+
+  it("match the counts checked with shapely and exact arithmetic, beside stalls and cusps", () => {
+    // From the dev check (docs in the crossing fix's report): via point j's velocity set to
+    // about 1e-4 (a loop 1e-3 long beside it, or one 4e-6 long and 1e-8 wide) or to 0 (a cusp,
+    // with a crossing 2e-5 from its tip, or none).
+    const cases: [ViaPoint[], number, number, number][] = [
+      [
+        [
+          { x: 686, y: 565, vx: -206, vy: -385, ax: 20, ay: 33 },
+          { x: 583, y: 302, vx: 23, vy: 301, ax: -39, ay: -64 },
+          { x: 108, y: 566, vx: -483, vy: 266, ax: -26, ay: -38 },
+          { x: 433, y: 536, vx: 8.320056583404053e-5, vy: -9.276377605983844e-5, ax: 73, ay: -22 },
+          { x: 547, y: 140, vx: -134, vy: -252, ax: -76, ay: 22 },
+          { x: 617, y: 468, vx: 248, vy: -134, ax: -68, ay: -75 },
+        ],
+        10,
+        3,
+        20,
+      ],
+      [
+        [
+          { x: 113, y: 186, vx: -476, vy: -463, ax: 37, ay: -38 },
+          { x: 496, y: 205, vx: -118, vy: 220, ax: -68, ay: -59 },
+          { x: 210, y: 328, vx: 204, vy: -479, ax: 33, ay: 32 },
+          { x: 127, y: 444, vx: -52, vy: -111, ax: 97, ay: 31 },
+          { x: 114, y: 422, vx: -368, vy: -265, ax: 97, ay: 87 },
+          { x: 672, y: 11, vx: -1.1264792560764736e-5, vy: 7.058682244626218e-5, ax: -78, ay: -67 },
+        ],
+        1,
+        5,
+        9,
+      ],
+      [
+        [
+          { x: 89, y: 338, vx: 429, vy: 189, ax: 78, ay: 38 },
+          { x: 459, y: 144, vx: 464, vy: 14, ax: 97, ay: 49 },
+          { x: 604, y: 421, vx: -208, vy: -81, ax: -77, ay: 29 },
+          { x: 613, y: 29, vx: -451, vy: 140, ax: 72, ay: -17 },
+          { x: 86, y: 243, vx: 0, vy: 194, ax: -35, ay: 65 },
+          { x: 676, y: 33, vx: 0, vy: 0, ax: 5, ay: -23 },
+          { x: 452, y: 546, vx: 289, vy: 349, ax: -45, ay: 13 },
+          { x: 240, y: 393, vx: 348, vy: -132, ax: 71, ay: -42 },
+        ],
+        1,
+        5,
+        6,
+      ],
+      [
+        [
+          { x: 286, y: 511, vx: 0, vy: 0, ax: 48, ay: -51 },
+          { x: 626, y: 439, vx: 0, vy: 0, ax: -86, ay: 67 },
+          { x: 539, y: 37, vx: 0, vy: 0, ax: -44, ay: 46 },
+        ],
+        10,
+        2,
+        2,
+      ],
+    ];
+    for (const [via, T, j, expected] of cases) {
+      const contour = buildContour(via, T);
+      expect(crossings(contour), `stall at via point ${j}`).toBe(expected);
+      // The reference holds beside a near-stall; at an exact cusp's tip its branches are within
+      // rounding of each other, and the count there was checked in exact arithmetic.
+      if (via[j].vx !== 0 || via[j].vy !== 0) {
+        expect(stallReference(contour, j), `stall at via point ${j}`).toBe(expected);
+      }
+    }
+  }, 60_000);
 });

@@ -152,6 +152,10 @@ describe("correctParam", () => {
       problem: expect.stringMatching(/not a number/),
     });
     expect(correctParam("minX", {})).toMatchObject({ value: 0 });
-    expect(() => correctParam("zz" as never, 1)).toThrow(/name must be one of viaPointCount/);
+    expect(() => correctParam("zz" as never, 1)).toThrow(/^unknown parameter zz \(parameters: viaPointCount, /);
+    expect(() => correctParam("n" as never, 1)).toThrow(
+      "unknown parameter n; did you mean viaPointCount (n in a link)?",
+    );
+    expect(() => correctParam(7 as never, 1)).toThrow(TypeError);
   });
 });

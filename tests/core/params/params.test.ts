@@ -36,11 +36,11 @@ describe("parameters", () => {
     ]);
   });
 
-  it("fill in defaults, ignore unknown fields, and name what is wrong", () => {
-    expect(resolveParams({ viaPointCount: 3, colour: "red" } as never)).toEqual({
-      ...DEFAULT_PARAMS,
-      viaPointCount: 3,
-    });
+  it("fill in defaults, refuse unknown fields, and name what is wrong", () => {
+    expect(resolveParams({ viaPointCount: 3 })).toEqual({ ...DEFAULT_PARAMS, viaPointCount: 3 });
+    expect(() => resolveParams({ viaPointCount: 3, colour: "red" } as never)).toThrow(
+      /^unknown parameter colour \(parameters: viaPointCount, randPointCount, stepSize, minX, maxX, minY, maxY, velThresh, accThresh\)$/,
+    );
     expect(() => resolveParams({ viaPointCount: 0 })).toThrow(
       /viaPointCount must be a whole number from 1 to 10000, got 0/,
     );
@@ -115,5 +115,21 @@ describe("parameters", () => {
     expect(() => randomSeedWord(() => 1)).toThrow(/random\(\) must return a number in \[0, 1\), got 1/);
     expect(() => randomSeedWord(null as never)).toThrow(TypeError);
     expect(randomSeedWord(() => 0.5)).toMatch(/^[a-z]+-[a-z]+-\d\d$/);
+  });
+
+  it("draw a seed word from Math.random when given no source", () => {
+    const words = new Set(Array.from({ length: 40 }, () => randomSeedWord()));
+    for (const word of words) expect(word).toMatch(/^[a-z]+-[a-z]+-\d\d$/);
+    // 144 000 words: 40 draws from Math.random are not all one word.
+    expect(words.size).toBeGreaterThan(1);
+    const calls: number[] = [];
+    const original = Math.random;
+    Math.random = () => (calls.push(0), 0.25);
+    try {
+      expect(randomSeedWord()).toBe(randomSeedWord(() => 0.25));
+    } finally {
+      Math.random = original;
+    }
+    expect(calls).toHaveLength(3);
   });
 });

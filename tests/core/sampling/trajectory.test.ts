@@ -177,6 +177,16 @@ describe("toTrajectoryCSV and toTrajectoryJSON", () => {
     );
   });
 
+  it("takes the Generated result as the JSON does, and still (deprecated) a contour: the same text", () => {
+    const fromResult = toTrajectoryCSV(g, options);
+    expect(fromResult).toBe(toTrajectoryCSV(g.contour, options));
+    expect([...trajectoryCSVChunks(g, options)].join("")).toBe(fromResult);
+    expect(() => toTrajectoryCSV({ seed: "x", contour: {} } as never, options)).toThrow(/contour must be a contour/);
+    expect(() => toTrajectoryCSV(null as never, options)).toThrow(
+      "result must be the result of generate(params, seed) (or, deprecated, a contour), got null",
+    );
+  });
+
   it("writes a one-row table", () => {
     const { rows } = readCSV(toTrajectoryCSV(g.contour, { count: 1, by: "length" }));
     expect(rows).toHaveLength(1);

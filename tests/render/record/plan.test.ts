@@ -14,7 +14,6 @@ import {
   lapSeconds,
   recordViewport,
 } from "../../../src/render/record/plan.ts";
-import { setWebMDuration, webMDuration } from "../../../src/render/record/webmDuration.ts";
 
 const screen = { width: 901, height: 641, dpr: 2 };
 
@@ -77,16 +76,6 @@ describe("record plan", () => {
     }
     // A whole lap later: back at t = 0 (or a hair under the period), where frame `count` would be.
     expect(Math.min(t, contour.period - t)).toBeCloseTo(0, 6);
-  });
-
-  it("the WebM Duration is found and rewritten in place", () => {
-    const bytes = new Uint8Array([
-      0x1a, 0x45, 0xdf, 0xa3, 0x2a, 0xd7, 0xb1, 0x83, 0x0f, 0x42, 0x40, 0x44, 0x89, 0x88, 0, 0, 0, 0, 0, 0, 0, 0, 0xff,
-    ]);
-    expect(webMDuration(bytes)).toBe(0);
-    expect(setWebMDuration(bytes, 1500)).toBe(true);
-    expect(webMDuration(bytes)).toBe(1500);
-    expect(setWebMDuration(new Uint8Array(20), 1)).toBe(false);
   });
 
   it("the GIF palette holds the theme's colours exactly, at most 256 in all", () => {

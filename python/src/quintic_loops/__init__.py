@@ -1,0 +1,51 @@
+"""Quintic Loops in Python: random smooth closed curves of quintic segments, the web app's bits.
+
+>>> from quintic_loops import generate, to_json, parse_query
+>>> loop = generate({"via_point_count": 7, "step_size": 12.5}, "misty-heron-42")
+>>> loop.contour.length  # L, the same double as the app's
+"""
+
+from __future__ import annotations
+
+from ._arc4 import seedrandom
+from .codec import FORMAT_KEY, SEED_KEY, VIA_KEY, ParsedJSON, ParsedQuery, correct_param, from_json, parse_query, to_query
+from .contour import Contour, build_contour
+from .export import to_coefficient_csv, to_csv, to_json
+from .generate import FORMAT_VERSION, Generated, draw_via_points, evenly_spaced_points, generate, random_points
+from .params import DEFAULT_PARAMS, LIMITS, ORDERED_PAIRS, PARAM_SPEC, PARAM_SPECS, ParamSpec, check_seed, describe_range, resolve_params, seed_problem
+
+__version__ = "0.3.0"
+
+__all__ = [
+    "DEFAULT_PARAMS",
+    "FORMAT_KEY",
+    "FORMAT_VERSION",
+    "LIMITS",
+    "ORDERED_PAIRS",
+    "PARAM_SPEC",
+    "PARAM_SPECS",
+    "SEED_KEY",
+    "VIA_KEY",
+    "Contour",
+    "Generated",
+    "ParamSpec",
+    "ParsedJSON",
+    "ParsedQuery",
+    "build_contour",
+    "check_seed",
+    "correct_param",
+    "describe_range",
+    "draw_via_points",
+    "evenly_spaced_points",
+    "from_json",
+    "generate",
+    "parse_query",
+    "random_points",
+    "resolve_params",
+    "seed_problem",
+    "seedrandom",
+    "to_coefficient_csv",
+    "to_csv",
+    "to_json",
+    "to_query",
+]
