@@ -1,4 +1,4 @@
-// The query string mirrors the document (SPEC.md keys, defaults omitted, seed always, `via`
+// The query string mirrors the document (docs/format.md keys, defaults omitted, seed always, `via`
 // when the via points were set by hand). Writes are debounced: a drag would otherwise flood the
 // history API. An edit with more via points than a link holds cannot be a link: the address
 // bar then names no loop at all (its query cleared, never the loop before, which a reload would

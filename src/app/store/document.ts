@@ -7,7 +7,7 @@ import { DEFAULT_PARAMS, type ContourParams, type ParamName, type ViaPoint } fro
 export interface LoopDocument {
   readonly params: Readonly<ContourParams>;
   readonly seed: string;
-  /** Via points set by hand (SPEC's `via`); null: the seed's draw. */
+  /** Via points set by hand (the format's `via`); null: the seed's draw. */
   readonly viaPoints: readonly Readonly<ViaPoint>[] | null;
 }
 

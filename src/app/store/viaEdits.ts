@@ -1,6 +1,6 @@
 // The edit commands on via points: replace, insert, delete. A document without hand edits
 // starts from the seed's draw, so the first edit turns the drawn points into edited ones.
-// Values are checked as SPEC's `via` key checks them: finite, magnitude at most 1e6 (clamped,
+// Values are checked as the format's `via` key checks them: finite, magnitude at most 1e6 (clamped,
 // with a sentence); counts stay within 1 … LIMITS.maxViaPoints.
 
 import { LIMITS, drawViaPoints, type ViaPoint } from "../../core/index.ts";

@@ -30,7 +30,7 @@ export interface ViewSettings {
   unshifted: boolean;
   csvKind: CsvKind;
   csvCount: number;
-  /** The CSV tables begin with a `# quintic-loops: <link>` line (off: SPEC's tables, header first). */
+  /** The CSV tables begin with a `# quintic-loops: <link>` line (off: the format's tables, header first). */
   csvLink: boolean;
   /** Edit mode: via points are handles. */
   editing: boolean;

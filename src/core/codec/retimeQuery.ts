@@ -1,7 +1,7 @@
-// SPEC.md's retiming keys in a share link (Retiming, v1 extension): `vmax`, `alat`, `along`,
+// docs/format.md's retiming keys in a share link (Retiming, v1 extension): `vmax`, `alat`, `along`,
 // `adec`, `grip`. Written as the keys that differ from their defaults (adec only when it is not
 // along's value, grip only when "ellipse"), each number the shortest decimal that reads back to
-// the same double; read by SPEC's rules, never throwing: a bad value is ignored with a sentence
+// the same double; read by the format's rules, never throwing: a bad value is ignored with a sentence
 // that names it and says what is allowed (the checks are limits.ts's, shared with retime()).
 
 import { isDecimal } from "../params/decimal.ts";
@@ -15,7 +15,7 @@ import {
   type RetimeNumberKey,
 } from "../retime/limits.ts";
 
-/** The share link's retiming keys, in SPEC.md's order. */
+/** The share link's retiming keys, in docs/format.md's order. */
 export const RETIME_KEYS = [...RETIME_NUMBER_KEYS, "grip"] as const;
 export type RetimeKey = (typeof RETIME_KEYS)[number];
 

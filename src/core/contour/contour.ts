@@ -35,7 +35,7 @@ export interface Vec2 {
   y: number;
 }
 
-/** c0…c5 of one segment's x(u) and y(u), u ∈ [0, T] its local time (SPEC.md's Segments). */
+/** c0…c5 of one segment's x(u) and y(u), u ∈ [0, T] its local time (docs/format.md's Segments). */
 export interface SegmentCoefficients {
   x: Sextuple;
   y: Sextuple;
@@ -66,7 +66,7 @@ export interface Contour {
   /** Bounding box of the curve itself (it leaves the via points' box). */
   readonly bounds: Box;
   /**
-   * c0…c5 of segment i in local time u ∈ [0, T], as SPEC.md defines them.
+   * c0…c5 of segment i in local time u ∈ [0, T], as docs/format.md defines them.
    * @param i - the segment, 0 … n − 1 (from via point i to via point i + 1 mod n)
    * @returns fresh arrays, each coefficient within one rounding of the exact value
    */
@@ -97,7 +97,7 @@ export interface Contour {
    * the lap is run.
    * @param t - global time, any finite number (taken modulo n·T)
    * @returns the curvature at time t, or null where the speed is 0 (a stall: no tangent, so no
-   *   curvature; SPEC's trajectory table leaves that cell empty)
+   *   curvature; the format's trajectory table leaves that cell empty)
    */
   curvatureAt(t: number): number | null;
   /**
@@ -295,7 +295,7 @@ export function contourOf(data: ContourData, viaPoints?: readonly ViaPoint[]): C
 
 /**
  * The closed contour through `viaPoints`, each segment taking `stepSize` units of time
- * (SPEC.md's Segments; the last segment wraps to the first, C² everywhere).
+ * (docs/format.md's Segments; the last segment wraps to the first, C² everywhere).
  *
  * @param viaPoints - 1 to 10 000 points { x, y, vx, vy, ax, ay }, each |value| ≤ 1e9 (copied;
  *   other fields are ignored)

@@ -3,7 +3,8 @@
 // holding only a ContourData (a worker, a rehydrated result) share them. No argument checks
 // here: callers check once, so that batches pay nothing per point.
 
-import { lengthAt, locate, pointAtArcLength, pointsAtLengthFractions, type SegmentTime } from "../arcLength/table.ts";
+import { pointsAtLengthFractions } from "../arcLength/batch.ts";
+import { lengthAt, locate, pointAtArcLength, type SegmentTime } from "../arcLength/table.ts";
 import type { ContourData } from "./contourData.ts";
 import { locateTime, quintic, quinticSecondDerivative, quinticSlope, SEGMENT_STRIDE } from "../spline/segments.ts";
 

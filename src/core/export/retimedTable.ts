@@ -1,4 +1,4 @@
-// SPEC.md's retimed table as CSV and as JSON, written a block of rows at a time as the
+// docs/format.md's retimed table as CSV and as JSON, written a block of rows at a time as the
 // trajectory table is (trajectoryTable.ts): a block sampled into small columns, its numbers
 // written as ASCII bytes by writeShortest, one string a block. Empty curvature and a_lat cells
 // (a stall) are empty in the CSV and null in the JSON.
@@ -63,7 +63,7 @@ function* blocks(profile: SpeedProfile, options: RetimedOptions, json: boolean):
 }
 
 /**
- * The retimed table (SPEC.md) as CSV, a block of rows at a time (see trajectoryCSVChunks).
+ * The retimed table (docs/format.md) as CSV, a block of rows at a time (see trajectoryCSVChunks).
  * The arguments are checked, and the profile computed, at the call.
  *
  * @param contour - the contour

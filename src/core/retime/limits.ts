@@ -1,10 +1,10 @@
-// SPEC.md's retiming limits (Retiming, v1 extension): what each key may be and the one check
+// docs/format.md's retiming limits (Retiming, v1 extension): what each key may be and the one check
 // every reader shares (the library, the share link, the CLI, the app). A refused value gets a
 // sentence that names it and says what is allowed.
 
 import { show } from "../params/show.ts";
 
-/** The limits a retimed lap respects (SPEC.md's keys vmax, alat, along, adec, grip). */
+/** The limits a retimed lap respects (docs/format.md's keys vmax, alat, along, adec, grip). */
 export interface RetimeLimits {
   /** Top speed, world units per second (required: retiming applies when vmax is present). */
   vmax: number;
@@ -27,10 +27,10 @@ export interface CheckedLimits {
   readonly grip: "box" | "ellipse";
 }
 
-/** Each limit is a real number from 1e-9 to 1e9 (SPEC.md). */
+/** Each limit is a real number from 1e-9 to 1e9 (docs/format.md). */
 export const RETIME_MIN = 1e-9;
 export const RETIME_MAX = 1e9;
-/** The numeric keys in SPEC.md's order. */
+/** The numeric keys in docs/format.md's order. */
 export const RETIME_NUMBER_KEYS = ["vmax", "alat", "along", "adec"] as const;
 export type RetimeNumberKey = (typeof RETIME_NUMBER_KEYS)[number];
 

@@ -1,4 +1,4 @@
-// retime(): the periodic maximal speed profile of a loop under SPEC.md's limits, as an object
+// retime(): the periodic maximal speed profile of a loop under docs/format.md's limits, as an object
 // that answers at any arc length or retimed time. The spans come from boxPasses.ts (box grip)
 // or ellipsePasses.ts (the friction ellipse); profileReader.ts reads them.
 
@@ -22,7 +22,7 @@ export interface Phase {
 }
 
 /**
- * A loop driven as fast as its limits allow (SPEC.md's Retiming): the speed v(s) on the exact
+ * A loop driven as fast as its limits allow (docs/format.md's Retiming): the speed v(s) on the exact
  * arc length, periodic (the lap ends at the speed it starts with), and its timing.
  */
 export interface SpeedProfile {
@@ -91,7 +91,7 @@ export function buildSpans(data: ContourData, limits: CheckedLimits): Spans {
 /**
  * The loop driven as fast as the limits allow: the largest speed at each s that respects every
  * limit (top speed, lateral v²|κ| ≤ alat, forward and braking limits, box or friction-ellipse
- * grip), periodic, on the exact arc length (SPEC.md's Retiming).
+ * grip), periodic, on the exact arc length (docs/format.md's Retiming).
  *
  * @param contour - the contour
  * @param limits - vmax (required), alat, along, adec (default along), grip ("box" or

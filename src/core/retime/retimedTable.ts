@@ -1,4 +1,4 @@
-// SPEC.md's retimed table: one retimed lap sampled evenly in retimed time or in arc length, with
+// docs/format.md's retimed table: one retimed lap sampled evenly in retimed time or in arc length, with
 // the columns t, s, x, y, vx, vy, ax, ay, speed, curvature, a_long, a_lat (a = a_long·T̂ +
 // a_lat·N̂, N̂ the left normal). Rows are filled in order by a resumable sampler, like the
 // trajectory table's, so that the exports stream it in blocks; rows in order walk the spans
@@ -13,7 +13,7 @@ import type { ProfileReader } from "./profileReader.ts";
 import { RowGeometry } from "./rowGeometry.ts";
 import { BRAKING, LATERAL, THROTTLE } from "./spans.ts";
 
-/** SPEC.md's retimed columns, in order. */
+/** docs/format.md's retimed columns, in order. */
 export const RETIMED_COLUMNS = /* @__PURE__ */ Object.freeze([
   "t",
   "s",
@@ -28,7 +28,7 @@ export const RETIMED_COLUMNS = /* @__PURE__ */ Object.freeze([
   "a_long",
   "a_lat",
 ] as const);
-/** One of SPEC.md's retimed columns. */
+/** One of docs/format.md's retimed columns. */
 export type RetimedColumn = (typeof RETIMED_COLUMNS)[number];
 export type RetimedColumns = Record<RetimedColumn, Float64Array>;
 
@@ -40,7 +40,7 @@ export interface RetimedOptions {
   by: "time" | "length";
 }
 
-/** A retimed lap as columns; curvature and a_lat are NaN at a stall (SPEC: empty cells). */
+/** A retimed lap as columns; curvature and a_lat are NaN at a stall (empty cells in a file). */
 export interface RetimedTable extends RetimedColumns {
   readonly count: number;
   readonly by: "time" | "length";
@@ -141,7 +141,7 @@ export class RetimedSampler {
 }
 
 /**
- * SPEC.md's retimed table of a loop: m rows evenly spaced in retimed time (or in arc length) of
+ * docs/format.md's retimed table of a loop: m rows evenly spaced in retimed time (or in arc length) of
  * the lap driven as fast as the limits allow, twelve Float64Arrays.
  *
  * @param contour - the contour

@@ -3,7 +3,7 @@
 // u0 + 2·along·(s − s0)) or braking (u falling as u0 − 2·adec·(s − s0)), u = v². The lateral
 // spans carry Chebyshev panels (chebyshev.ts) of the time and the length from their start.
 
-/** The four phases, as SPEC.md and the profile name them. */
+/** The four phases, as docs/format.md and the profile name them. */
 export const PHASE_KINDS = ["topSpeed", "lateral", "throttle", "braking"] as const;
 /** A phase of a retimed lap: at top speed, at the lateral limit, full throttle or braking. */
 export type PhaseKind = (typeof PHASE_KINDS)[number];

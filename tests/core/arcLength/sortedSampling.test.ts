@@ -4,7 +4,8 @@
 
 import seedrandom from "seedrandom";
 import { describe, expect, it } from "vitest";
-import { pointsAtLengthFractionsDirect, RECORD, visitsInOrderOfLength } from "../../../src/core/arcLength/table.ts";
+import { pointsAtLengthFractionsDirect, visitsInOrderOfLength } from "../../../src/core/arcLength/batch.ts";
+import { RECORD } from "../../../src/core/arcLength/table.ts";
 import { checkContour } from "../../../src/core/contour/contourData.ts";
 import { generate, samplePointsAtFractions } from "../../../src/core/index.ts";
 
