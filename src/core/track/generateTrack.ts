@@ -1,0 +1,152 @@
+// generateTrack: SPEC's draw for tracks. Attempt after attempt from the seed's one via-point
+// stream (drawTrack.ts's rule), the first that passes every condition of trackStats with SPEC's
+// margin is kept; at most MAX_ATTEMPTS, then a sentence naming the condition that failed most.
+
+import { buildContour, type Contour } from "../contour/contour.ts";
+import { checkContour } from "../contour/contourData.ts";
+import { curvatureAtTime } from "../contour/derivatives.ts";
+import { timeAtLength, writePointAt, writeVelocityAt } from "../contour/evaluate.ts";
+import { generatedOf, type Generated } from "../build/generate.ts";
+import { checkSeed, resolveParams, type ContourParams } from "../params/params.ts";
+import { viaPointStream } from "../params/random.ts";
+import { show } from "../params/show.ts";
+import { drawTrackViaPoints } from "./drawTrack.ts";
+import {
+  checkTrackOptions,
+  trackStats,
+  type TrackCondition,
+  type TrackOptions,
+  type TrackStats,
+} from "./trackStats.ts";
+
+/** SPEC: at most this many draws. */
+export const MAX_ATTEMPTS = 1000;
+/** SPEC: n for a track. */
+export const TRACK_VIA_POINTS = { min: 3, max: 100 } as const;
+/** The start's stretch: the longest with |κ| at most this fraction of the loop's largest. */
+export const STRAIGHT_FRACTION = 0.25;
+/** Samples of the loop, evenly in arc length, for finding that stretch. */
+const START_SAMPLES = 1024;
+
+/** The start/finish pose: a point and its heading as a unit vector. */
+export interface TrackStart {
+  readonly t: number;
+  readonly s: number;
+  readonly x: number;
+  readonly y: number;
+  readonly dx: number;
+  readonly dy: number;
+}
+
+/** SPEC's `track` object. */
+export interface TrackInfo {
+  readonly width: number;
+  readonly gap: number;
+  readonly kmax?: number;
+  readonly attempts: number;
+  readonly start: TrackStart;
+  readonly stats: TrackStats;
+}
+
+export interface GeneratedTrack extends Generated {
+  readonly track: TrackInfo;
+}
+
+const WORDS: Record<TrackCondition, string> = {
+  speed: "the speed came to 0",
+  curvature: "a bend was tighter than half the width",
+  kmax: "a bend was tighter than kmax allows",
+  simple: "the centre line crossed itself",
+  chord: "facing stretches came within the width plus the gap",
+};
+
+/** The middle of the longest stretch with |κ| ≤ STRAIGHT_FRACTION of its largest (s = 0 if none). */
+export function trackStart(contour: Contour, maxCurvature: number): TrackStart {
+  const data = checkContour(contour);
+  const L = data.arcLength.length;
+  const straight = new Uint8Array(START_SAMPLES);
+  for (let k = 0; k < START_SAMPLES; k++) {
+    const t = timeAtLength(data, (k * L) / START_SAMPLES);
+    straight[k] = Math.abs(curvatureAtTime(data, t)) <= STRAIGHT_FRACTION * maxCurvature ? 1 : 0;
+  }
+  let bestStart = 0;
+  let bestLength = 0;
+  // Runs around the loop: start counting after a curved sample so that no run is cut at k = 0.
+  const first = straight.indexOf(0);
+  if (first >= 0) {
+    let run = 0;
+    for (let q = 1; q <= START_SAMPLES; q++) {
+      const k = (first + q) % START_SAMPLES;
+      if (straight[k] === 1) {
+        run++;
+        if (run > bestLength) [bestLength, bestStart] = [run, (k - run + 1 + START_SAMPLES) % START_SAMPLES];
+      } else run = 0;
+    }
+  }
+  const middle = (bestStart + Math.floor(bestLength / 2)) % START_SAMPLES;
+  const s = (middle * L) / START_SAMPLES;
+  const t = timeAtLength(data, s);
+  const out = new Float64Array(4);
+  writePointAt(data, t, out, 0);
+  writeVelocityAt(data, t, out, 2);
+  const len = Math.sqrt(out[2] * out[2] + out[3] * out[3]);
+  return Object.freeze({ t, s, x: out[0], y: out[1], dx: out[2] / len, dy: out[3] / len });
+}
+
+/** The refusals before any attempt: n's range, and a width that cannot fit in the bounds. */
+function checkTrackParams(p: ContourParams, width: number, gap: number): void {
+  const n = p.viaPointCount;
+  if (n < TRACK_VIA_POINTS.min || n > TRACK_VIA_POINTS.max)
+    throw new RangeError(`a track needs viaPointCount from 3 to 100, got ${show(n)}`);
+  const side = Math.min(p.maxX - p.minX, p.maxY - p.minY);
+  if (!(width + gap < side)) {
+    throw new RangeError(
+      `a track of width ${show(width)} and gap ${show(gap)} cannot fit: width + gap must be less than the smaller side of the bounds, ${show(side)}`,
+    );
+  }
+}
+
+/**
+ * A track: the first of at most 1 000 draws of SPEC's track rule (docs/tracks.md) from the seed's
+ * via-point stream that is a valid track of width w with gap g (and |κ| ≤ kmax when given), with
+ * SPEC's 1e-6 margin. Random points keep their own stream, as for any loop.
+ * @param params - any subset of the parameters; n from 3 to 100
+ * @param seed - 1 to 64 characters
+ * @param options - { width: 0 < w ≤ 100 000, gap: 0 ≤ g ≤ 100 000 (default 0), kmax: 0 < kmax ≤ 1e6 (optional) }
+ * @returns the Generated with its `track`: width, gap, kmax, attempts, start pose and margins
+ * @throws TypeError or RangeError on a bad value, before any attempt; RangeError with SPEC's sentence when no attempt is valid
+ * @example
+ * const { contour, track } = generateTrack({ viaPointCount: 8 }, "misty-heron-42", { width: 20, gap: 10 });
+ * track.attempts; // draws taken, e.g. 2
+ */
+export function generateTrack(params: Partial<ContourParams>, seed: string, options: TrackOptions): GeneratedTrack {
+  const { width, gap, kmax } = checkTrackOptions(options);
+  const p = Object.freeze(resolveParams(params));
+  checkSeed(seed);
+  checkTrackParams(p, width, gap);
+  const stream = viaPointStream(seed);
+  const failures: Record<TrackCondition, number> = { speed: 0, curvature: 0, kmax: 0, simple: 0, chord: 0 };
+  const keys = kmax === null ? { width, gap } : { width, gap, kmax };
+  for (let attempt = 1; attempt <= MAX_ATTEMPTS; attempt++) {
+    const contour = buildContour(drawTrackViaPoints(p, 0.5 * (width + gap), stream), p.stepSize);
+    const stats = trackStats(contour, keys);
+    if (stats.fails !== null) {
+      failures[stats.fails]++;
+      continue;
+    }
+    const generated = generatedOf(p, seed, contour, false);
+    const track: TrackInfo = Object.freeze({
+      ...keys,
+      attempts: attempt,
+      start: trackStart(contour, stats.maxCurvature),
+      stats,
+    });
+    return Object.freeze({ ...generated, track });
+  }
+  const [worst, times] = (Object.entries(failures) as [TrackCondition, number][]).reduce((a, b) =>
+    b[1] > a[1] ? b : a,
+  );
+  throw new RangeError(
+    `no valid track for seed ${show(seed)} in ${MAX_ATTEMPTS} attempts: most often (${times} times) ${WORDS[worst]}; try a smaller width or gap, larger bounds or fewer via points`,
+  );
+}

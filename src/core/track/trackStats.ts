@@ -1,0 +1,115 @@
+// SPEC.md's three validity conditions of a track, each as a margin: how far it is from failing,
+// relative, so that a condition holds when its margin is at least MARGIN (1e-6). Simplicity is
+// the exact crossing count (analysis/crossings.ts) being 0; a touch is a double normal of length
+// 0, so the chord condition refuses it. The curvature is contourStats' exact extreme.
+
+import type { Contour } from "../contour/contour.ts";
+import { checkContour } from "../contour/contourData.ts";
+import { contourStats } from "../analysis/stats.ts";
+import { show } from "../params/show.ts";
+import { shortestDoubleNormal } from "./chords.ts";
+
+/** SPEC's relative margin: anything closer to failing counts as failing. */
+export const TRACK_MARGIN = 1e-6;
+
+/** The track's keys: width w, gap g (default 0), an optional curvature cap. */
+export interface TrackOptions {
+  readonly width: number;
+  readonly gap?: number;
+  readonly kmax?: number;
+}
+
+/** The conditions, in the order they are reported. */
+export type TrackCondition = "speed" | "curvature" | "kmax" | "simple" | "chord";
+
+/** What trackStats reports: each condition's margin (≥ 1e-6 passes), and the first that fails. */
+export interface TrackStats {
+  /** min |v| over the largest |v|: 0 at a stall. */
+  readonly speed: number;
+  /** 1 − max|κ|·w/2. */
+  readonly curvature: number;
+  /** 1 − max|κ|/kmax (Infinity without kmax). */
+  readonly kmax: number;
+  /** 1 when the loop does not cross itself, −(the number of crossings) otherwise. */
+  readonly simple: number;
+  /** (shortest double normal, as bounded from below)/(w + g) − 1. */
+  readonly chord: number;
+  /** The largest |κ|. */
+  readonly maxCurvature: number;
+  /** The proven lower bound on every double-normal chord (Infinity when none is shorter than 2(w + g)). */
+  readonly shortestChord: number;
+  /** The first condition whose margin is below 1e-6, or null for a valid track. */
+  readonly fails: TrackCondition | null;
+}
+
+const RANGES = { width: [0, 100_000], gap: [0, 100_000], kmax: [0, 1_000_000] } as const;
+
+/** Checks the track keys: a sentence naming the value and its range. */
+export function checkTrackOptions(options: unknown): { width: number; gap: number; kmax: number | null } {
+  if (typeof options !== "object" || options === null)
+    throw new TypeError(`track options must be an object { width, gap, kmax }, got ${show(options)}`);
+  const o = options as Record<string, unknown>;
+  const read = (name: "width" | "gap" | "kmax", fallback: number | null): number | null => {
+    const value = o[name];
+    if (value === undefined && fallback !== undefined && name !== "width") return fallback;
+    const [lo, hi] = RANGES[name];
+    const open = name === "gap" ? "0 ≤" : "0 <";
+    if (typeof value !== "number" || !Number.isFinite(value))
+      throw new TypeError(`track ${name} must be a number, ${open} ${name} ≤ ${hi}, got ${show(value)}`);
+    if (!(name === "gap" ? value >= lo : value > lo) || value > hi)
+      throw new RangeError(`track ${name} must be ${open} ${name} ≤ ${hi}, got ${show(value)}`);
+    return value;
+  };
+  const width = read("width", null) as number;
+  const gap = read("gap", 0) as number;
+  const kmax = read("kmax", null);
+  return { width, gap, kmax };
+}
+
+/**
+ * How far the contour is from each of SPEC's track conditions at width w, gap g and cap kmax.
+ * @param contour - any contour
+ * @param options - { width, gap (default 0), kmax (optional) }
+ * @returns the margins, frozen; `fails` names the first condition below 1e-6, or null
+ * @throws TypeError or RangeError naming a bad option, its value and its range
+ * @example
+ * const stats = trackStats(generate({}, "misty-heron-42").contour, { width: 20, gap: 10 });
+ * stats.fails; // "simple": the seed's own draw crosses itself
+ */
+export function trackStats(contour: Contour, options: TrackOptions): TrackStats {
+  const { width, gap, kmax } = checkTrackOptions(options);
+  const data = checkContour(contour);
+  const stats = contourStats(contour);
+  const speed = stats.maxSpeed.value > 0 ? stats.minSpeed.value / stats.maxSpeed.value : 0;
+  const k = stats.minSpeed.value > 0 ? stats.maxCurvature.value : Infinity;
+  const curvature = 1 - (k * width) / 2;
+  const capped = kmax === null ? Infinity : 1 - k / kmax;
+  const crossings = stats.selfIntersections;
+  const simple = crossings === 0 ? 1 : -(crossings ?? Infinity);
+  const target = 2 * (width + gap);
+  let shortestChord = 0;
+  if (speed >= TRACK_MARGIN && Number.isFinite(k)) {
+    // Cells of a quarter of the width: fine enough that few need cutting, coarse enough to be quick.
+    const h = Math.min(width / 4, stats.length / 64);
+    shortestChord = shortestDoubleNormal(data, k, h, target).bound;
+  }
+  const chord = Math.min(shortestChord, target) / (width + gap) - 1;
+  const margins: [TrackCondition, number][] = [
+    ["speed", speed],
+    ["curvature", curvature],
+    ["kmax", capped],
+    ["simple", simple],
+    ["chord", chord],
+  ];
+  const failing = margins.find(([, m]) => !(m >= TRACK_MARGIN));
+  return Object.freeze({
+    speed,
+    curvature,
+    kmax: capped,
+    simple,
+    chord,
+    maxCurvature: k,
+    shortestChord: shortestChord >= target ? Infinity : shortestChord,
+    fails: failing === undefined ? null : failing[0],
+  });
+}
