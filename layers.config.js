@@ -18,6 +18,7 @@ export const LAYERS = {
       "analysis",
       "retime",
       "build",
+      "track",
       "codec",
       "export",
     ],

@@ -102,3 +102,21 @@ export {
   type RetimedColumn,
 } from "./retime/retimedTable.ts";
 export { toRetimedCSV, toRetimedJSON, retimedCSVChunks } from "./export/retimedTable.ts";
+export {
+  generateTrack,
+  trackStart,
+  MAX_ATTEMPTS,
+  TRACK_VIA_POINTS,
+  STRAIGHT_FRACTION,
+  type GeneratedTrack,
+  type TrackInfo,
+  type TrackStart,
+} from "./track/generateTrack.ts";
+export {
+  trackStats,
+  checkTrackOptions,
+  TRACK_MARGIN,
+  type TrackOptions,
+  type TrackStats,
+  type TrackCondition,
+} from "./track/trackStats.ts";
