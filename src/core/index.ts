@@ -120,3 +120,4 @@ export {
   type TrackStats,
   type TrackCondition,
 } from "./track/trackStats.ts";
+export { trackEdges, type TrackEdges } from "./track/edges.ts";
