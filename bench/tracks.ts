@@ -55,7 +55,7 @@ console.table({ "n = 4 … 12": overall });
 
 const GRID_SEEDS = Math.max(10, Math.floor(SEEDS / 4));
 const grid: Record<string, Record<string, string>> = {};
-for (const n of [3, 4, 6, 8, 12, 20, 40, 100]) {
+for (const n of [3, 4, 6, 8, 12, 20, 40]) {
   const row: Record<string, string> = {};
   for (const w of [5, 20, 50, 100]) {
     const r = run(n, w, 10, GRID_SEEDS);
@@ -66,5 +66,24 @@ for (const n of [3, 4, 6, 8, 12, 20, 40, 100]) {
 console.log(`valid first attempts (median attempts), g = 10, ${GRID_SEEDS} seeds per cell`);
 console.table(grid);
 
+// The failure path: 1 000 attempts and the sentence, at n = 100 (target ≤ 10 s).
+const failing: Record<string, Record<string, number | string>> = {};
+for (const [n, w, g] of [
+  [100, 20, 10],
+  [100, 100, 100],
+  [40, 200, 200],
+]) {
+  const t0 = performance.now();
+  let outcome = "track";
+  try {
+    generateTrack({ viaPointCount: n }, "bench-hopeless", { width: w, gap: g });
+  } catch {
+    outcome = "no track (sentence)";
+  }
+  failing[`n = ${n}, w = ${w}, g = ${g}`] = { outcome, ms: +(performance.now() - t0).toFixed(0) };
+}
+console.log("the failure path (≤ 10 s at n = 100)");
+console.table(failing);
+
 mkdirSync("bench/results", { recursive: true });
-writeFileSync("bench/results/tracks.json", JSON.stringify({ seeds: SEEDS, target, overall, grid }, null, 2) + "\n");
+writeFileSync("bench/results/tracks.json", JSON.stringify({ seeds: SEEDS, target, overall, grid, failing }, null, 2) + "\n");

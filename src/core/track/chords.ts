@@ -44,8 +44,15 @@ function sampleAt(data: ContourData, s: number, out: Float64Array, k: number): v
  * @param data - a loop whose speed never vanishes
  * @param kmax - a bound on |κ| over the loop
  * @param h - the grid's step in arc length
+ * @param stopBelow - stop as soon as the bound is below this (the verdict is then known)
  */
-export function shortestDoubleNormal(data: ContourData, kmax: number, h: number, target: number): ChordBound {
+export function shortestDoubleNormal(
+  data: ContourData,
+  kmax: number,
+  h: number,
+  target: number,
+  stopBelow = -Infinity,
+): ChordBound {
   const L = data.arcLength.length;
   const N = Math.max(16, Math.ceil(L / h));
   const step = L / N;
@@ -53,6 +60,8 @@ export function shortestDoubleNormal(data: ContourData, kmax: number, h: number,
   for (let k = 0; k < N; k++) sampleAt(data, k * step, grid, k);
   const separation = kmax > 0 ? HALF_PI / kmax : Infinity;
   let best: ChordBound = { bound: Infinity, s: 0, t: 0 };
+  // One scratch block per depth: a cell's four new samples, reused by its siblings' subtrees.
+  const scratch = Array.from({ length: MAX_DEPTH }, () => new Float64Array(16));
   // The cell [s, s + size] × [t, t + size] with its corner's samples at a[4ia…], b[4ib…].
   const decide = (
     s: number,
@@ -64,6 +73,9 @@ export function shortestDoubleNormal(data: ContourData, kmax: number, h: number,
     ib: number,
     depth: number,
   ): void => {
+    // Every pair of the cell closer along the loop than the separation: no double normal there.
+    const apart = t - s;
+    if (apart + size < separation || apart - size > L - separation) return;
     const dx = a[4 * ia] - b[4 * ib];
     const dy = a[4 * ia + 1] - b[4 * ib + 1];
     const d = Math.sqrt(dx * dx + dy * dy);
@@ -72,13 +84,14 @@ export function shortestDoubleNormal(data: ContourData, kmax: number, h: number,
     const f2 = dx * b[4 * ib + 2] + dy * b[4 * ib + 3];
     const reach = (2 + kmax * (d + 2 * size)) * size * (1 + 1e-9) + 1e-12 * L;
     if (Math.abs(f1) > reach || Math.abs(f2) > reach) return;
+    if (best.bound < stopBelow) return;
     if (depth >= MAX_DEPTH) {
       const low = Math.max(0, d - 2 * size);
       if (low < best.bound) best = { bound: low, s, t };
       return;
     }
     const half = 0.5 * size;
-    const here = new Float64Array(16);
+    const here = scratch[depth];
     sampleAt(data, s, here, 0);
     sampleAt(data, s + half, here, 1);
     sampleAt(data, t, here, 2);
@@ -92,6 +105,7 @@ export function shortestDoubleNormal(data: ContourData, kmax: number, h: number,
       const gap = Math.min(j - i, N - (j - i)) * step;
       if (gap + step < separation) continue;
       decide(i * step, j * step, step, grid, i, grid, j, 0);
+      if (best.bound < stopBelow) return best;
     }
   }
   return best;

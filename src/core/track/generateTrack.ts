@@ -3,7 +3,9 @@
 // margin is kept; at most MAX_ATTEMPTS, then a sentence naming the condition that failed most.
 
 import { buildContour, type Contour } from "../contour/contour.ts";
-import { checkContour } from "../contour/contourData.ts";
+import { checkContour, packViaPoints } from "../contour/contourData.ts";
+import { buildSegments } from "../spline/segments.ts";
+import { sampledBendFails } from "./bendCheck.ts";
 import { curvatureAtTime } from "../contour/derivatives.ts";
 import { timeAtLength, writePointAt, writeVelocityAt } from "../contour/evaluate.ts";
 import { generatedOf, type Generated } from "../build/generate.ts";
@@ -13,7 +15,7 @@ import { show } from "../params/show.ts";
 import { drawTrackViaPoints } from "./drawTrack.ts";
 import {
   checkTrackOptions,
-  trackStats,
+  measureTrack,
   type TrackCondition,
   type TrackOptions,
   type TrackStats,
@@ -128,8 +130,14 @@ export function generateTrack(params: Partial<ContourParams>, seed: string, opti
   const failures: Record<TrackCondition, number> = { speed: 0, curvature: 0, kmax: 0, simple: 0, chord: 0 };
   const keys = kmax === null ? { width, gap } : { width, gap, kmax };
   for (let attempt = 1; attempt <= MAX_ATTEMPTS; attempt++) {
-    const contour = buildContour(drawTrackViaPoints(p, 0.5 * (width + gap), stream), p.stepSize);
-    const stats = trackStats(contour, keys);
+    const points = drawTrackViaPoints(p, 0.5 * (width + gap), stream);
+    const bend = sampledBendFails(buildSegments(packViaPoints(points), p.stepSize), width, kmax);
+    if (bend !== null) {
+      failures[bend]++;
+      continue;
+    }
+    const contour = buildContour(points, p.stepSize);
+    const stats = measureTrack(contour, { width, gap, kmax }, true);
     if (stats.fails !== null) {
       failures[stats.fails]++;
       continue;

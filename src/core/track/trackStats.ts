@@ -32,12 +32,13 @@ export interface TrackStats {
   readonly kmax: number;
   /** 1 when the loop does not cross itself, −(the number of crossings) otherwise. */
   readonly simple: number;
-  /** (shortest double normal, as bounded from below)/(w + g) − 1. */
-  readonly chord: number;
-  /** The largest |κ|. */
+  /** (shortest double normal, as bounded from below)/(w + g) − 1; null when not measured: the
+   * proof needs the speed and curvature conditions to hold. */
+  readonly chord: number | null;
+  /** The largest |κ| (Infinity at a stall). */
   readonly maxCurvature: number;
   /** The proven lower bound on every double-normal chord (Infinity when none is shorter than 2(w + g)). */
-  readonly shortestChord: number;
+  readonly shortestChord: number | null;
   /** The first condition whose margin is below 1e-6, or null for a valid track. */
   readonly fails: TrackCondition | null;
 }
@@ -77,7 +78,20 @@ export function checkTrackOptions(options: unknown): { width: number; gap: numbe
  * stats.fails; // "simple": the seed's own draw crosses itself
  */
 export function trackStats(contour: Contour, options: TrackOptions): TrackStats {
-  const { width, gap, kmax } = checkTrackOptions(options);
+  return measureTrack(contour, checkTrackOptions(options), false);
+}
+
+/**
+ * trackStats on checked options. With `decide`, the chord search is skipped once an earlier
+ * condition fails and stops at the first chord proven too short: the verdict is the same, only
+ * the margins it did not need are left unmeasured (null).
+ */
+export function measureTrack(
+  contour: Contour,
+  options: { width: number; gap: number; kmax: number | null },
+  decide: boolean,
+): TrackStats {
+  const { width, gap, kmax } = options;
   const data = checkContour(contour);
   const stats = contourStats(contour);
   const speed = stats.maxSpeed.value > 0 ? stats.minSpeed.value / stats.maxSpeed.value : 0;
@@ -86,23 +100,29 @@ export function trackStats(contour: Contour, options: TrackOptions): TrackStats 
   const capped = kmax === null ? Infinity : 1 - k / kmax;
   const crossings = stats.selfIntersections;
   const simple = crossings === 0 ? 1 : -(crossings ?? Infinity);
+  const threshold = (width + gap) * (1 + TRACK_MARGIN);
   const target = 2 * (width + gap);
-  let shortestChord = 0;
-  if (speed >= TRACK_MARGIN && Number.isFinite(k)) {
+  let shortestChord: number | null = null;
+  // The chord proof needs a speed that never vanishes and a bound on |κ|; a verdict needs it only
+  // when everything before it holds.
+  const before = speed >= TRACK_MARGIN && curvature >= TRACK_MARGIN;
+  if (before && (!decide || (capped >= TRACK_MARGIN && simple >= TRACK_MARGIN))) {
     // Cells about w + g long, 64 to 2 048 of them along the loop: the refinement does the rest, so
     // a tiny width does not make the grid's pair loop quadratic in L/w.
     const cells = Math.min(2048, Math.max(64, Math.ceil(stats.length / (width + gap))));
-    shortestChord = shortestDoubleNormal(data, k, stats.length / cells, target).bound;
+    const stopBelow = decide ? threshold : -Infinity;
+    shortestChord = shortestDoubleNormal(data, k, stats.length / cells, target, stopBelow).bound;
   }
-  const chord = Math.min(shortestChord, target) / (width + gap) - 1;
-  const margins: [TrackCondition, number][] = [
+  const chord = shortestChord === null ? null : Math.min(shortestChord, target) / (width + gap) - 1;
+  const margins: [TrackCondition, number | null][] = [
     ["speed", speed],
     ["curvature", curvature],
     ["kmax", capped],
     ["simple", simple],
     ["chord", chord],
   ];
-  const failing = margins.find(([, m]) => !(m >= TRACK_MARGIN));
+  const failing = margins.find(([, m]) => m !== null && !(m >= TRACK_MARGIN));
+  const fails = failing !== undefined ? failing[0] : chord === null ? "chord" : null;
   return Object.freeze({
     speed,
     curvature,
@@ -110,7 +130,7 @@ export function trackStats(contour: Contour, options: TrackOptions): TrackStats 
     simple,
     chord,
     maxCurvature: k,
-    shortestChord: shortestChord >= target ? Infinity : shortestChord,
-    fails: failing === undefined ? null : failing[0],
+    shortestChord: shortestChord === null ? null : shortestChord >= target ? Infinity : shortestChord,
+    fails,
   });
 }
