@@ -66,8 +66,8 @@ function recorderAsItsOwnFile(appBesideModule: boolean): Plugin {
 }
 
 /**
- * The <quintic-loop> module as one self-contained, minified ES file, `quintic-loop.js`, with the
- * recorder beside it: for the site (the default export below) and, with no app beside it, for the
+ * The <quintic-loop> module as one minified ES file, `quintic-loop.js`, that draws a loop on its
+ * own, with the chunks of its features (quintic-loop-<name>-<hash>.js) and the recorder beside it: for the site (the default export below) and, with no app beside it, for the
  * npm package's lib/standalone/ (vite.lib.config.ts), which a page may load from a CDN as it is.
  */
 export function widgetBuild({ outDir, appBesideModule }: WidgetBuild): UserConfig {
@@ -80,8 +80,16 @@ export function widgetBuild({ outDir, appBesideModule }: WidgetBuild): UserConfi
       emptyOutDir: false,
       minify: true,
       // Library mode leaves whitespace in ES output by default (for downstream bundlers); this
-      // file is loaded as is, so minify it fully.
-      rolldownOptions: { output: { minify: true } },
+      // file is loaded as is, so minify it fully. What a feature needs only once it is used
+      // (src/widget/lazy.ts: morph, colour-by's legend, the control bar and Record, the track,
+      // retiming) is loaded with import() from chunks beside it, quintic-loop-<name>-<hash>.js.
+      // "allow-extension": what the entry and a chunk share stays in the entry, which the chunk
+      // imports back (library mode's "strict" would move it into a common chunk that the entry
+      // loads at once, so the first file would be two).
+      rolldownOptions: {
+        preserveEntrySignatures: "allow-extension",
+        output: { minify: true, chunkFileNames: "quintic-loop-[name]-[hash].js" },
+      },
       lib: {
         entry: resolve(root, "src/widget/index.ts"),
         formats: ["es"],

@@ -6,7 +6,8 @@
 import { writeFileSync, mkdirSync } from "node:fs";
 import { generateTrack } from "../src/core/index.ts";
 
-const quantile = (v: number[], q: number) => [...v].sort((a, b) => a - b)[Math.min(v.length - 1, Math.floor(q * v.length))];
+const quantile = (v: number[], q: number) =>
+  [...v].sort((a, b) => a - b)[Math.min(v.length - 1, Math.floor(q * v.length))];
 
 function run(n: number, width: number, gap: number, seeds: number) {
   const attempts: number[] = [];
@@ -44,7 +45,9 @@ for (let n = 4; n <= 12; n++) {
     "no track": r.failed,
   };
 }
-console.log(`w = 20, g = 10, default bounds, ${SEEDS} seeds per n (targets: ≥ 50% first attempts valid, median ≤ 2 attempts, ≤ 5 ms median, ≤ 50 ms p99)`);
+console.log(
+  `w = 20, g = 10, default bounds, ${SEEDS} seeds per n (targets: ≥ 50% first attempts valid, median ≤ 2 attempts, ≤ 5 ms median, ≤ 50 ms p99)`,
+);
 console.table(target);
 const overall = {
   "median attempts": quantile(allAttempts, 0.5),
@@ -86,4 +89,7 @@ console.log("the failure path (≤ 10 s at n = 100)");
 console.table(failing);
 
 mkdirSync("bench/results", { recursive: true });
-writeFileSync("bench/results/tracks.json", JSON.stringify({ seeds: SEEDS, target, overall, grid, failing }, null, 2) + "\n");
+writeFileSync(
+  "bench/results/tracks.json",
+  JSON.stringify({ seeds: SEEDS, target, overall, grid, failing }, null, 2) + "\n",
+);

@@ -14,6 +14,7 @@ import { copyEmbed, copyLink, unlinkableReason } from "./files/share.ts";
 import type { UrlWriter } from "./files/url.ts";
 import { LinkState } from "./files/linkState.ts";
 import type { MorphController } from "./morph/morph.ts";
+import type { Drive } from "./drive/drive.ts";
 import { updateGalleryLink } from "./page/galleryLink.ts";
 import type { Panel, PanelHost } from "./panel/panel.ts";
 import type { RecordActions } from "./record/actions.ts";
@@ -31,6 +32,7 @@ export interface ActionContext {
   readonly record: RecordActions;
   readonly edit: EditMode;
   readonly morphs: MorphController;
+  readonly drive: Drive;
   readonly stage: Stage;
   readonly url: UrlWriter;
   /** The status line: where the "Not in the link" marker goes (files/linkState.ts). */
@@ -53,6 +55,7 @@ export class AppActions implements PanelHost {
   readonly record: RecordActions;
   readonly edit: EditMode;
   readonly morphs: MorphController;
+  readonly drive: Drive;
   /** The document could not be a link last time it changed (said once until it can again). */
   private unlinkable = false;
   private readonly linkState: LinkState;
@@ -66,6 +69,7 @@ export class AppActions implements PanelHost {
       record: this.record,
       edit: this.edit,
       morphs: this.morphs,
+      drive: this.drive,
     } = c);
     this.linkState = new LinkState(
       c.status,

@@ -11,10 +11,10 @@ import { LegendView } from "./stage/legendView.ts";
 import { MarksLegend, placeGuide } from "./page/marksLegend.ts";
 import { LoopDescription } from "./page/loopDescription.ts";
 import { ExportActions } from "./files/exportActions.ts";
-import { bindKeys } from "./page/keyboard.ts";
+import { bindAppKeys } from "./appKeys.ts";
 import { Folds, panelFold, whenPanelShown, type FoldButtons } from "./page/drawer.ts";
 import { appInsets } from "./page/layout.ts";
-import { Toast, hideNotice, showNotice } from "../ui/notice.ts";
+import { Toast, showNotice } from "../ui/notice.ts";
 import { AppActions } from "./actions.ts";
 import { Panel } from "./panel/panel.ts";
 import { Readout } from "./page/readout.ts";
@@ -24,6 +24,8 @@ import { bindPointer } from "./pointer/tools.ts";
 import { LoopSource } from "./stage/loopSource.ts";
 import { MorphController } from "./morph/morph.ts";
 import { Probe } from "./probe.ts";
+import { Drive } from "./drive/drive.ts";
+import { TrackControls } from "./track/track.ts";
 import { RecordActions } from "./record/actions.ts";
 import { Stage, type StageElements } from "./stage/stage.ts";
 import { initialViewSettings, type ViewSettings } from "./store/viewSettings.ts";
@@ -66,6 +68,8 @@ export class App {
   readonly exports: ExportActions;
   readonly morphs: MorphController;
   readonly record: RecordActions;
+  readonly drive: Drive;
+  readonly track: TrackControls;
   private readonly description: LoopDescription;
   private raf = 0;
   private regeneratePending = false;
@@ -85,11 +89,11 @@ export class App {
     reducedMotion: boolean,
     dark: boolean,
   ) {
-    this.store = new DocumentStore(makeDocument(start.params, start.seed, start.viaPoints));
+    this.store = new DocumentStore(makeDocument(start.params, start.seed, start.viaPoints, start.retime, start.track));
     this.toast = new Toast(el.toast);
     this.loop = new LoopSource(this.store.document, {
       loop: () => this.loopArrived(),
-      failed: (text) => this.toast.show(`The loop could not be generated: ${text}`),
+      failed: (text) => this.track.watch.failed(text),
     });
     this.disposers.push(() => this.loop.dispose());
     this.playback = new Playback(!reducedMotion);
@@ -134,6 +138,10 @@ export class App {
       message: (text) => this.toast.show(text),
     });
     this.disposers.push(() => this.record.cancel());
+    const driving = { store: this.store, playback: this.playback, loop: this.loop, settings: this.settings };
+    const redraw = () => (this.readout.update(), this.stage.painter.invalidate(), this.requestDraw());
+    this.drive = new Drive({ ...driving, toast: this.toast, changed: redraw }, this.disposers);
+    this.track = new TrackControls(this.store, this.loop, el.status, this.toast, this.disposers);
     this.description = new LoopDescription(el.description, el.announce);
     this.disposers.push(() => this.description.dispose());
     this.editing = new Editing({
@@ -154,6 +162,7 @@ export class App {
       record: this.record,
       edit: this.edit,
       morphs: this.morphs,
+      drive: this.drive,
       stage: this.stage,
       url: this.url,
       status: el.status,
@@ -171,6 +180,7 @@ export class App {
       contour: this.scene.contour,
       t: this.playback.t,
       lap: lapDuration(this.generated, this.settings.current.tables),
+      driven: this.drive.lapTime,
       pending: this.loop.pending,
     }));
     this.disposers.push(
@@ -194,26 +204,7 @@ export class App {
     this.disposers.push(
       this.store.subscribe((change) => this.documentChanged(change)),
       this.settings.subscribe((next, previous) => this.settingsChanged(next, previous)),
-      bindKeys({
-        togglePlay: () => a.togglePlay(),
-        newSeed: () => a.newSeed(),
-        morph: () => a.morph(),
-        step: (direction, big) => a.step(direction, big),
-        fit: () => a.fit(),
-        zoom: (factor) => this.stage.zoomBy(factor),
-        pan: (dx, dy) => this.stage.panByFraction(dx, dy),
-        toggleHelp: () => a.toggleHelp(),
-        undo: () => a.undo(),
-        redo: () => a.redo(),
-        toggleEdit: () => this.edit.toggle(),
-        deletePoint: () => this.edit.deleteSelected(),
-        rerandomisePoint: () => this.edit.rerandomiseSelected(),
-        escape: () => {
-          a.toggleHelp(false);
-          hideNotice(el.notice);
-          if (this.edit.active) this.edit.select(null);
-        },
-      }),
+      bindAppKeys(a, this.edit, this.stage, el.notice),
       bindPointer(el.moving, [this.editing.tool, new PanZoomTool(this.stage)]),
     );
     this.stage.resize();
@@ -239,6 +230,7 @@ export class App {
 
   private buildPanel(): void {
     this.panel = new Panel(this.el.guiHost, this.actions);
+    this.track.attach(this.panel.gui);
     this.panel.setPeriod(this.scene.contour.period);
     this.folds.attachPanel(panelFold(this.panel.gui));
     // Fitted to where the panel was expected; refit to where it is (or to the drawer it opened in).
@@ -348,6 +340,7 @@ export class App {
     this.stage.setPassing(this.morphs.running);
     const shown = this.morphs.frameDisplay(display, this.stage.getViewport().dpr);
     this.stage.draw(this.scene, this.playback.t, shown, unshifted, plots, this.editing.overlay());
+    this.drive.draw(this.scene.contour, this.playback.t, this.stage.theme, this.morphs.running);
   }
 
   /** Stops listening to the page (tests, and a future embedding of the app). */

@@ -83,6 +83,26 @@ export class Probe {
     return { labels, viaRadius, viaAlpha, dotAlpha };
   }
 
+  /** The Drive: the document's limits, the retimed lap time of the loop shown and the pacing. */
+  drive(): { limits: unknown; lapTime: number | null; pacing: string; length: number } {
+    const { store, playback } = this.host;
+    const lapTime = playback.profile?.lapTime ?? null;
+    return {
+      limits: store.document.retime,
+      lapTime,
+      pacing: playback.pacing,
+      length: this.host.scene().contour.length,
+    };
+  }
+
+  /** The track: the document's keys, and the loop shown's verdict (attempts, failing edge samples, start). */
+  track(): { keys: unknown; shown: null | Record<string, unknown> } {
+    const t = this.host.scene().track ?? null;
+    const failing = t === null ? 0 : t.failing.reduce((n, f) => n + f, 0);
+    const shown = t && { attempts: t.attempts ?? null, fails: t.stats.fails, whole: t.whole, failing, start: t.start };
+    return { keys: this.host.store.document.track, shown: shown || null };
+  }
+
   /** What Export JSON would download now: the engine comparisons read it. */
   json(): string {
     return toJSON(this.host.scene().generated);

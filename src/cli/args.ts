@@ -7,6 +7,7 @@ import { LIMITS, PARAM_SPECS, describeRange } from "../core/index.ts";
 import { nearestName } from "../core/internal.ts";
 import { DRIVE_OPTIONS } from "./drive.ts";
 import { quote, UsageError } from "./errors.ts";
+import { TRACK_OPTIONS } from "./trackFormats.ts";
 
 type Options = NonNullable<ParseArgsConfig["options"]>;
 
@@ -34,6 +35,7 @@ export const GENERATE_OPTIONS: Options = {
   from: { type: "string" },
   comment: { type: "boolean" },
   ...DRIVE_OPTIONS,
+  ...TRACK_OPTIONS,
 };
 
 export const BATCH_OPTIONS: Options = {
@@ -46,6 +48,14 @@ export const BATCH_OPTIONS: Options = {
   jobs: { type: "string", short: "j" },
   quiet: { type: "boolean", short: "q" },
   even: { type: "string" },
+  seeds: { type: "string" },
+  "skip-invalid": { type: "boolean" },
+  labels: { type: "boolean" },
+  "label-height": { type: "string" },
+  margin: { type: "string" },
+  gutter: { type: "string" },
+  ...DRIVE_OPTIONS,
+  ...TRACK_OPTIONS,
 };
 
 export type Values = Record<string, string | boolean | undefined>;

@@ -30,9 +30,15 @@ export interface ContourRequest {
   viaPoints: ViaPoint[] | null;
   /** The share link's query of the request, for messages and `--format query`. */
   search: URLSearchParams;
+  /** FLAG_KEYS the --query gave, as flags (--vmax …); merge them under the command line's flags. */
+  queryFlags?: Record<string, string>;
+  /** A file's track (--from a track's JSON, PNG, SVG…): drawn by the track rule again. */
+  track?: { width: number; gap: number; kmax?: number } | null;
 }
 
 const KNOWN_KEYS = [SEED_KEY, FORMAT_KEY, ...PARAM_SPECS.map((s) => s.key), VIA_KEY];
+/** Keys a --query may carry that are flags of their own (the retiming limits, the track keys): a flag given beside it wins. */
+export const FLAG_KEYS = ["vmax", "alat", "along", "adec", "grip", "track", "gap", "kmax"];
 
 /** Why this text is refused for this parameter (parseQuery's rules, strictly), or null. */
 export function paramTextProblem(spec: ParamSpec, value: string): string | null {
@@ -51,13 +57,21 @@ export function paramTextProblem(spec: ParamSpec, value: string): string | null 
 export function readContour(values: Values, options: { seedFlag: boolean }): ContourRequest {
   const search = new URLSearchParams();
   const from = new Map<string, string>();
+  const queryFlags: Record<string, string> = {};
   const link = text(values, "query");
   if (link !== undefined) {
     // The link as parseQuery takes it: a whole URL, "?query", a bare query or the "#hash" form.
     const given = new URLSearchParams(linkQuery(link));
     for (const [key, value] of given) {
+      if (FLAG_KEYS.includes(key)) {
+        if (Object.hasOwn(queryFlags, key)) throw new UsageError(`--query: key ${quote(key)} is given more than once`);
+        queryFlags[key] = value;
+        continue;
+      }
       if (!KNOWN_KEYS.includes(key)) {
-        throw new UsageError(`--query: unknown key ${quote(key)} (allowed: ${KNOWN_KEYS.join(", ")})`);
+        throw new UsageError(
+          `--query: unknown key ${quote(key)} (allowed: ${[...KNOWN_KEYS, ...FLAG_KEYS].join(", ")})`,
+        );
       }
       if (search.has(key)) throw new UsageError(`--query: key ${quote(key)} is given more than once`);
       if (!options.seedFlag && key === SEED_KEY) {
@@ -109,5 +123,11 @@ export function readContour(values: Values, options: { seedFlag: boolean }): Con
     const problem = parsed.problems[0].replace(/; using [^(]*\(/, " (").replace(/; ignoring via.*$/, "");
     throw new UsageError(`${label}: ${problem}`);
   }
-  return { params: parsed.params, seed, viaPoints: parsed.viaPoints, search };
+  return { params: parsed.params, seed, viaPoints: parsed.viaPoints, search, queryFlags };
+}
+
+/** The retiming and track keys of --query as flags, under those given on the command line (they win). */
+export function mergeQueryFlags(values: Values, request: ContourRequest): void {
+  for (const [key, value] of Object.entries(request.queryFlags ?? {}))
+    if (values[key] === undefined) values[key] = value;
 }

@@ -13,8 +13,10 @@ import {
   type ContourParams,
   type ContourPoint,
   type Generated,
+  type TrackOptions,
   type ViaPoint,
 } from "../core/index.ts";
+import { trackJSON, trackOf } from "./trackFormats.ts";
 
 export const GENERATE_FORMATS = ["json", "svg", "csv", "query"] as const;
 export const BATCH_FORMATS = ["jsonl", "csv", "svg-dir", "plot-sheet"] as const;
@@ -36,9 +38,12 @@ export interface Job {
   params: ContourParams;
   viaPoints: ViaPoint[] | null;
   look: Look;
+  /** --track W --gap G --kmax K: every loop a track (generateTrack), or null. */
+  track?: TrackOptions | null;
 }
 
 export function generateLoop(job: Job, seed: string): Generated {
+  if (job.track !== undefined && job.track !== null) return trackOf(job.params, seed, job.track);
   return generate(job.params, seed, job.viaPoints);
 }
 
@@ -97,7 +102,10 @@ export function csvField(value: string): string {
 
 /** One loop as lines of a batch file: a JSON Lines record, or its CSV rows after the seed. */
 export function batchRecord(generated: Generated, format: "jsonl" | "csv", look: Look): string {
-  if (format === "jsonl") return `${JSON.stringify(JSON.parse(toJSON(generated)))}\n`;
+  if (format === "jsonl") {
+    const document = "track" in generated ? trackJSON(generated as never) : toJSON(generated);
+    return `${JSON.stringify(JSON.parse(document))}\n`;
+  }
   const rows = csvOf(generated, look);
   const seed = `${csvField(generated.seed)},`;
   let out = "";

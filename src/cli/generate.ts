@@ -1,14 +1,26 @@
 // `quintic-loops generate`: one loop, as the app exports it, on stdout or in a file.
 
 import { readFileSync, statSync } from "node:fs";
+import { basename } from "node:path";
 import { fromFile, PARAM_SPECS, VIA_KEY } from "../core/index.ts";
 import { GENERATE_OPTIONS, choice, readFlags, text, wholeNumber, type Values } from "./args.ts";
-import { readContour, type ContourRequest } from "./contour.ts";
+import { mergeQueryFlags, readContour, type ContourRequest } from "./contour.ts";
 import { DRIVE_FORMATS, driveDocument, isDriveFormat } from "./drive.ts";
 import { EXIT, UsageError } from "./errors.ts";
 import { GENERATE_FORMATS, formatLoop, generateLoop, type Look } from "./formats.ts";
 import { GENERATE_HELP } from "./help.ts";
 import { AtomicFile } from "./output.ts";
+import {
+  TRACK_FORMATS,
+  checkTrackFlags,
+  isTrackFormat,
+  mapBase,
+  readTrack,
+  trackFiles,
+  trackJSON,
+  trackOf,
+  trackQuery,
+} from "./trackFormats.ts";
 
 /** --plain and --even, each only with the format it changes. */
 export function readLook(values: Values, format: string, svg: string, csv: string): Look {
@@ -55,7 +67,16 @@ export function readFromFile(values: Values, path: string): ContourRequest {
       `--from ${JSON.stringify(path)}: ${parsed.problems[0]} (a file written by Quintic Loops needs no correction)`,
     );
   }
-  return { params: parsed.params, seed: parsed.seed, viaPoints: parsed.viaPoints, search: new URLSearchParams() };
+  // A drawn track comes back as its keys (the rule draws it again, bit for bit); an edited one as
+  // its via points, whose validity is the file's to report.
+  const track = parsed.viaPoints === null ? (parsed.track ?? null) : null;
+  return {
+    params: parsed.params,
+    seed: parsed.seed,
+    viaPoints: parsed.viaPoints,
+    search: new URLSearchParams(),
+    track,
+  };
 }
 
 export function runGenerate(args: readonly string[], stdout: NodeJS.WritableStream = process.stdout): number {
@@ -68,15 +89,32 @@ export function runGenerate(args: readonly string[], stdout: NodeJS.WritableStre
   const request = from === undefined ? readContour(values, { seedFlag: true }) : readFromFile(values, from);
   if (request.seed === null)
     throw new UsageError("generate: --seed is required (1 to 64 characters), or seed= in --query");
-  const format = choice(values, "format", [...GENERATE_FORMATS, ...DRIVE_FORMATS], "json");
+  mergeQueryFlags(values, request);
+  const format = choice(values, "format", [...GENERATE_FORMATS, ...DRIVE_FORMATS, ...TRACK_FORMATS], "json");
   const look = readLook(values, format, "svg", "csv");
-  const generatedOf = () => generateLoop({ ...request, look }, request.seed!);
+  checkTrackFlags(values, format);
+  if (from !== undefined && values.track !== undefined)
+    throw new UsageError("--from gives the whole loop; leave out --track");
+  const track = from === undefined ? readTrack(values, request.params) : (request.track ?? null);
+  if (track !== null && request.viaPoints !== null)
+    throw new UsageError("--track draws its own via points (the format's rule for tracks); leave out --via");
+  const seed = request.seed;
   const out = text(values, "out");
+  if (format === "ros-map") {
+    if (out === undefined || out === "-")
+      throw new UsageError("--format ros-map writes two files: give --out NAME for NAME.png and NAME.yaml");
+    return writeMap(trackOf(request.params, seed, track!), values, mapBase(out));
+  }
   const file = out === undefined || out === "-" ? null : new AtomicFile(out);
   try {
-    const document = isDriveFormat(format)
-      ? driveDocument(generatedOf(), format, values)
-      : formatLoop(generatedOf(), format, look);
+    const trackLoop = track === null ? null : trackOf(request.params, seed, track);
+    const generated = trackLoop ?? generateLoop({ ...request, look }, seed);
+    let document: string | Uint8Array;
+    if (isTrackFormat(format)) document = trackFiles(trackLoop!, format, values, "")[0].data;
+    else if (isDriveFormat(format)) document = driveDocument(generated, format, values);
+    else if (trackLoop !== null && format === "json") document = trackJSON(trackLoop);
+    else if (track !== null && format === "query") document = `${trackQuery(generated, track)}\n`;
+    else document = formatLoop(generated, format, look);
     if (file === null) stdout.write(document);
     else {
       file.write(document);
@@ -84,6 +122,20 @@ export function runGenerate(args: readonly string[], stdout: NodeJS.WritableStre
     }
   } catch (error) {
     file?.abandon();
+    throw error;
+  }
+  return EXIT.ok;
+}
+
+/** --format ros-map: NAME.png and NAME.yaml, both or neither (the YAML names the PNG beside it). */
+function writeMap(generated: ReturnType<typeof trackOf>, values: Values, base: string): number {
+  const files = trackFiles(generated, "ros-map", values, basename(base));
+  const written = files.map((f) => new AtomicFile(`${base}${f.suffix}`));
+  try {
+    files.forEach((f, i) => written[i].write(f.data));
+    for (const f of written) f.commit();
+  } catch (error) {
+    for (const f of written) f.abandon();
     throw error;
   }
   return EXIT.ok;

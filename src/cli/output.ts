@@ -55,9 +55,10 @@ export class AtomicFile {
     pending.add(this.cleanup);
   }
 
-  write(text: string): void {
+  write(text: string | Uint8Array): void {
     if (this.fd === null) throw new Error("write after close");
-    writeSync(this.fd, text);
+    if (typeof text === "string") writeSync(this.fd, text);
+    else writeSync(this.fd, text);
   }
 
   /** Close the temporary file and rename it onto the target. */

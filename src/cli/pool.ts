@@ -2,16 +2,24 @@
 // At most a few blocks per worker are ahead of the writer, so memory stays flat in the count.
 
 import { Worker } from "node:worker_threads";
+import { UsageError } from "./errors.ts";
 import type { BatchFormat, Job } from "./formats.ts";
+import type { FileFormat } from "./trackFormats.ts";
 
 export interface WorkerSetup {
   job: Job;
   prefix: string;
   /** The first seed's index (--start): block loops i are seeds prefix-(first + i). */
   first: number;
-  format: Exclude<BatchFormat, "plot-sheet">;
-  /** svg-dir: the (temporary) folder the workers write into. */
+  format: Exclude<BatchFormat, "plot-sheet"> | FileFormat;
+  /** svg-dir and the file formats: the (temporary) folder the workers write into. */
   dir: string;
+  /** --seeds a,b,c: the seeds themselves (then `first` is 0 and `prefix` unused). */
+  seeds?: readonly string[];
+  /** The file formats' flags (--vmax, --scale, --ds, …), as given. */
+  flags?: Record<string, string | boolean | undefined>;
+  /** --skip-invalid: a seed with no valid track is counted and left out instead of failing the batch. */
+  skipInvalid?: boolean;
 }
 
 export interface BlockRequest {
@@ -25,6 +33,10 @@ export interface BlockResult {
   text: string;
   count: number;
   error?: string;
+  /** The error is the command line's (a bad value, or a seed with no valid track): exit status 2. */
+  usage?: boolean;
+  /** Seeds left out by --skip-invalid, in order. */
+  skipped?: string[];
 }
 
 /** The worker module: lib/cli-worker.js when built (this file is lib/cli/pool.js), src/cli/worker.ts under tsx. */
@@ -98,7 +110,7 @@ export function runPool(setup: WorkerSetup, run: PoolRun): Promise<void> {
     const onResult = (worker: Worker, result: BlockResult) => {
       if (settled) return;
       if (result.error !== undefined) {
-        finish(new Error(result.error));
+        finish(result.usage === true ? new UsageError(result.error) : new Error(result.error));
         return;
       }
       results.set(result.block, result);

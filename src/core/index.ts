@@ -105,19 +105,16 @@ export { toRetimedCSV, toRetimedJSON, retimedCSVChunks } from "./export/retimedT
 export {
   generateTrack,
   trackStart,
-  MAX_ATTEMPTS,
-  TRACK_VIA_POINTS,
   STRAIGHT_FRACTION,
   type GeneratedTrack,
   type TrackInfo,
   type TrackStart,
 } from "./track/generateTrack.ts";
-export {
-  trackStats,
-  checkTrackOptions,
-  TRACK_MARGIN,
-  type TrackOptions,
-  type TrackStats,
-  type TrackCondition,
-} from "./track/trackStats.ts";
+export { trackStats, type TrackStats, type TrackCondition } from "./track/trackStats.ts";
+export { checkTrackOptions, MAX_ATTEMPTS, TRACK_MARGIN, TRACK_VIA_POINTS, type TrackOptions } from "./track/keys.ts";
 export { trackEdges, type TrackEdges } from "./track/edges.ts";
+// The files track tools read (docs/tracks.md, "Files").
+export { toTumCSV, type TumCSVOptions } from "./trackFiles/tumCsv.ts";
+export { toRosMap, MAX_MAP_PIXELS, type RosMapOptions, type RosMap } from "./trackFiles/rosMap.ts";
+export { toTrackSVG, type TrackSVGOptions } from "./trackFiles/trackSvg.ts";
+export { toTrackJSON } from "./trackFiles/trackJson.ts";

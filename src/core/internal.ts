@@ -62,3 +62,31 @@ export {
 export function curveViaPoint(contour: Contour, t: number): ViaPoint {
   return viaPointAtTime(checkContour(contour), t);
 }
+// The retiming limits' one check and its sentences (the app's Drive folder reads its fields with them).
+export {
+  checkRetimeLimits,
+  givenLimits,
+  gripProblem,
+  retimeValueProblem,
+  RETIME_NUMBER_KEYS,
+  type RetimeNumberKey,
+} from "./retime/limits.ts";
+// A track's link keys and their checks (the format's track, gap, kmax): the app's Track folder, the widget's
+// attributes and the gallery read them with these.
+export {
+  TRACK_KEYS,
+  TRACK_RULES,
+  correctTrackOption,
+  isTrackKey,
+  readTrackQuery,
+  trackFitProblem,
+  trackKeys,
+  trackRange,
+  trackValueProblem,
+  writeTrackQuery,
+  type TrackKey,
+  type TrackKeys,
+  type TrackOption,
+} from "./codec/trackQuery.ts";
+// A link's retiming keys read by the link's rules (the widget's vmax … grip attributes read them so).
+export { RETIME_KEYS, readRetimeQuery } from "./codec/retimeQuery.ts";

@@ -56,10 +56,10 @@ export const CRAZYFLIE_HEADER = [
 export const CRAZYFLIE_PIECES = 31;
 
 /** The 8 Chebyshev–Lobatto points of [0, 1]. */
-const NODES = Array.from({ length: 8 }, (_, j) => 0.5 * (1 - Math.cos((j * Math.PI) / 7)));
+export const NODES = Array.from({ length: 8 }, (_, j) => 0.5 * (1 - Math.cos((j * Math.PI) / 7)));
 
 /** The monomial coefficients on [0, 1] of the degree-7 polynomial through (NODES[j], values[j]). */
-function interpolate(values: number[]): number[] {
+export function interpolate(values: number[]): number[] {
   // Vandermonde by Gaussian elimination with partial pivoting (8×8, condition ~1e4 on [0, 1]).
   const A = NODES.map((x, j) => [...Array.from({ length: 8 }, (_, k) => x ** k), values[j]]);
   for (let c = 0; c < 8; c++) {
@@ -80,7 +80,7 @@ function interpolate(values: number[]): number[] {
   return a;
 }
 
-function horner(c: readonly number[], x: number): number {
+export function horner(c: readonly number[], x: number): number {
   let v = 0;
   for (let k = c.length - 1; k >= 0; k--) v = v * x + c[k];
   return v;

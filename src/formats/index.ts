@@ -7,6 +7,11 @@ export {
   type CrazyflieOptions,
   type CrazyflieExport,
 } from "./crazyflie.ts";
+export {
+  toRetimedCrazyflieCSV,
+  type RetimedCrazyflieOptions,
+  type RetimedCrazyflieExport,
+} from "./crazyflieRetimed.ts";
 export { toRosPathYAML, toRosMultiDOFYAML, type RosOptions } from "./ros.ts";
 export { toTumRaceline, TUM_HEADER } from "./tumRaceline.ts";
 export { lapRows, type LapOptions, type LapRows, type Placement } from "./lap.ts";

@@ -2,8 +2,19 @@
 // its points (the tracing point walks them) and the random points. No DOM, so the tile worker
 // computes the same thing as the page, and the result crosses postMessage without copying.
 
-import { flattenContour, generate, type Box, type ContourParams } from "../core/index.ts";
-import { deviceTransform, fitView, type Viewport } from "../render/index.ts";
+import {
+  flattenContour,
+  generate,
+  generateTrack,
+  type Box,
+  type ContourParams,
+  type Generated,
+} from "../core/index.ts";
+import type { TrackKeys } from "../core/internal.ts";
+import { deviceTransform, fitView, prepareTrack, type SceneTrack, type Viewport } from "../render/index.ts";
+
+/** A track the seed has none of (the format's sentence): the tile says "no track". */
+export class NoTrackError extends Error {}
 
 export interface TileLine {
   /** x, y pairs of the closed polyline (the last point repeats the first). */
@@ -14,7 +25,10 @@ export interface TileLine {
   /** x, y pairs of the random points (at most MAX_TILE_RANDOM_POINTS of them). */
   readonly random: Float64Array;
   readonly period: number;
+  /** What the tile frames: the loop's box, grown by half the width for a track. */
   readonly bounds: Box;
+  /** Present for a track: its edges and start pose, as the renderer draws them (render's prepareTrack). */
+  readonly track?: SceneTrack;
 }
 
 /** Device pixels a tile's polyline may stray from the curve: finer would not show. */
@@ -25,9 +39,51 @@ export const MAX_TILE_RANDOM_POINTS = 2_000;
 /** Space around the loop inside its tile, as a fraction of the loop's box. */
 export const TILE_MARGIN = 0.08;
 
-export function tileLine(params: ContourParams, seed: string, viewport: Viewport): TileLine {
-  const { contour, randomPoints } = generate(params, seed);
-  const view = fitView(contour.bounds, viewport, TILE_MARGIN);
+/** Edge samples per device pixel of the loop's length in a tile (one every 1.5 px), and their limits. */
+const EDGE_SAMPLES_PER_PX = 1 / 1.5;
+const MIN_EDGE_SAMPLES = 256;
+const MAX_EDGE_SAMPLES = 8192;
+
+/** The seed's loop, or its track when `track` is set (NoTrackError when the seed has none). */
+function generateTile(params: ContourParams, seed: string, track: TrackKeys | null): Generated {
+  if (track === null) return generate(params, seed);
+  try {
+    return generateTrack(params, seed, track);
+  } catch (error) {
+    if (error instanceof RangeError && error.message.startsWith("no valid track"))
+      throw new NoTrackError(error.message);
+    throw error;
+  }
+}
+
+/** The track prepared for drawing, its edges sampled about every 1.5 device pixels of the tile. */
+function tileTrack(generated: Generated, track: TrackKeys, pxPerUnit: number): SceneTrack {
+  const length = generated.contour.length;
+  const count = Math.min(
+    MAX_EDGE_SAMPLES,
+    Math.max(MIN_EDGE_SAMPLES, Math.ceil(length * pxPerUnit * EDGE_SAMPLES_PER_PX)),
+  );
+  return prepareTrack(generated, track, count);
+}
+
+function grown(box: Box, by: number): Box {
+  return { minX: box.minX - by, minY: box.minY - by, maxX: box.maxX + by, maxY: box.maxY + by };
+}
+
+/**
+ * One tile's picture of the seed's loop (or track, with `track`), for a tile of `viewport`.
+ * @throws NoTrackError when the seed has no valid track (the format's sentence), or the core's errors
+ */
+export function tileLine(
+  params: ContourParams,
+  seed: string,
+  viewport: Viewport,
+  track: TrackKeys | null = null,
+): TileLine {
+  const generated = generateTile(params, seed, track);
+  const { contour, randomPoints } = generated;
+  const bounds = track === null ? { ...contour.bounds } : grown(contour.bounds, 0.5 * track.width);
+  const view = fitView(bounds, viewport, TILE_MARGIN);
   let tolerance = TOLERANCE_DEVICE_PX / (view.scale * viewport.dpr);
   if (!(tolerance > 0 && Number.isFinite(tolerance))) tolerance = 1;
   let line;
@@ -52,13 +108,20 @@ export function tileLine(params: ContourParams, seed: string, viewport: Viewport
     count: line.count,
     random,
     period: contour.period,
-    bounds: { ...contour.bounds },
+    bounds,
+    ...(track === null ? {} : { track: tileTrack(generated, track, view.scale * viewport.dpr) }),
   };
 }
 
 /** The buffers behind a TileLine, for postMessage's transfer list. */
 export function tileLineBuffers(line: TileLine): ArrayBuffer[] {
-  return [line.xy.buffer, line.t.buffer, line.random.buffer] as ArrayBuffer[];
+  const buffers = [line.xy.buffer, line.t.buffer, line.random.buffer];
+  const edges = line.track?.edges;
+  if (edges !== undefined) {
+    buffers.push(edges.s.buffer, edges.centre.buffer, edges.left.buffer, edges.right.buffer, edges.curvature.buffer);
+    buffers.push(line.track!.failing.buffer);
+  }
+  return buffers as ArrayBuffer[];
 }
 
 /** World → device pixels for a tile of `viewport`. */

@@ -7,7 +7,7 @@
 // about one time in five).
 
 import { SEED_KEY, VIA_KEY, parseQuery, randomSeedWord, toQuery, type ContourParams } from "../core/index.ts";
-import { arc4, paramsQuery, truncateSeed } from "../core/internal.ts";
+import { arc4, paramsQuery, truncateSeed, writeTrackQuery, type TrackKeys } from "../core/internal.ts";
 
 /** The list a gallery shows when its link names none. */
 export const DEFAULT_FROM = "quintic";
@@ -53,6 +53,8 @@ export function gallerySeeds(from: string, start: number, count: number): string
 /** What a gallery link asks for, corrected where it had to be. */
 export interface GalleryQuery {
   params: ContourParams;
+  /** The link's track keys (`track`, `gap`, `kmax`): every tile is a track; null for loops. */
+  track: TrackKeys | null;
   from: string;
   start: number;
   /** One sentence per key corrected or ignored, as the app's notice lists them. */
@@ -86,23 +88,28 @@ export function parseGalleryQuery(query: string): GalleryQuery {
   if (search.has(VIA_KEY)) problems.push(`${VIA_KEY} ignored: each loop of a gallery has its own seed's via points`);
   for (const key of [FROM_KEY, START_KEY, SEED_KEY, VIA_KEY]) search.delete(key);
   const parsed = parseQuery(search);
-  return { params: parsed.params, from, start, problems: [...parsed.problems, ...problems] };
+  return { params: parsed.params, track: parsed.track, from, start, problems: [...parsed.problems, ...problems] };
 }
 
 /** The app on one loop, relative to the gallery (so it works from any sub-path). */
-export function appHref(params: ContourParams, seed: string): string {
-  return `./?${toQuery(params, seed)}`;
+export function appHref(params: ContourParams, seed: string, track: TrackKeys | null = null): string {
+  return `./?${toQuery(params, seed, null, { track })}`;
 }
 
-/** The app with the gallery's parameters and a fresh seed. */
-export function appHomeHref(params: ContourParams): string {
-  const query = paramsQuery(params);
+/** The parameters' keys and the track's, as a query without "?" ("" for the defaults and no track). */
+function settingsQuery(params: ContourParams, track: TrackKeys | null): string {
+  return [paramsQuery(params), writeTrackQuery(track)].filter((part) => part !== "").join("&");
+}
+
+/** The app with the gallery's parameters (and track) and a fresh seed. */
+export function appHomeHref(params: ContourParams, track: TrackKeys | null = null): string {
+  const query = settingsQuery(params, track);
   return query === "" ? "./" : `./?${query}`;
 }
 
-/** A gallery link for the same parameters and another list (or start). */
-export function galleryHref(params: ContourParams, from: string, start = 0): string {
-  const search = new URLSearchParams(paramsQuery(params));
+/** A gallery link for the same parameters (and track) and another list (or start). */
+export function galleryHref(params: ContourParams, from: string, start = 0, track: TrackKeys | null = null): string {
+  const search = new URLSearchParams(settingsQuery(params, track));
   if (from !== DEFAULT_FROM) search.set(FROM_KEY, from);
   if (start > 0) search.set(START_KEY, String(start));
   const query = search.toString();

@@ -4,15 +4,45 @@
 // picture underneath is never redrawn for it.
 
 import type { ContourParams } from "../core/index.ts";
-import type { Theme, Viewport } from "../render/index.ts";
+import type { TrackKeys } from "../core/internal.ts";
+import { drawStartLine, drawTrackEdges, type Theme, type Viewport } from "../render/index.ts";
 import { pointAtFraction, tileTransform, type TileLine } from "./loopLine.ts";
 import { appHref } from "./seeds.ts";
 
-export type TileState = "waiting" | "computing" | "drawn" | "failed";
+/** `no-track`: the seed has no valid track of the gallery's width (the format's 1 000 draws all failed). */
+export type TileState = "waiting" | "computing" | "drawn" | "failed" | "no-track";
 
 /** A 200 × 150 tile at devicePixelRatio 3 is plenty; the cap keeps 240 tiles' bitmaps small. */
 const MAX_DPR = 2;
 const LAP_MS = 6000;
+
+/**
+ * Adds the closed polyline of `count` x, y pairs to the path (a new path unless `fresh` is false),
+ * in device pixels through the tile's transform.
+ */
+function tracePolyline(
+  ctx: CanvasRenderingContext2D,
+  xy: Float64Array,
+  count: number,
+  [a, d, e, f]: [number, number, number, number],
+  fresh = true,
+): void {
+  if (fresh) ctx.beginPath();
+  let px = a * xy[0] + e;
+  let py = d * xy[1] + f;
+  ctx.moveTo(px, py);
+  const last = count - 1;
+  for (let k = 1; k <= last; k++) {
+    const x = a * xy[2 * k] + e;
+    const y = d * xy[2 * k + 1] + f;
+    // Points a fraction of a pixel apart add nothing but time (n = 10⁴ has many).
+    if (k < last && Math.abs(x - px) < 0.3 && Math.abs(y - py) < 0.3) continue;
+    ctx.lineTo(x, y);
+    px = x;
+    py = y;
+  }
+  ctx.closePath();
+}
 
 export class Tile {
   readonly item: HTMLLIElement;
@@ -31,6 +61,10 @@ export class Tile {
   state: TileState = "waiting";
   /** Within the observer's margin of the viewport. */
   near = false;
+  /** In the viewport itself: computed before the tiles only near it. */
+  visible = false;
+  /** Who computed the line: the page or a worker (the tests read it). */
+  by: "page" | "worker" | null = null;
   /** Whether the bitmap holds the current picture. */
   painted = false;
 
@@ -38,12 +72,13 @@ export class Tile {
     readonly seed: string,
     readonly params: ContourParams,
     private readonly host: { theme(): Theme; animate(): boolean },
+    readonly track: TrackKeys | null = null,
   ) {
     this.item = document.createElement("li");
     this.item.className = "tile";
     this.link = document.createElement("a");
-    this.link.href = appHref(params, seed);
-    this.link.setAttribute("aria-label", `Loop seed ${seed}, n = ${params.viaPointCount}`);
+    this.link.href = appHref(params, seed, track);
+    this.link.setAttribute("aria-label", this.name());
     this.picture = document.createElement("span");
     this.picture.className = "picture";
     this.canvas = document.createElement("canvas");
@@ -69,11 +104,25 @@ export class Tile {
     this.link.addEventListener("blur", stop);
   }
 
-  /** `note`: what the tile says meanwhile ("computing…" for a loop that takes a while) or why it failed. */
+  /** The link's accessible name: what the tile shows. */
+  private name(): string {
+    const n = `n = ${this.params.viaPointCount}`;
+    if (this.track === null) return `Loop seed ${this.seed}, ${n}`;
+    const what = `Track seed ${this.seed}, ${n}, width ${this.track.width}`;
+    return this.state === "no-track" ? `${what}: no valid track` : what;
+  }
+
+  /**
+   * `note`: what the tile says meanwhile ("computing…" for a loop that takes a while), why it
+   * failed, or for `no-track` the core's sentence (the tile says "no track", the sentence is its title).
+   */
   setState(state: TileState, note = ""): void {
+    const was = this.state;
     this.state = state;
     this.item.dataset.state = state;
-    this.status.textContent = state === "failed" ? `could not draw: ${note}` : note;
+    this.status.textContent = state === "failed" ? `could not draw: ${note}` : state === "no-track" ? "no track" : note;
+    if (state === "no-track") this.link.title = note;
+    if ((state === "no-track") !== (was === "no-track")) this.link.setAttribute("aria-label", this.name());
   }
 
   /** The tile's size in CSS pixels and its device pixel ratio (capped). */
@@ -100,29 +149,20 @@ export class Tile {
     if (ctx === null) return;
     ctx.fillStyle = theme.background;
     ctx.fillRect(0, 0, w, h);
-    const [a, d, e, f] = tileTransform(line, viewport);
-    const xy = line.xy;
-    ctx.beginPath();
-    let px = a * xy[0] + e;
-    let py = d * xy[1] + f;
-    ctx.moveTo(px, py);
-    const last = line.count - 1;
-    for (let k = 1; k <= last; k++) {
-      const x = a * xy[2 * k] + e;
-      const y = d * xy[2 * k + 1] + f;
-      // Points a fraction of a pixel apart add nothing but time (n = 10⁴ has many).
-      if (k < last && Math.abs(x - px) < 0.3 && Math.abs(y - py) < 0.3) continue;
-      ctx.lineTo(x, y);
-      px = x;
-      py = y;
-    }
-    ctx.closePath();
+    const transform = tileTransform(line, viewport);
     ctx.lineJoin = "round";
     // One device pixel: canvas takes its hairline path then, several times cheaper to rasterise than
     // a wider stroke of a self-crossing path (about 1 ms a tile instead of 5, without a GPU).
     ctx.lineWidth = 1;
-    ctx.strokeStyle = theme.curve;
+    const track = line.track;
+    const surface = { ctx, width: w, height: h, dpr: viewport.dpr, toDevice: transform };
+    // A track: the road and its edges (the renderer's, as the app draws them) under the centre line.
+    if (track !== undefined) drawTrackEdges(surface, track, theme, 1 / viewport.dpr);
+    tracePolyline(ctx, line.xy, line.count, transform);
+    ctx.strokeStyle = track === undefined ? theme.curve : theme.curveFaint;
     ctx.stroke();
+    if (track !== undefined) drawStartLine(surface, track, theme);
+    const [a, d, e, f] = transform;
     const r = 2.5 * viewport.dpr;
     ctx.fillStyle = theme.randomPoint;
     ctx.beginPath();

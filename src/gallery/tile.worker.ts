@@ -3,19 +3,22 @@
 // generator worker (src/app/worker/), not shared with it: the gallery uses core and render only,
 // and it needs only the tile's flattened polyline back, transferred rather than copied.
 
-import { tileLine, tileLineBuffers } from "./loopLine.ts";
-import type { TileReply, TileRequest } from "./tileProtocol.ts";
+import { NoTrackError, tileLine, tileLineBuffers } from "./loopLine.ts";
+import type { TileReply, TileRequest, TileWorkerReady } from "./tileProtocol.ts";
 
 addEventListener("message", (event: MessageEvent<TileRequest>) => {
-  const { id, params, seed, viewport } = event.data;
+  const { id, params, seed, viewport, track } = event.data;
   let reply: TileReply;
   let transfer: Transferable[] = [];
   try {
-    const line = tileLine(params, seed, viewport);
+    const line = tileLine(params, seed, viewport, track);
     reply = { id, ok: true, line };
     transfer = tileLineBuffers(line);
   } catch (error) {
-    reply = { id, ok: false, message: error instanceof Error ? error.message : String(error) };
+    const message = error instanceof Error ? error.message : String(error);
+    reply = { id, ok: false, message, noTrack: error instanceof NoTrackError };
   }
   postMessage(reply, { transfer });
 });
+
+postMessage({ ready: true } satisfies TileWorkerReady);

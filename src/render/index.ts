@@ -13,8 +13,21 @@ export {
   type Insets,
 } from "./scene/view.ts";
 export { prepareScene, indexAtTime, type Scene, type ScenePolyline } from "./scene/scene.ts";
+export { prepareTrack, type SceneTrack } from "./scene/trackScene.ts";
+export { drawTrackEdges, drawStartLine } from "./frame/trackPaint.ts";
+export { trackColours, type TrackColours } from "./colour/trackColours.ts";
 export { ContourPainter, TOLERANCE_PX, type Frame } from "./frame/painter.ts";
+export { LoopPainter, type PainterSteps } from "./frame/loopPainter.ts";
+export { COLOUR_STEPS } from "./frame/colourRuns.ts";
+export { TRACK_STEPS } from "./frame/trackPaint.ts";
 export { PlotPainter, POSITION_SERIES, type PlotOptions, type PlotSeries, type SeriesSamples } from "./plots/plots.ts";
+export {
+  SpeedProfilePainter,
+  speedProfileSamples,
+  PHASE_COLOURS,
+  PHASE_NAMES,
+  type ProfileSamples,
+} from "./plots/speedProfile.ts";
 export { ANALYSIS_SERIES, SPEED_SERIES, CURVATURE_SERIES, analysisTable } from "./plots/analysisSeries.ts";
 export {
   DEFAULT_DISPLAY,
@@ -43,6 +56,8 @@ export {
   colourRange,
   colourLegend,
   formatValue,
+  setRetimedProfile,
+  retimedProfileOf,
   COLOUR_BY_CHOICES,
   VIRIDIS_GRADIENT,
   type ColourBy,

@@ -2,7 +2,8 @@
 // attributes are docs/format.md's URL keys and follow the share link's rules (core's correctParam), so
 // `<quintic-loop n="7">` and `?n=7` mean the same loop; the display attributes are the widget's
 // own. Every value that had to change yields one sentence naming the attribute and the value used.
-// `via` (docs/format.md's edited contours) is read exactly as a link's `via` key.
+// `via` (docs/format.md's edited contours) is read exactly as a link's `via` key, and so are a
+// track's `track`, `gap`, `kmax` and the retiming keys `vmax`, `alat`, `along`, `adec`, `grip`.
 
 import {
   PARAM_SPECS,
@@ -12,9 +13,19 @@ import {
   toQuery,
   type ContourParams,
   type ParamSpec,
+  type RetimeLimits,
   type ViaPoint,
 } from "../core/index.ts";
-import { orderPairs, readViaInto, truncateSeed } from "../core/internal.ts";
+import {
+  RETIME_KEYS,
+  TRACK_KEYS,
+  orderPairs,
+  readRetimeQuery,
+  readTrackQuery,
+  readViaInto,
+  truncateSeed,
+  type TrackKeys,
+} from "../core/internal.ts";
 import type { ColourBy, DrawMode, Pacing } from "../render/index.ts";
 // pacing.ts, not the index: reading attributes needs one constant, not the painters.
 import { SPEED_RANGE } from "../render/time/pacing.ts";
@@ -46,6 +57,10 @@ export interface WidgetConfig {
   seed: string;
   /** Via points set by hand (the `via` attribute), or null: the seed's draw. */
   viaPoints: ViaPoint[] | null;
+  /** A track's keys (the `track`, `gap`, `kmax` attributes), or null: not a track. */
+  track: TrackKeys | null;
+  /** The retiming limits (`vmax` … `grip`), or null: the loop keeps its own timing. */
+  retime: RetimeLimits | null;
   display: WidgetDisplay;
 }
 
@@ -61,7 +76,7 @@ export function attributeName(spec: ParamSpec): string {
 }
 
 const CHOICES = {
-  pacing: ["time", "length"],
+  pacing: ["time", "length", "retimed"],
   theme: ["auto", "light", "dark"],
   mode: ["trail", "pen"],
   // The same list as render's COLOUR_BY_CHOICES; spelt out so that this module needs no painter code.
@@ -88,6 +103,8 @@ export const OBSERVED_ATTRIBUTES: readonly string[] = [
   "seed",
   ...PARAM_SPECS.map(attributeName),
   VIA_KEY,
+  ...TRACK_KEYS,
+  ...RETIME_KEYS,
   ...DISPLAY_ATTRIBUTES,
 ];
 
@@ -126,6 +143,25 @@ function readChoice<T extends string>(get: Get, name: string, choices: readonly 
   if (choices.includes(text)) return text;
   problems.push(`${name}=${quote(raw)} is not one of ${choices.join(", ")}; using ${choices[0]}`);
   return choices[0];
+}
+
+/** pacing: retimed by default when there are limits; retimed without them paces by time. */
+function readPacing(get: Get, retimed: boolean, problems: string[]): Pacing {
+  if (get("pacing") === null) return retimed ? "retimed" : "time";
+  const pacing = readChoice(get, "pacing", CHOICES.pacing, problems);
+  if (pacing !== "retimed" || retimed) return pacing;
+  problems.push(`pacing="retimed" needs the limits of a retimed lap (a top speed vmax); using time`);
+  return "time";
+}
+
+/** The values of `keys` given as attributes, as a link's first values (core's readers take them so). */
+function texts(get: Get, keys: readonly string[]): Map<string, string> {
+  const given = new Map<string, string>();
+  for (const key of keys) {
+    const raw = get(key);
+    if (raw !== null) given.set(key, raw);
+  }
+  return given;
 }
 
 /** colour-by, or color-by where only that is given; colour-by wins when both disagree. */
@@ -217,12 +253,14 @@ export function readAttributes(get: Get, freshSeed: () => string): AttributeRead
   orderPairs(params, problems);
   const via = get(VIA_KEY);
   const viaPoints = via === null ? null : readViaInto(via, params, givenCount, problems);
+  const track = readTrackQuery(texts(get, TRACK_KEYS), params, viaPoints !== null, problems);
+  const retime = readRetimeQuery(texts(get, RETIME_KEYS), problems);
   const seed = readSeed(get, freshSeed, problems);
   const appUrl = get("app-url");
   const display: WidgetDisplay = {
     autoplay: readSwitch(get, "autoplay", true, problems),
     speed: readSpeed(get, problems),
-    pacing: readChoice(get, "pacing", CHOICES.pacing, problems),
+    pacing: readPacing(get, retime !== null, problems),
     controls: readSwitch(get, "controls", false, problems),
     theme: readChoice(get, "theme", CHOICES.theme, problems),
     mode: readChoice(get, "mode", CHOICES.mode, problems),
@@ -231,10 +269,15 @@ export function readAttributes(get: Get, freshSeed: () => string): AttributeRead
     appUrl: appUrl === null || appUrl.trim() === "" ? null : appUrl.trim(),
     morph: readMorph(get, problems),
   };
-  return { config: { params, seed, viaPoints, display }, problems };
+  if (track !== null && display.morph !== null) {
+    // The loops between two seeds are no tracks: a morph would draw centre lines without their edges.
+    problems.push(`morph is off for a track: the loops between seeds are not tracks (allowed: morph without track)`);
+    display.morph = null;
+  }
+  return { config: { params, seed, viaPoints, track, retime, display }, problems };
 }
 
 /** The share query of a configuration: what "Open in app" and contour-change carry, and the regenerate key. */
 export function queryOf(config: WidgetConfig): string {
-  return toQuery(config.params, config.seed, config.viaPoints);
+  return toQuery(config.params, config.seed, config.viaPoints, { track: config.track, retime: config.retime });
 }

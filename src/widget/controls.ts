@@ -1,71 +1,55 @@
-// The optional small panel (play/pause, new seed, speed, record) and the "Open in app" link:
-// plain DOM in the shadow root, so the widget needs no GUI library. Text only ever goes in as
-// textContent.
+// The bottom dock: the optional control bar (its buttons load with the first `controls`:
+// controlBar.ts, through lazy.ts) and the "Open in app" link. Plain DOM in the shadow root.
 
-import { SPEED_RANGE } from "../render/index.ts";
-import { RecordLapControl, type WidgetLap } from "./recordLap.ts";
+import type { ControlBar, ControlsHost } from "./features/controlBar.ts";
+import { CONTROL_BAR, type Loader } from "./lazy.ts";
+import type { WidgetLap } from "./features/recordLap.ts";
 
-export interface ControlsHost {
-  togglePlay(): void;
-  newSeed(): void;
-  setSpeed(speed: number): void;
-}
-
-function button(label: string, title: string, onClick: () => void): HTMLButtonElement {
-  const b = document.createElement("button");
-  b.type = "button";
-  b.textContent = label;
-  b.title = title;
-  b.addEventListener("click", onClick);
-  return b;
-}
+export type { ControlsHost } from "./features/controlBar.ts";
 
 export class Controls {
   /** The bottom strip holding both: the link wraps above the bar when a narrow frame has no room. */
-  readonly dock: HTMLDivElement;
-  readonly bar: HTMLDivElement;
-  readonly link: HTMLAnchorElement;
-  private readonly play: HTMLButtonElement;
-  private readonly speed: HTMLInputElement;
-  readonly record: RecordLapControl;
+  readonly dock = document.createElement("div");
+  readonly bar = document.createElement("div");
+  readonly link = document.createElement("a");
+  #buttons: ControlBar | null = null;
+  #shown: [controls: boolean, playing: boolean, speed: number] = [false, false, 1];
 
-  /** `lap()`: the loop as shown now, for Record. */
-  constructor(host: ControlsHost, lap: () => WidgetLap | null) {
-    this.bar = document.createElement("div");
-    this.bar.className = "bar";
-    this.bar.setAttribute("part", "controls");
-    this.bar.hidden = true;
-    this.play = button("Pause", "Play or pause the tracing point", () => host.togglePlay());
-    const seed = button("New seed", "Draw a new random seed", () => host.newSeed());
-    this.speed = document.createElement("input");
-    this.speed.type = "range";
-    this.speed.min = String(SPEED_RANGE.min);
-    this.speed.max = String(SPEED_RANGE.max);
-    this.speed.step = "0.05";
-    this.speed.title = "Speed (laps per 12 s)";
-    this.speed.setAttribute("aria-label", "Speed");
-    this.speed.addEventListener("input", () => host.setSpeed(Number(this.speed.value)));
-    this.record = new RecordLapControl(lap, () => [this.bar, this.link]);
-    this.bar.append(this.play, seed, this.speed, this.record.button);
-
-    this.link = document.createElement("a");
-    this.link.className = "app-link";
-    this.link.setAttribute("part", "app-link");
-    this.link.textContent = "Open in app";
-    this.link.target = "_blank";
-    this.link.rel = "noopener";
-
-    this.dock = document.createElement("div");
-    this.dock.className = "dock";
-    this.dock.append(this.bar, this.link, ...this.record.elements);
+  /**
+   * `lap()`: the loop as shown now, for Record; `load`: the element's loader (lazy.ts).
+   */
+  constructor(
+    private readonly host: ControlsHost,
+    private readonly lap: () => WidgetLap | null,
+    private readonly load: Loader,
+  ) {
+    const { bar, link, dock } = this;
+    bar.className = "bar";
+    bar.setAttribute("part", "controls");
+    bar.hidden = true;
+    link.className = "app-link";
+    link.setAttribute("part", "app-link");
+    link.textContent = "Open in app";
+    link.target = "_blank";
+    link.rel = "noopener";
+    dock.className = "dock";
+    dock.append(bar, link);
   }
 
+  /** The bar shown or not, and its play button and slider; the first shown loads its buttons. */
   show(controls: boolean, playing: boolean, speed: number): void {
+    this.#shown = [controls, playing, speed];
+    if (this.#buttons === null && controls) {
+      const module = CONTROL_BAR.module;
+      if (module === null) {
+        // Shown once its buttons are in: an empty bar would be a box with nothing to press.
+        this.load(CONTROL_BAR, () => this.show(...this.#shown));
+        return;
+      }
+      this.#buttons = new module.ControlBar(this.host, this.lap, this.bar, this.link, this.dock);
+    }
     this.bar.hidden = !controls;
-    if (!controls) this.record.cancel();
-    this.play.textContent = playing ? "Pause" : "Play";
-    this.play.setAttribute("aria-pressed", String(playing));
-    if (Number(this.speed.value) !== speed) this.speed.value = String(speed);
+    this.#buttons?.show(controls, playing, speed);
   }
 
   setLink(href: string | null): void {

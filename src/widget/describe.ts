@@ -2,10 +2,11 @@
 // name names the seed, described by a visually hidden paragraph (seed, n, L, the bounding box, the
 // random points), and a polite live region announces regenerations and corrected attributes.
 // Everything follows a change once it settles, never per frame. The paragraph is render's
-// describeLoop, the app's too.
+// describeLoop, the app's too. (In the first file, not a lazy chunk: a copy loaded from a blob:
+// URL cannot load chunks, and the text alternative must never depend on them.)
 
 import type { Generated } from "../core/index.ts";
-import { describeLoop } from "../render/index.ts";
+import { describeLoop } from "../render/scene/describeLoop.ts";
 
 /** How long a change must rest before it is described and announced (a slider drags through many). */
 export const SETTLE_MS = 250;

@@ -1,9 +1,11 @@
 // The colour-by legend in the widget's corner: the quantity, the ends of its range and the
 // colour map between them. Render describes it (colourLegend); this only puts the text in, as
 // textContent, and the gradient comes from the stylesheet, so nothing here needs inline styles.
+// Its figures come with colour-by's code (features/colour.ts): until it is in, the legend is hidden.
 
 import type { Contour } from "../core/index.ts";
-import { colourLegend, colourRange, type ColourBy } from "../render/index.ts";
+import type { ColourBy } from "../render/index.ts";
+import { COLOUR } from "./lazy.ts";
 
 /** Below this size (CSS pixels) the legend would cover the loop: it is hidden. */
 export const LEGEND_MIN_WIDTH = 200;
@@ -41,11 +43,12 @@ export class Legend {
 
   /** Shows the legend of `contour` coloured `by`, or hides it (none, no contour, or too small a frame). */
   show(contour: Contour | null, by: ColourBy, width: number, height: number): void {
-    const visible = contour !== null && Legend.fits(by, width, height);
+    const code = COLOUR.module;
+    const visible = contour !== null && code !== null && Legend.fits(by, width, height);
     this.element.hidden = !visible;
     if (!visible || by === "none") return;
     if (this.shownFor?.contour === contour && this.shownFor.by === by) return;
-    const legend = colourLegend(colourRange(contour, by), by);
+    const legend = code.colourLegend(code.colourRange(contour, by), by);
     this.label.textContent = legend.label;
     [this.min.textContent, this.max.textContent] = legend.ends;
     this.element.title = `${legend.label} (${legend.unit}): ${this.min.textContent} to ${this.max.textContent}`;

@@ -52,13 +52,40 @@ export interface ReflectedProperties {
    */
   get via(): string | null;
   set via(value: string | readonly ViaPoint[] | null);
+  /** A track's width w, 0 < w ≤ 100 000 (n from 3 to 100), or null: not a track. */
+  get track(): number | null;
+  set track(value: NumberInput);
+  /** The track's gap g, 0 ≤ g ≤ 100 000 (default 0), or null: not a track. */
+  get gap(): number | null;
+  set gap(value: NumberInput);
+  /** The track's curvature cap, 0 < kmax ≤ 1 000 000, or null: none (or not a track). */
+  get kmax(): number | null;
+  set kmax(value: NumberInput);
+  /** The retimed lap's top speed, 1e-9 to 1e9, or null: the loop keeps its own timing. */
+  get vmax(): number | null;
+  set vmax(value: NumberInput);
+  /** The lateral acceleration limit (with vmax), or null: none. */
+  get alat(): number | null;
+  set alat(value: NumberInput);
+  /** The forward acceleration limit (with vmax), or null: none. */
+  get along(): number | null;
+  set along(value: NumberInput);
+  /** The braking limit (with vmax; along's value when not given), or null: none. */
+  get adec(): number | null;
+  set adec(value: NumberInput);
+  /** "box" or "ellipse" (needs alat and along) while retimed, else null. */
+  get grip(): "box" | "ellipse" | null;
+  set grip(value: "box" | "ellipse" | null);
   /** Whether it starts playing (default true; false under prefers-reduced-motion too). */
   get autoplay(): boolean;
   set autoplay(value: boolean | "on" | "off" | null);
   /** Laps per 12 s, 0.05 to 8 (default 1). */
   get speed(): number;
   set speed(value: number | string | null);
-  /** "time" (the loop's own pace) or "length" (constant speed along the curve). */
+  /**
+   * "time" (the loop's own pace), "length" (constant speed along the curve) or "retimed" (the
+   * pace of the lap the limits allow: the default when vmax is given).
+   */
   get pacing(): Pacing;
   set pacing(value: Pacing | null);
   /** The small play / new seed / speed / Record bar (default false). */
@@ -127,6 +154,14 @@ export function installReflectedProperties<E extends Element>(
   // el.via: the `via` text of the via points in use (null: the seed's draw); set it to a `via`
   // text or an array of via points. Whatever is set is read by the attribute's rules, which warn.
   reflect(VIA_KEY, VIA_KEY, (c) => (c.viaPoints === null ? null : writeVia(c.viaPoints)), viaText);
+  reflect("track", "track", (c) => c.track?.width ?? null, asText);
+  reflect("gap", "gap", (c) => c.track?.gap ?? null, asText);
+  reflect("kmax", "kmax", (c) => c.track?.kmax ?? null, asText);
+  reflect("vmax", "vmax", (c) => c.retime?.vmax ?? null, asText);
+  reflect("alat", "alat", (c) => c.retime?.alat ?? null, asText);
+  reflect("along", "along", (c) => c.retime?.along ?? null, asText);
+  reflect("adec", "adec", (c) => (c.retime === null ? null : (c.retime.adec ?? c.retime.along ?? null)), asText);
+  reflect("grip", "grip", (c) => (c.retime === null ? null : (c.retime.grip ?? "box")), asText);
   reflect("autoplay", "autoplay", (c) => c.display.autoplay, toSwitch("autoplay", "on", "off"));
   reflect("speed", "speed", (c) => c.display.speed, asText);
   reflect("pacing", "pacing", (c) => c.display.pacing, asText);

@@ -3,31 +3,20 @@
 // and only while someone can see it. Nothing it does may throw into the host page: every entry
 // point (callbacks, observers, frames) goes through guard().
 
-import { generate, randomSeedWord, type Generated } from "../core/index.ts";
-import {
-  ContourPainter,
-  DEFAULT_DISPLAY,
-  Playback,
-  findLayerContexts,
-  fitView,
-  prepareScene,
-  themeFor,
-  type DisplayOptions,
-  type Scene,
-  type View,
-  type Viewport,
-} from "../render/index.ts";
+import { randomSeedWord, type Generated, type SpeedProfile } from "../core/index.ts";
+import { DEFAULT_DISPLAY, Playback, prepareScene, themeFor, type DisplayOptions, type Scene } from "../render/index.ts";
 import { appHref } from "./appLink.ts";
 import { OBSERVED_ATTRIBUTES, queryOf, readAttributes, type WidgetConfig } from "./attributes.ts";
-import { ConsoleOnce } from "./consoleOnce.ts";
+import { ConsoleOnce, ElementBase, TAG } from "./base.ts";
 import { dispatchContourChange } from "./contourChange.ts";
 import { Controls, type ControlsHost } from "./controls.ts";
 import { WidgetDescription } from "./describe.ts";
-import { LEGEND_HEIGHT, Legend } from "./legend.ts";
-import { MorphCycle } from "./morphCycle.ts";
+import { MorphSlot, loader } from "./lazy.ts";
+import { Legend } from "./legend.ts";
+import { LoopSource } from "./loopSource.ts";
+import { Stage } from "./stage.ts";
 import { installReflectedProperties, upgradeProperties, type ReflectedProperties } from "./properties.ts";
-import type { WidgetLap } from "./recordLap.ts";
-import { ElementBase, TAG } from "./base.ts";
+import type { WidgetLap } from "./features/recordLap.ts";
 import { applyStyles } from "./styles.ts";
 import { Visibility, prefersReducedMotion } from "./visibility.ts";
 
@@ -56,8 +45,7 @@ export class QuinticLoopElement extends ElementBase implements ControlsHost {
   // The attributes' properties (seed, n, …, morph): installed on the prototype below, typed by
   // the interface of the same name at the end.
 
-  private readonly frameEl: HTMLDivElement;
-  private readonly painter: ContourPainter | null = null;
+  private readonly stage: Stage;
   /** The play / new seed / speed bar and the app link (not `controls`: that is the attribute). */
   private readonly controlBar: Controls;
   private readonly legend = new Legend();
@@ -73,8 +61,6 @@ export class QuinticLoopElement extends ElementBase implements ControlsHost {
   private key = "";
   private generated: Generated | null = null;
   private scene: Scene | null = null;
-  private viewport: Viewport = { width: 0, height: 0, dpr: 1 };
-  private view: View = { cx: 0, cy: 0, scale: 1 };
   private display: DisplayOptions = { ...DEFAULT_DISPLAY };
   private dark = false;
   private readonly playback = new Playback();
@@ -85,33 +71,27 @@ export class QuinticLoopElement extends ElementBase implements ControlsHost {
   private randomSeed: string | null = null;
   private readonly log = new ConsoleOnce(`<${TAG}>:`);
   private readonly warn = (message: string) => this.log.warn(message);
-  private readonly morphCycle = new MorphCycle({
-    show: (generated, retime, query) => this.showMorphed(generated, retime, query),
-    warn: (message) => this.log.warn(message),
-  });
+  /** Loads a feature's code (lazy.ts); what follows runs guarded, a failed load is one console error. */
+  private readonly load = loader((run) => this.guard(run), this.log.error.bind(this.log));
+  private readonly updateAgain = () => this.scheduleUpdate();
+  private readonly colourArrived = () => (this.fit(), this.requestFrame());
+  private readonly morphHost = { show: this.showMorphed.bind(this), warn: this.warn };
+  private readonly morphCycle = new MorphSlot(this.morphHost, this.load, this.updateAgain);
+  private readonly source = new LoopSource(this.load, this.updateAgain);
+  /** What was said about the loop shown (or about there being none), for the live region too. */
+  private loopProblem: string | null = null;
 
   constructor() {
     super();
     const root = this.attachShadow({ mode: "open" });
     applyStyles(root);
-    this.frameEl = document.createElement("div");
-    this.frameEl.className = "frame";
-    const canvas = () => this.frameEl.appendChild(document.createElement("canvas"));
-    // Three stacked layers, as in the app: a frame repaints only the moving point's area. The top
-    // one is the image a screen reader meets; the others are hidden from it.
-    const curve = canvas(),
-      marks = canvas(),
-      moving = canvas();
-    curve.setAttribute("aria-hidden", "true");
-    marks.setAttribute("aria-hidden", "true");
-    this.a11y = new WidgetDescription(moving, (run) => this.guard(run));
-    this.controlBar = new Controls(this, () => this.lap());
-    this.frameEl.append(this.legend.element, this.controlBar.dock, this.a11y.description, this.a11y.live);
-    root.append(this.frameEl);
+    const stage = (this.stage = new Stage(this.warn));
+    this.a11y = new WidgetDescription(stage.image, (run) => this.guard(run));
+    this.controlBar = new Controls(this, () => this.lap(), this.load);
+    const { description, live } = this.a11y;
+    stage.frameEl.append(this.legend.element, stage.notice, this.controlBar.dock, description, live);
+    root.append(stage.frameEl);
     this.visibility = new Visibility(this, (visible) => this.guard(() => this.visibilityChanged(visible)));
-    const layers = findLayerContexts(curve, marks, moving);
-    if (layers !== null) this.painter = new ContourPainter(layers);
-    else this.log.warn("this browser gives no 2D canvas context; nothing will be drawn");
   }
 
   // ---- custom element callbacks ----
@@ -258,31 +238,56 @@ export class QuinticLoopElement extends ElementBase implements ControlsHost {
     this.playback.pacing = d.pacing;
     this.display = { ...DEFAULT_DISPLAY, mode: d.mode, colourBy: d.colourBy };
     this.dark = d.theme === "dark" || (d.theme === "auto" && this.darkQuery !== null && this.darkQuery.matches);
-    this.frameEl.classList.toggle("dark", this.dark);
+    this.stage.frameEl.classList.toggle("dark", this.dark);
     const key = queryOf(config);
     // A morph turned off leaves a passing loop on screen: the attributes' own comes back.
     const changed = key !== this.key || (this.morphCycle.active && d.morph === null);
-    if (changed) this.regenerate(config, key);
-    else if (
-      previous !== null &&
-      (previous.display.controls !== d.controls || previous.display.colourBy !== d.colourBy)
-    )
-      this.fit();
-    if (this.generated !== null) this.morphCycle.configure(d.morph, config, this.generated, changed);
+    const shown = changed && this.regenerate(config, key);
+    if (shown || previous?.display.pacing !== d.pacing) this.paceShown();
+    const fitAgain =
+      previous !== null && (previous.display.controls !== d.controls || previous.display.colourBy !== d.colourBy);
+    if (!changed && fitAgain) this.fit();
+    if (this.generated !== null) this.morphCycle.configure(d.morph, config, this.generated, shown);
     this.controlBar.show(d.controls, this.playback.playing, d.speed);
     this.controlBar.setLink(appHref(config.display, key, this.warn));
     this.requestFrame();
-    this.a11y.changed(changed ? this.generated : null, reading.problems);
-    if (changed && this.generated !== null) dispatchContourChange(this, this.generated, key);
+    const said = this.loopProblem === null ? reading.problems : [...reading.problems, this.loopProblem];
+    this.a11y.changed(shown ? this.generated : null, said);
+    if (shown && this.generated !== null) dispatchContourChange(this, this.generated, key);
   }
 
-  private regenerate(config: WidgetConfig, key: string): void {
-    this.generated = generate(config.params, config.seed, config.viaPoints);
-    this.scene = prepareScene(this.generated);
+  /** Shows the loop of `config`: true when a new one is drawn (false: its code loads, or there is none). */
+  private regenerate(config: WidgetConfig, key: string): boolean {
+    const built = this.source.build(config);
+    if (built === null) return false;
     this.key = key;
+    this.loopProblem = built.problem;
+    if (built.problem !== null) this.log.warn(built.problem);
+    this.stage.say(built.generated === null ? built.problem : null);
+    if (built.generated === null) {
+      // Nothing half-drawn: no loop, blank layers, the sentence.
+      this.generated = this.scene = null;
+      this.stopFrames();
+      this.legend.show(null, "none", 0, 0);
+      return false;
+    }
+    this.generated = built.generated;
+    this.scene = built.scene;
     // Same phase of the lap, as in the app: the point keeps its place when the loop changes.
     this.playback.rebase(this.scene.contour);
     this.fit();
+    return true;
+  }
+
+  /** The retimed lap the tracing point follows (pacing "retimed"), for the loop shown. */
+  private paceShown(): void {
+    const { config, scene } = this;
+    this.playback.profile = null;
+    if (config === null || scene === null) return;
+    const use = (profile: SpeedProfile | null) => {
+      if (this.scene?.contour === scene.contour) this.playback.profile = profile;
+    };
+    this.source.pace(config, scene.contour, use, this.warn);
   }
 
   /** A loop of the morph cycle; `query` when it is a seed's loop reached (then contour-change says so). */
@@ -292,39 +297,32 @@ export class QuinticLoopElement extends ElementBase implements ControlsHost {
     this.scene = prepareScene(generated);
     this.playback.rebase(this.scene.contour);
     if (retime !== null) this.playback.seek(retime(t));
+    // Between seeds the profile is another loop's (render then paces by time); a seed reached gets its own.
+    if (query !== null) this.paceShown();
     this.fit();
     if (query !== null) dispatchContourChange(this, generated, query);
   }
 
   /** The loop as shown now, for the Record button (null before the first). */
   private lap(): WidgetLap | null {
-    const { scene, viewport, display: options, playback: p } = this;
-    return scene && { scene, viewport, options, theme: themeFor(this.dark), speed: p.speed, pacing: p.pacing };
+    const { scene, display: options, playback: p, config } = this;
+    const viewport = this.stage.viewport;
+    if (scene === null) return null;
+    const lap: WidgetLap = { scene, viewport, options, theme: themeFor(this.dark), speed: p.speed, pacing: p.pacing };
+    // The file's link is the full address "Open in app" has (issue 20), or the query alone.
+    const linkBase = config === null ? null : appHref(config.display, this.key, () => {});
+    if (linkBase !== null) lap.linkBase = linkBase;
+    return lap;
   }
 
   private resize(): void {
-    if (this.painter === null) return;
-    const width = this.clientWidth,
-      height = this.clientHeight,
-      dpr = window.devicePixelRatio || 1;
-    const was = this.viewport;
-    if (was.width === width && was.height === height && was.dpr === dpr) return;
-    this.viewport = { width, height, dpr };
-    this.painter.resize(this.viewport);
+    if (!this.stage.resize(this.clientWidth, this.clientHeight, window.devicePixelRatio || 1)) return;
     this.fit();
     this.requestFrame();
   }
 
-  /** Fits the loop to the frame, clear of the legend above and the controls below; places the legend. */
   private fit(): void {
-    if (this.scene === null) return;
-    const { width, height } = this.viewport;
-    const by = this.config?.display.colourBy ?? "none";
-    this.legend.show(this.scene.contour, by, width, height);
-    // Keep the loop clear of the bottom bar and link when there is room to spare.
-    const bottom = height >= 160 && (this.config?.display.controls || this.config?.display.appLink) ? 30 : 0;
-    const top = Legend.fits(by, width, height) ? LEGEND_HEIGHT : 0;
-    this.view = fitView(this.scene.contour.bounds, this.viewport, 0.05, { top, right: 0, bottom, left: 0 });
+    if (this.scene !== null) this.stage.fit(this.scene, this.legend, this.config?.display);
   }
 
   private setPlaying(playing: boolean): void {
@@ -350,8 +348,10 @@ export class QuinticLoopElement extends ElementBase implements ControlsHost {
 
   /** One frame, when there is something to draw and someone to see it. */
   private requestFrame(): void {
-    if (this.raf !== 0 || !this.connected || this.painter === null || this.scene === null) return;
-    if (this.viewport.width === 0 || this.viewport.height === 0 || !this.visibility.visible) return;
+    const { viewport } = this.stage;
+    if (this.raf !== 0 || !this.connected || this.scene === null) return;
+    if (viewport.width === 0 || viewport.height === 0 || !this.visibility.visible) return;
+    if (!this.stage.canPaint(this.display.colourBy, this.load, this.colourArrived)) return;
     this.raf = requestAnimationFrame(this.frame);
   }
 
@@ -367,12 +367,12 @@ export class QuinticLoopElement extends ElementBase implements ControlsHost {
     this.guard(() => {
       if (this.playback.playing) this.morphCycle.frame(now);
       const scene = this.scene;
-      if (scene === null || this.painter === null) return;
+      if (scene === null || this.stage.painter === null) return;
       const t = this.playback.tick(now);
       // A paused pen at the lap's start has drawn nothing: show the whole loop, not an empty box.
       const blank = this.display.mode === "pen" && !this.playback.playing && t === 0;
       const options = blank ? { ...this.display, mode: "trail" as const } : this.display;
-      this.painter.draw({ scene, view: this.view, t, options, theme: themeFor(this.dark) });
+      this.stage.draw({ scene, t, options, theme: themeFor(this.dark) });
       this.frames++;
       if (this.playback.playing) this.requestFrame();
     });

@@ -3,7 +3,8 @@
 // stylesheets built through the CSSOM. A <style> element remains only as the fallback for
 // browsers without adoptedStyleSheets.
 
-import { VIRIDIS_GRADIENT } from "../render/index.ts";
+// gradient.ts, not the index: the stylesheet needs one constant, not the colour map's tables.
+import { VIRIDIS_GRADIENT } from "../render/colour/gradient.ts";
 
 const CSS = `
 :host {
@@ -57,6 +58,10 @@ input[type="range"] { width: 72px; min-width: 0; margin: 0 2px; accent-color: #2
   box-sizing: border-box; padding: 1px 4px; border-radius: 4px; background: var(--panel); border: 1px solid var(--border);
   color: var(--fg); font-size: 12px; line-height: 16px; white-space: nowrap; pointer-events: none; }
 .legend[hidden] { display: none; }
+/* Instead of a loop when there is none to show (no valid track): the sentence, centred. */
+.notice { position: absolute; inset: 0; margin: 0; padding: 12px; box-sizing: border-box; display: flex;
+  align-items: center; justify-content: center; text-align: center; color: var(--fg); overflow: auto; }
+.notice[hidden] { display: none; }
 .legend-label { font-weight: 600; }
 .legend-min, .legend-max { font-variant-numeric: tabular-nums; }
 /* The bar gives way first, so the numbers fit a 200 px wide widget. */

@@ -144,7 +144,11 @@ describe("<quintic-loop> accessibility", () => {
         await expect
           .poll(() =>
             widget.page.$$eval("quintic-loop", (els) =>
-              els.every((el) => el.shadowRoot!.querySelector(".visually-hidden")!.textContent !== ""),
+              els.every(
+                (el) =>
+                  el.shadowRoot!.querySelector(".visually-hidden")!.textContent !== "" &&
+                  (!el.hasAttribute("controls") || el.shadowRoot!.querySelector(".bar button") !== null),
+              ),
             ),
           )
           .toBe(true);
@@ -172,9 +176,12 @@ describe("<quintic-loop> accessibility", () => {
     );
     try {
       const { page } = widget;
+      // Drawn, and the bar's buttons in (they load with the first `controls`, src/widget/lazy.ts).
       await page.waitForFunction(() =>
         [...document.querySelectorAll("quintic-loop")].every(
-          (el) => (el as unknown as { frameCount: number }).frameCount > 0,
+          (el) =>
+            (el as unknown as { frameCount: number }).frameCount > 0 &&
+            el.shadowRoot!.querySelector(".bar button") !== null,
         ),
       );
       const small = await overflow(page, "#small");
@@ -217,7 +224,8 @@ describe("<quintic-loop> accessibility", () => {
       await tab.goto(`${base}embed.html?seed=small-embed-1&controls=on`);
       await tab.waitForFunction(
         () =>
-          ((document.querySelector("quintic-loop") as unknown as { frameCount: number } | null)?.frameCount ?? 0) > 0,
+          ((document.querySelector("quintic-loop") as unknown as { frameCount: number } | null)?.frameCount ?? 0) > 0 &&
+          document.querySelector("quintic-loop")!.shadowRoot!.querySelector(".bar button") !== null,
       );
       await expect.poll(async () => (await a11yState(tab, "quintic-loop")).description).toMatch(/small-embed-1/);
       const state = await overflow(tab, "quintic-loop");
@@ -243,7 +251,9 @@ describe("<quintic-loop> accessibility", () => {
     try {
       const { page } = widget;
       await page.waitForFunction(
-        () => (document.getElementById("f") as unknown as { frameCount: number }).frameCount > 0,
+        () =>
+          (document.getElementById("f") as unknown as { frameCount: number }).frameCount > 0 &&
+          document.getElementById("f")!.shadowRoot!.querySelector(".bar button") !== null,
       );
       const rings: { tag: string; outline: string; width: number }[] = [];
       for (let i = 0; i < 5; i++) {
@@ -275,8 +285,11 @@ describe("<quintic-loop> accessibility", () => {
         { reducedMotion: "reduce", ...options },
       );
       try {
+        // Drawn, and the bar's buttons in (they load with the first `controls`, src/widget/lazy.ts).
         await widget.page.waitForFunction(
-          () => (document.getElementById("c") as unknown as { frameCount: number }).frameCount > 0,
+          () =>
+            (document.getElementById("c") as unknown as { frameCount: number }).frameCount > 0 &&
+            document.getElementById("c")!.shadowRoot!.querySelector(".bar button") !== null,
         );
         return await widget.page.$eval("#c", (el) => {
           const root = el.shadowRoot!;

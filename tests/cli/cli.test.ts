@@ -265,7 +265,7 @@ describe.concurrent("bad input", () => {
     [
       "a bad format",
       ["batch", "-c", "5", "-o", "x", "-f", "json"],
-      /^--format json is not allowed \(allowed: jsonl, csv, svg-dir, plot-sheet\)$/,
+      /^--format json is not allowed \(allowed: jsonl, csv, svg-dir, plot-sheet, retimed-csv, retimed-json, crazyflie-csv, ros-path-yaml, ros-multidof-yaml, tum-raceline, tum-csv, ros-map, track-svg\)$/,
     ],
     [
       "a bad count",

@@ -3,7 +3,7 @@
 // had to be corrected, is one line and exit status 2 with nothing written. `--comment` puts the
 // link in a CSV's first line.
 
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { deflateSync } from "node:zlib";
@@ -76,6 +76,44 @@ describe("quintic-loops batch --format plot-sheet", () => {
     const tooMany = await run(cli, ["batch", "-c", "401", "-f", "plot-sheet", "-o", join(dir, "big.svg")]);
     expect(tooMany.status).toBe(2);
     expect(tooMany.stderr.trim()).toBe("quintic-loops: --format plot-sheet holds at most 400 loops, got --count 401");
+  });
+
+  it("takes --seeds, --labels, --margin and --gutter in mm, and refuses them elsewhere or out of range", async () => {
+    const out = join(dir, "labelled.svg");
+    const flags = ["--labels", "--margin", "15", "--gutter", "8", "--label-height", "3"];
+    const result = await run(cli, ["batch", "--seeds", "a,b,c", "-f", "plot-sheet", ...flags, "-o", out, "-q"]);
+    expect({ status: result.status, stderr: result.stderr }).toEqual({ status: 0, stderr: "" });
+    const loops = ["a", "b", "c"].map((seed) => generate({}, seed));
+    const options = {
+      size: "A4",
+      orientation: "landscape",
+      seam: 0,
+      labels: true,
+      labelHeight: 3,
+      margin: 15,
+      gutter: 8,
+    } as const;
+    expect(readFileSync(out, "utf8")).toBe(toPlotSheet(loops, options));
+    const elsewhere = await run(cli, ["batch", "-c", "2", "-f", "jsonl", "--labels", "-o", join(dir, "x.jsonl")]);
+    expect(elsewhere.status).toBe(2);
+    expect(elsewhere.stderr).toContain("--labels goes with --format plot-sheet");
+    const wide = await run(cli, ["batch", "-c", "2", "-f", "plot-sheet", "--margin", "200", "-o", join(dir, "w.svg")]);
+    expect(wide.status).toBe(2);
+    expect(wide.stderr).toMatch(/margin/);
+    expect(existsSync(join(dir, "w.svg"))).toBe(false);
+    const letters = await run(cli, [
+      "batch",
+      "-c",
+      "2",
+      "-f",
+      "plot-sheet",
+      "--gutter",
+      "wide",
+      "-o",
+      join(dir, "g.svg"),
+    ]);
+    expect(letters.status).toBe(2);
+    expect(letters.stderr).toContain("--gutter wide is not allowed (allowed: a number of at least 0)");
   });
 });
 

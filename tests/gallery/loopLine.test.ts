@@ -2,8 +2,14 @@
 // the tile, its random points, and the tracing point walked along it in time.
 
 import { describe, expect, it } from "vitest";
-import { DEFAULT_PARAMS, generate } from "../../src/core/index.ts";
-import { MAX_TILE_RANDOM_POINTS, pointAtFraction, tileLine, tileTransform } from "../../src/gallery/loopLine.ts";
+import { DEFAULT_PARAMS, generate, generateTrack } from "../../src/core/index.ts";
+import {
+  MAX_TILE_RANDOM_POINTS,
+  NoTrackError,
+  pointAtFraction,
+  tileLine,
+  tileTransform,
+} from "../../src/gallery/loopLine.ts";
 
 const VIEWPORT = { width: 200, height: 150, dpr: 2 };
 
@@ -55,5 +61,40 @@ describe("pointAtFraction", () => {
       // Within the flattening tolerance: well under a tile pixel.
       expect(Math.hypot(out[0] - p.x, out[1] - p.y)).toBeLessThan(size / 400);
     }
+  });
+});
+
+describe("tileLine of a track", () => {
+  it("is the seed's track (generateTrack): its centre line, edges w/2 either side, its start pose, framed whole", () => {
+    const params = { ...DEFAULT_PARAMS, viaPointCount: 6 };
+    const options = { width: 20, gap: 10 };
+    const line = tileLine(params, "misty-heron-42", VIEWPORT, options);
+    const { contour, track } = generateTrack(params, "misty-heron-42", options);
+    expect(line.period).toBe(contour.period);
+    expect(line.track!.start).toEqual(track.start);
+    expect(line.track!.width).toBe(20);
+    // The frame holds both edges: the loop's box grown by w/2.
+    expect(line.bounds).toEqual({
+      minX: contour.bounds.minX - 10,
+      minY: contour.bounds.minY - 10,
+      maxX: contour.bounds.maxX + 10,
+      maxY: contour.bounds.maxY + 10,
+    });
+    const { left, right, centre, count } = line.track!.edges;
+    expect(count).toBeGreaterThanOrEqual(256);
+    for (let k = 0; k < count; k++) {
+      const dl = Math.hypot(left[2 * k] - centre[2 * k], left[2 * k + 1] - centre[2 * k + 1]);
+      const dr = Math.hypot(right[2 * k] - centre[2 * k], right[2 * k + 1] - centre[2 * k + 1]);
+      expect(dl).toBeCloseTo(10, 9);
+      expect(dr).toBeCloseTo(10, 9);
+    }
+  });
+
+  it("throws NoTrackError with the core's sentence when the seed has no valid track", () => {
+    const params = { ...DEFAULT_PARAMS, viaPointCount: 3 };
+    expect(() => tileLine(params, "misty-heron-42", VIEWPORT, { width: 1, gap: 0, kmax: 1e-6 })).toThrow(NoTrackError);
+    expect(() => tileLine(params, "misty-heron-42", VIEWPORT, { width: 1, gap: 0, kmax: 1e-6 })).toThrow(
+      /^no valid track for seed "misty-heron-42" in 1000 attempts: /,
+    );
   });
 });

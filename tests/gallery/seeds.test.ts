@@ -57,11 +57,39 @@ describe("parseGalleryQuery", () => {
     const q = parseGalleryQuery("?from=coral-reef&start=48&n=9&T=4");
     expect(q).toEqual({
       params: { ...DEFAULT_PARAMS, viaPointCount: 9, stepSize: 4 },
+      track: null,
       from: "coral-reef",
       start: 48,
       problems: [],
     });
-    expect(parseGalleryQuery("")).toEqual({ params: DEFAULT_PARAMS, from: DEFAULT_FROM, start: 0, problems: [] });
+    expect(parseGalleryQuery("")).toEqual({
+      params: DEFAULT_PARAMS,
+      track: null,
+      from: DEFAULT_FROM,
+      start: 0,
+      problems: [],
+    });
+  });
+
+  it("reads the track keys as the share link does, and its links carry them", () => {
+    const q = parseGalleryQuery("?n=6&track=20&gap=10&kmax=0.05&from=coral-reef");
+    expect(q.track).toEqual({ width: 20, gap: 10, kmax: 0.05 });
+    expect(q.problems).toEqual([]);
+    expect(appHref(q.params, "s-1", q.track)).toBe("./?seed=s-1&n=6&track=20&gap=10&kmax=0.05");
+    expect(appHomeHref(q.params, q.track)).toBe("./?n=6&track=20&gap=10&kmax=0.05");
+    expect(galleryHref(q.params, "coral-reef", 24, q.track)).toBe(
+      "./gallery.html?n=6&track=20&gap=10&kmax=0.05&from=coral-reef&start=24",
+    );
+    expect(appHomeHref(DEFAULT_PARAMS, { width: 5, gap: 0 })).toBe("./?track=5");
+    // Bad values: the link's sentences, and no track.
+    const bad = parseGalleryQuery("?track=0&gap=x");
+    expect(bad.track).toBeNull();
+    expect(bad.problems.join("\n")).toContain(
+      "track=0 is out of range (allowed: 0 < track ≤ 100000); ignored, not a track",
+    );
+    expect(parseGalleryQuery("?n=101&track=20").problems).toContain(
+      "a track needs n from 3 to 100, got n=101; track ignored, not a track",
+    );
   });
 
   it("corrects a bad link as the app would, naming the value and the range", () => {

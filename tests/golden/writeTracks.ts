@@ -6,5 +6,8 @@ import { TRACK_CASES } from "./trackCases.ts";
 import { trackRecord } from "./trackRecord.ts";
 
 const cases = TRACK_CASES.map((c) => ({ ...c, track: trackRecord(generateTrack(c.params, c.seed, c.options)) }));
-writeFileSync(new URL("./tracks-v1.json", import.meta.url), `${JSON.stringify({ formatVersion: 1, cases }, null, 1)}\n`);
+writeFileSync(
+  new URL("./tracks-v1.json", import.meta.url),
+  `${JSON.stringify({ formatVersion: 1, cases }, null, 1)}\n`,
+);
 console.log(`wrote ${cases.length} golden tracks`);

@@ -98,8 +98,9 @@ afterAll(() => {
 });
 
 describe("the packed tarball", () => {
-  it("ships lib/, the standalone widget, docs/format.md, the licence, the README and package.json, nothing of src/ or the site", () => {
-    for (const file of ["LICENSE", "README.md", "package.json", "docs/format.md"]) expect(packed).toContain(file);
+  it("ships lib/, the standalone widget, docs/format.md and docs/tracks.md, the licence, the README and package.json, nothing of src/ or the site", () => {
+    for (const file of ["LICENSE", "README.md", "package.json", "docs/format.md", "docs/tracks.md"])
+      expect(packed).toContain(file);
     for (const file of ["lib/index.js", "lib/widget.js", "lib/cli.js", "lib/cli-worker.js"])
       expect(packed).toContain(file);
     expect(packed).toContain("lib/standalone/quintic-loop.js");
@@ -107,7 +108,9 @@ describe("the packed tarball", () => {
     expect(packed).toContain("lib/types/core/index.d.ts");
     expect(packed).toContain("lib/types/widget/index.d.ts");
     const others = packed.filter(
-      (f) => !f.startsWith("lib/") && !["LICENSE", "README.md", "package.json", "docs/format.md"].includes(f),
+      (f) =>
+        !f.startsWith("lib/") &&
+        !["LICENSE", "README.md", "package.json", "docs/format.md", "docs/tracks.md"].includes(f),
     );
     expect(others).toEqual([]);
     expect(packed.filter((f) => /\.ts$/.test(f) && !f.endsWith(".d.ts"))).toEqual([]);
@@ -436,7 +439,13 @@ describe("the format's own documentation", () => {
   it("is shipped as docs/format.md, with every part of the contract", () => {
     const doc = readFileSync(join(installed, "docs/format.md"), "utf8");
     const parts = ["## Parameters", "## Share links", "## Random draws", "## Segments", "### Accuracy"];
-    parts.push("the `via` key", "### Trajectory table", "### Coefficient table", "## To come");
+    parts.push(
+      "the `via` key",
+      "### Trajectory table",
+      "### Coefficient table",
+      "## Retiming (extension)",
+      "## Tracks (extension)",
+    );
     for (const heading of parts) expect(doc).toContain(heading);
     // Its facts are the package's own: the ranges it states are LIMITS'.
     expect(doc).toContain("1 … 10 000");

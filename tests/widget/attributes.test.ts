@@ -66,7 +66,7 @@ describe("readAttributes", () => {
       'seed is empty; using the random seed "fresh-seed-10"',
       'autoplay="maybe" is not on or off; using on',
       'speed="99" is out of range; using 8 (allowed: a number from 0.05 to 8)',
-      'pacing="fast" is not one of time, length; using time',
+      'pacing="fast" is not one of time, length, retimed; using time',
     ]);
   });
 

@@ -12,6 +12,10 @@ from .codec import FORMAT_KEY, SEED_KEY, VIA_KEY, ParsedJSON, ParsedQuery, corre
 from .contour import Contour, build_contour
 from .export import to_coefficient_csv, to_csv, to_json
 from .generate import FORMAT_VERSION, Generated, draw_via_points, evenly_spaced_points, generate, random_points
+from .files import ParsedFile, from_file
+from .stats import ContourStats, Extreme, contour_stats
+from .retime import Phase, SpeedProfile, retime
+from .retime_limits import RETIME_KEYS, check_retime_limits, given_limits
 from .params import DEFAULT_PARAMS, LIMITS, ORDERED_PAIRS, PARAM_SPEC, PARAM_SPECS, ParamSpec, check_seed, describe_range, resolve_params, seed_problem
 
 __version__ = "0.3.0"
@@ -24,24 +28,35 @@ __all__ = [
     "ORDERED_PAIRS",
     "PARAM_SPEC",
     "PARAM_SPECS",
+    "RETIME_KEYS",
     "SEED_KEY",
     "VIA_KEY",
     "Contour",
+    "ContourStats",
+    "Extreme",
     "Generated",
     "ParamSpec",
+    "Phase",
+    "ParsedFile",
     "ParsedJSON",
     "ParsedQuery",
+    "SpeedProfile",
     "build_contour",
+    "check_retime_limits",
+    "contour_stats",
     "check_seed",
     "correct_param",
     "describe_range",
     "draw_via_points",
     "evenly_spaced_points",
+    "from_file",
     "from_json",
     "generate",
+    "given_limits",
     "parse_query",
     "random_points",
     "resolve_params",
+    "retime",
     "seed_problem",
     "seedrandom",
     "to_coefficient_csv",

@@ -7,12 +7,13 @@
 3. building the default loop (``generate({}, seed)``), the best of many runs;
 4. ``dataset.write``: loops per second in one process, and on a 2-worker LocalCluster.
 
-Options: --quick (skip the seed's algorithm, ~40 s, and use the issue's 35.8 s), --no-node,
+--sampling-only runs 2 alone. Options: --quick (skip the seed's algorithm, ~40 s, and use the issue's 35.8 s), --no-node,
 --no-dask, --out FILE (the figures as JSON)."""
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import os
@@ -70,15 +71,23 @@ def seed_algorithm(n: int, T: float, r: int, seed: str) -> list[tuple[float, flo
 
 
 def best_of(f, runs: int) -> float:  # type: ignore[no-untyped-def]
-    times = []
+    return best_of_both(f, runs)[0]
+
+
+def best_of_both(f, runs: int) -> tuple[float, float]:  # type: ignore[no-untyped-def]
+    """The best wall time and the best CPU time (this process) of `runs` calls, in seconds."""
+    wall, cpu = [], []
     for _ in range(runs):
+        c0 = time.process_time()
         t0 = time.perf_counter()
         f()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return min(wall), min(cpu)
 
 
 NODE_SAMPLER = r"""
+import { createHash } from "node:crypto";
 import { generate, samplePointsAtFractions } from "./src/core/index.ts";
 const [seed, count] = [process.argv[2], Number(process.argv[3])];
 const loop = generate({}, seed);
@@ -87,8 +96,17 @@ for (let k = 0; k < count; k++) u[k] = ((k * 0.6180339887498949) % 1);
 const out = new Float64Array(2 * count);
 samplePointsAtFractions(loop.contour, u, out); // warm
 let best = Infinity;
-for (let r = 0; r < 5; r++) { const t0 = performance.now(); samplePointsAtFractions(loop.contour, u, out); best = Math.min(best, performance.now() - t0); }
-console.log(JSON.stringify({ ms: best, x0: out[0], xLast: out[2 * count - 2] }));
+let cpu = Infinity;
+for (let r = 0; r < 9; r++) {
+  const c0 = process.cpuUsage();
+  const t0 = performance.now();
+  samplePointsAtFractions(loop.contour, u, out);
+  best = Math.min(best, performance.now() - t0);
+  const c = process.cpuUsage(c0);
+  cpu = Math.min(cpu, (c.user + c.system) / 1000);
+}
+const sha256 = createHash("sha256").update(new Uint8Array(out.buffer)).digest("hex");
+console.log(JSON.stringify({ ms: best, cpuMs: cpu, sha256 }));
 """
 
 
@@ -99,24 +117,26 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-dask", action="store_true", help="skip the 2-worker LocalCluster")
     ap.add_argument("--loops", type=int, default=400, help="loops for the data set figures (default 400)")
     ap.add_argument("--out", help="write the figures as JSON to this file")
+    ap.add_argument("--sampling-only", action="store_true", help="run only the point_at_length comparison")
     args = ap.parse_args(argv)
     figures: dict[str, object] = {"python": sys.version.split()[0], "numpy": np.__version__, "cpus": os.cpu_count()}
 
-    # 1. the seed's job: one loop at T = 1000 with 1000 random points
-    job = {"step_size": 1000, "rand_point_count": 1000}
-    ours = best_of(lambda: generate(job, "bench-seed"), 5)
-    if args.quick:
-        seed_s = SEED_SECONDS_IN_ISSUE
-        figures["seed_algorithm_source"] = "issue 19 (35.8 s on this machine)"
-    else:
-        t0 = time.perf_counter()
-        seed_algorithm(5, 1000.0, 1000, "bench-seed")
-        seed_s = time.perf_counter() - t0
-        figures["seed_algorithm_source"] = "measured (bench.seed_algorithm)"
-    figures["seed_algorithm_s"] = seed_s
-    figures["generate_seed_job_ms"] = ours * 1000
-    figures["speedup_vs_seed"] = seed_s / ours
-    print(f"seed's job (T = 1000, 1000 random points): seed's algorithm {seed_s:.1f} s, generate {ours * 1000:.2f} ms: {seed_s / ours:,.0f}× faster")
+    if not args.sampling_only:
+        # 1. the seed's job: one loop at T = 1000 with 1000 random points
+        job = {"step_size": 1000, "rand_point_count": 1000}
+        ours = best_of(lambda: generate(job, "bench-seed"), 5)
+        if args.quick:
+            seed_s = SEED_SECONDS_IN_ISSUE
+            figures["seed_algorithm_source"] = "issue 19 (35.8 s on this machine)"
+        else:
+            t0 = time.perf_counter()
+            seed_algorithm(5, 1000.0, 1000, "bench-seed")
+            seed_s = time.perf_counter() - t0
+            figures["seed_algorithm_source"] = "measured (bench.seed_algorithm)"
+        figures["seed_algorithm_s"] = seed_s
+        figures["generate_seed_job_ms"] = ours * 1000
+        figures["speedup_vs_seed"] = seed_s / ours
+        print(f"seed's job (T = 1000, 1000 random points): seed's algorithm {seed_s:.1f} s, generate {ours * 1000:.2f} ms: {seed_s / ours:,.0f}× faster")
 
     # 2. point_at_length on 10^6 lengths
     c = generate(None, "bench-sampling").contour
@@ -124,9 +144,12 @@ def main(argv: list[str] | None = None) -> int:
     u = (np.arange(count, dtype=np.float64) * 0.6180339887498949) % 1
     s = u * c.length
     c.point_at_length(s[:1000])
-    py_ms = best_of(lambda: c.point_at_length(s), 5) * 1000
+    py_wall, py_cpu = best_of_both(lambda: c.point_at_length(s), 9)
+    py_ms, py_cpu_ms = py_wall * 1000, py_cpu * 1000
     figures["point_at_length_1e6_ms"] = py_ms
-    line = f"point_at_length, 10^6 lengths: Python {py_ms:.0f} ms"
+    figures["point_at_length_1e6_cpu_ms"] = py_cpu_ms
+    figures["load_average"] = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
+    line = f"point_at_length, 10^6 lengths (best of 9, wall / CPU): Python {py_ms:.0f} / {py_cpu_ms:.0f} ms"
     if not args.no_node and shutil.which("npx"):
         repo = Path(__file__).resolve().parents[3]
         with tempfile.NamedTemporaryFile("w", suffix=".ts", dir=repo, delete=False) as f:
@@ -138,14 +161,24 @@ def main(argv: list[str] | None = None) -> int:
             os.unlink(script)
         if done.returncode == 0:
             node = json.loads(done.stdout.strip().splitlines()[-1])
-            xy = c.point_at_length(s[[0, count - 1]])
+            xy = np.ascontiguousarray(c.point_at_length(s), dtype="<f8")
             figures["js_samplePointsAtFractions_1e6_ms"] = node["ms"]
+            figures["js_samplePointsAtFractions_1e6_cpu_ms"] = node["cpuMs"]
             figures["python_over_js"] = py_ms / node["ms"]
-            figures["same_points"] = bool(node["x0"] == xy[0, 0] and node["xLast"] == xy[1, 0])
-            line += f", JS core {node['ms']:.0f} ms ({py_ms / node['ms']:.1f}× the JS time; same points: {figures['same_points']})"
+            figures["python_over_js_cpu"] = py_cpu_ms / node["cpuMs"]
+            figures["same_points"] = node["sha256"] == hashlib.sha256(xy.tobytes()).hexdigest()  # all 2·10⁶ doubles
+            line += (
+                f", JS core {node['ms']:.0f} / {node['cpuMs']:.0f} ms ({py_ms / node['ms']:.1f}× the JS wall time,"
+                f" {py_cpu_ms / node['cpuMs']:.1f}× its CPU time; same points: {figures['same_points']})"
+            )
         else:
             line += f" (the JS run failed: {done.stderr.strip()[-200:]})"
     print(line)
+
+    if args.sampling_only:
+        if args.out:
+            Path(args.out).write_text(json.dumps(figures, indent=2) + "\n", encoding="utf-8")
+        return 0
 
     # 3. the default loop
     build = best_of(lambda: generate(None, "misty-heron-42"), 50) * 1000

@@ -17,6 +17,7 @@ from ._jsnum import js_string, show
 from ._quintic import VIA_FIELDS
 from .contour import _check_via_points
 from .generate import FORMAT_VERSION
+from .retime_limits import RETIME_KEYS, read_retime_query, write_retime_query
 from .params import (
     DEFAULT_PARAMS,
     LIMITS,
@@ -148,18 +149,21 @@ def _raw_via(via_points: Any) -> np.ndarray:
     return np.array([[float(p[k]) for k in VIA_FIELDS] for p in via_points], dtype=np.float64)
 
 
-def to_query(params: Optional[Mapping[str, Any]], seed: str, via_points: Any = None) -> str:
+def to_query(
+    params: Optional[Mapping[str, Any]], seed: str, via_points: Any = None, *, retime: Optional[Mapping[str, Any]] = None
+) -> str:
     """The share link's query: the seed, the parameters that differ from the defaults (SPEC.md's
-    order), then ``via`` when the via points were set by hand."""
+    order), the retiming keys of ``retime`` (limits {vmax, alat?, along?, adec?, grip?}, checked:
+    TypeError / ValueError), then ``via`` when the via points were set by hand."""
     p = resolve_params(params)
     seed = check_seed(seed)
     edited = via_points is not None
     if edited:
         mx = LIMITS.max_link_via_points
-        why = f" for a share link (SPEC.md: a link holds at most {mx}; a JSON export holds up to {LIMITS.max_via_points})"
+        why = f" for a share link (docs/format.md: a link holds at most {mx}; a JSON export holds up to {LIMITS.max_via_points})"
         _check_via_points(via_points, "via_points", mx, LIMITS.max_via_value, why)
         p["via_point_count"] = len(via_points)
-    rest = params_query(p)
+    rest = "&".join(part for part in (params_query(p), write_retime_query(retime)) if part != "")
     out = f"{SEED_KEY}={form_encode(seed)}" + ("" if rest == "" else f"&{rest}")
     return f"{out}&{VIA_KEY}={write_via(_raw_via(via_points))}" if edited else out
 
@@ -174,6 +178,9 @@ class ParsedQuery:
     via_points: Optional[list[dict[str, float]]]
     problems: list[str] = field(default_factory=list)
     format_version: int = FORMAT_VERSION
+    #: The retiming limits the link's keys vmax, alat, along, adec, grip say (docs/format.md's
+    #: Retiming), as a dict of the keys given; None when there is no valid vmax.
+    retime: Optional[dict[str, Any]] = None
 
 
 def _js_round(x: float) -> float:
@@ -346,6 +353,7 @@ def parse_query(query: Union[str, Sequence[tuple[str, str]]]) -> ParsedQuery:
             pairs = []
             problems.append("the link's query could not be read; using the defaults")
     seen: dict[str, int] = {}
+    retime_texts: dict[str, str] = {}
     via_text: Optional[str] = None
     count_key: Optional[float] = None
     for key, value in pairs:
@@ -373,6 +381,9 @@ def parse_query(query: Union[str, Sequence[tuple[str, str]]]) -> ParsedQuery:
         if key == VIA_KEY:
             via_text = value
             continue
+        if key in RETIME_KEYS:
+            retime_texts[key] = value
+            continue
         spec = next((s for s in PARAM_SPECS if s.key == key), None)
         if spec is None:
             problems.append(f"unknown key {show(key)} ignored")
@@ -394,11 +405,12 @@ def parse_query(query: Union[str, Sequence[tuple[str, str]]]) -> ParsedQuery:
                     f"n={js_string(count_key)} disagrees with the {len(via_points)} tuples of via; using {len(via_points)}"
                 )
             params["via_point_count"] = len(via_points)
+    retime = read_retime_query(retime_texts, problems)
     if len(problems) > MAX_PROBLEMS:
         more = len(problems) - (MAX_PROBLEMS - 1)
         del problems[MAX_PROBLEMS - 1 :]
         problems.append(f"and {more} more problems")
-    return ParsedQuery(params=params, seed=seed, via_points=via_points, problems=problems)
+    return ParsedQuery(params=params, seed=seed, via_points=via_points, problems=problems, retime=retime)
 
 
 # -- an exported JSON read back -----------------------------------------------------------------

@@ -12,6 +12,7 @@ from typing import Any, Optional, Union
 
 import numpy as np
 
+from ._batch import LengthSampler
 from ._arclength import ArcTable, Speed, SegmentTerms, arc_scales, build_table, ADAPTIVE_LIMIT, MAX_DEPTH
 from ._jsnum import js_string, show
 from ._poly import derivative, roots_in_interval
@@ -116,7 +117,8 @@ def _check_real(name: str, value: Any) -> tuple[np.ndarray, bool]:
     if arr.dtype.kind not in "iuf":
         raise TypeError(f"{name} must be finite numbers, got an array of {arr.dtype}")
     arr = arr.astype(np.float64, copy=False)
-    if not np.all(np.isfinite(arr)):
+    # min and max are NaN if any element is, ±∞ if any is: two reductions, no boolean array.
+    if arr.size and not (math.isfinite(arr.min()) and math.isfinite(arr.max())):
         bad = arr.reshape(-1)[~np.isfinite(arr.reshape(-1))][0]
         raise ValueError(f"{name} must be finite numbers, got {js_string(float(bad))}")
     return arr, False
@@ -129,7 +131,7 @@ class Contour:
     modulo the lap. Build one with :func:`quintic_loops.generate` or :func:`build_contour`.
     """
 
-    __slots__ = ("_via", "_coef", "_T", "_table", "_bounds", "_cache", "_terms", "_inverse_cols", "_coef_cols", "__weakref__")
+    __slots__ = ("_via", "_coef", "_T", "_table", "_bounds", "_cache", "_terms", "_inverse_cols", "_coef_cols", "_sampler", "__weakref__")
 
     def __init__(self, via: np.ndarray, step_size: float) -> None:
         via = np.ascontiguousarray(via, dtype=np.float64)
@@ -371,6 +373,12 @@ class Contour:
         return xy.reshape(arr.shape + (2,))
 
     def _points_at_lengths(self, s: np.ndarray) -> np.ndarray:
+        if self._table.length > 0:
+            sampler = getattr(self, "_sampler", None)
+            if sampler is None:
+                sampler = LengthSampler(self._table, self._coef)
+                object.__setattr__(self, "_sampler", sampler)
+            return sampler.points(s, wrap_modulo)
         seg, w = self._locate(s)
         cols = self._coef_columns()
         out = np.empty((s.shape[0], 2))

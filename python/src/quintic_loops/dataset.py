@@ -110,7 +110,7 @@ def write_shard(
         loops["min_y_bound"].append(b["min_y"])
         loops["max_x_bound"].append(b["max_x"])
         loops["max_y_bound"].append(b["max_y"])
-        for name, value in _as_row(contour_stats(c)).items():
+        for name, value in _as_row(contour_stats(c, count_crossings=False)).items():
             loops[name].append(value)
         if spec is not None:
             if spec[0] in ("random", "even"):

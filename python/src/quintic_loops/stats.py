@@ -1,8 +1,6 @@
 """contour_stats: a contour's figures (src/core/analysis/stats.ts), its extremes of speed,
-acceleration, jerk and curvature with where they happen, found from the polynomials' roots.
-
-The self-crossing count of the TypeScript core (crossings.ts) is not ported yet:
-``self_intersections`` is None here."""
+acceleration, jerk and curvature with where they happen, found from the polynomials' roots, and
+how many times the loop crosses itself (crossings.ts, ported in _crossings.py: the same count)."""
 
 from __future__ import annotations
 
@@ -12,6 +10,7 @@ from typing import Optional
 
 import numpy as np
 
+from ._crossings import count_self_crossings
 from ._poly import scalar_roots
 from .contour import Contour
 
@@ -36,6 +35,8 @@ class ContourStats:
     max_jerk: Extreme
     max_curvature: Extreme
     min_radius: Extreme
+    #: Points where the loop crosses itself, each counted once (crossings.ts's rule: touches and
+    #: stretches run along twice do not count); None past 100 000, where counting stops.
     self_intersections: Optional[int] = None
 
 
@@ -97,9 +98,11 @@ def _norm(px: list[float], py: list[float], w: float) -> float:
     return math.sqrt(x * x + y * y)
 
 
-def contour_stats(contour: Contour) -> ContourStats:
-    """The contour's length, period and box, and its extremes of speed, acceleration, jerk and
-    curvature, each with its time t and arc length s (as the core's contourStats)."""
+def contour_stats(contour: Contour, *, count_crossings: bool = True) -> ContourStats:
+    """The contour's length, period and box, its extremes of speed, acceleration, jerk and
+    curvature, each with its time t and arc length s, and its self-crossing count (as the core's
+    contourStats). ``count_crossings=False`` leaves ``self_intersections`` None and skips its cost
+    (milliseconds a loop, seconds for a scribble of 25 000 crossings)."""
     if not isinstance(contour, Contour):
         raise TypeError("contour must be a contour from build_contour or generate")
     T = contour.step_size
@@ -153,7 +156,7 @@ def contour_stats(contour: Contour) -> ContourStats:
         max_jerk=where(max_jerk, max_jerk.value),
         max_curvature=curvature,
         min_radius=Extreme(value=radius, t=curvature.t, s=curvature.s),
-        self_intersections=None,
+        self_intersections=count_self_crossings(coef, contour.bounds) if count_crossings else None,
     )
 
 

@@ -13,7 +13,7 @@ import { compositePNG, type LayerCanvas } from "../../render/index.ts";
 import { fileBase, saveBlob, saveText } from "./download.ts";
 import type { ViewSettings } from "../store/viewSettings.ts";
 
-/** SPEC-sized files for huge loops: the path stays within this of the curve, in world units. */
+/** Format-sized files for huge loops: the path stays within this of the curve, in world units. */
 export function svgTolerance(generated: Generated): number {
   const b = generated.contour.bounds;
   return Math.max(0.05, 1e-6 * Math.max(b.maxX - b.minX, b.maxY - b.minY));

@@ -36,7 +36,13 @@ export async function openExport(
     notice(`${file.name} was not opened:`, parsed.problems);
     return null;
   }
-  const document = makeDocument(parsed.params, parsed.seed, parsed.viaPoints);
+  const document = makeDocument(
+    parsed.params,
+    parsed.seed,
+    parsed.viaPoints,
+    parsed.retime ?? null,
+    parsed.track ?? null,
+  );
   if (parsed.problems.length > 0) notice(`${file.name} had values that were corrected:`, parsed.problems);
   return { document, corrected: parsed.problems.length > 0 };
 }

@@ -4,15 +4,27 @@
 // bar then names no loop at all (its query cleared, never the loop before, which a reload would
 // bring back in place of this one), and the app says so (linkState.ts).
 
-import { parseQuery, randomSeedWord, toQuery, type ContourParams, type ViaPoint } from "../../core/index.ts";
+import {
+  parseQuery,
+  randomSeedWord,
+  toQuery,
+  type ContourParams,
+  type RetimeLimits,
+  type ViaPoint,
+} from "../../core/index.ts";
+import type { TrackKeys } from "../../core/internal.ts";
 
-/** SPEC: "A URL holds 1–1 000 tuples". */
+/** docs/format.md: "A URL holds 1–1 000 tuples". */
 export const MAX_LINK_VIA_POINTS = 1000;
 
 export interface UrlState {
   params: ContourParams;
   seed: string;
   viaPoints: ViaPoint[] | null;
+  /** The link's Drive limits (docs/format.md's Retiming keys); null: none. */
+  retime: RetimeLimits | null;
+  /** The link's track keys (the format's `track`, `gap`, `kmax`); null: not a track. */
+  track: TrackKeys | null;
   problems: string[];
   /** True when the URL had no usable seed and one was drawn. */
   freshSeed: boolean;
@@ -22,6 +34,8 @@ interface Linkable {
   readonly params: ContourParams;
   readonly seed: string;
   readonly viaPoints: readonly Readonly<ViaPoint>[] | null;
+  readonly retime?: Readonly<RetimeLimits> | null;
+  readonly track?: Readonly<TrackKeys> | null;
 }
 
 export function readUrl(search: string): UrlState {
@@ -31,6 +45,8 @@ export function readUrl(search: string): UrlState {
     params: parsed.params,
     seed,
     viaPoints: parsed.viaPoints,
+    retime: parsed.retime,
+    track: parsed.track,
     problems: parsed.problems,
     freshSeed: parsed.seed === null,
   };
@@ -43,7 +59,10 @@ export function isLinkable(doc: Linkable): boolean {
 
 /** The share query of a linkable document. */
 export function queryOf(doc: Linkable): string {
-  return toQuery(doc.params, doc.seed, doc.viaPoints ?? undefined);
+  return toQuery(doc.params, doc.seed, doc.viaPoints ?? undefined, {
+    retime: doc.retime ?? null,
+    track: doc.track ?? null,
+  });
 }
 
 export class UrlWriter {

@@ -10,6 +10,8 @@ export interface ReadoutState {
   readonly t: number;
   /** The lap's own seconds (the trajectory table's duration, or n·T). */
   readonly lap: number;
+  /** The retimed lap's seconds (the Drive limits), or null: none. */
+  readonly driven?: number | null;
   readonly pending: boolean;
 }
 
@@ -18,11 +20,12 @@ const EVERY_MS = 100;
 
 const digits = (v: number) => (Math.abs(v) >= 1e6 ? v.toExponential(3) : v.toFixed(2));
 
-export function readoutText({ seed, contour: c, t, lap, pending }: ReadoutState): string {
+export function readoutText({ seed, contour: c, t, lap, driven, pending }: ReadoutState): string {
   // The lap's own seconds only when they differ from n·T: the t readout already says n·T.
   const own = lap === c.period ? "" : ` · lap ${digits(lap)} s`;
   const computing = pending ? " · computing…" : "";
-  return `seed ${seed} · n = ${c.viaPointCount} · t = ${digits(t)} of ${digits(c.period)}${own} · L = ${digits(c.length)}${computing}`;
+  const drive = driven === undefined || driven === null ? "" : ` · driven lap ${digits(driven)} s`;
+  return `seed ${seed} · n = ${c.viaPointCount} · t = ${digits(t)} of ${digits(c.period)}${own} · L = ${digits(c.length)}${drive}${computing}`;
 }
 
 export class Readout {

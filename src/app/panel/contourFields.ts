@@ -16,7 +16,7 @@ export interface ContourFieldsHost {
   message(text: string): void;
 }
 
-/** The parameters that only say how fresh via points are drawn (SPEC: the `via` key keeps them). */
+/** The parameters that only say how fresh via points are drawn (docs/format.md: the `via` key keeps them). */
 const FRESH_ONLY: ReadonlySet<ParamName> = new Set(["minX", "maxX", "minY", "maxY", "velThresh", "accThresh"]);
 
 const FRESH_ONLY_TITLE =

@@ -16,6 +16,8 @@ import type { ExportActions } from "../files/exportActions.ts";
 import { addMorphFields, type MorphFieldsHost } from "../morph/morphFields.ts";
 import type { RecordActions } from "../record/actions.ts";
 import { addRecordFolder } from "../record/folder.ts";
+import type { Drive } from "../drive/drive.ts";
+import { DriveFields } from "../drive/driveFields.ts";
 import { SVG_HINT } from "../files/exports.ts";
 import { PANEL_WIDTH } from "../page/layout.ts";
 import type { ViewSettings } from "../store/viewSettings.ts";
@@ -30,6 +32,8 @@ export interface PanelHost extends TableFieldsHost, MorphFieldsHost {
   /** Read for what the fields show; speed and pacing are set on it directly. */
   readonly playback: Playback;
   readonly edit: EditMode;
+  /** The retimed lap: the Drive folder's limits, plot and files. */
+  readonly drive: Drive;
   togglePlay(): void;
   scrub(t: number): void;
   newSeed(): void;
@@ -174,11 +178,23 @@ export class Panel {
       apply: (v) => host.scrub(v),
       message: (text) => host.message(text),
     });
-    const pacings = { "by t (real, uneven speed)": "time", "by arc length (constant speed)": "length" };
+    const pacings = {
+      "by t (real, uneven speed)": "time",
+      "by arc length (constant speed)": "length",
+      "retimed (the Drive limits)": "retimed",
+    };
     anim
       .add(this.playback, "pacing", pacings)
       .name("pacing")
-      .onChange((v: Pacing) => (host.playback.pacing = v));
+      .onChange((v: Pacing) => {
+        host.playback.pacing = v;
+        if (v === "retimed" && host.drive.profile === null)
+          host.message("Pacing retimed follows the Drive limits: until a top speed vmax is set, the point moves by t");
+      });
+
+    const drive = this.gui.addFolder("Drive").close();
+    drive.domElement.classList.add("drive-folder");
+    host.drive.attach(new DriveFields(drive, host, (file) => host.drive.save(file)));
 
     const display = this.gui.addFolder("Display").close();
     const setDisplay = (patch: Partial<DisplayOptions>) =>
@@ -197,7 +213,12 @@ export class Panel {
     display.add(buttons, "fit").name("Fit view (F)");
     this.controllers.push(
       display
-        .add(this.display, "colourBy", { "one colour": "none", "speed |v|": "speed", "curvature κ": "curvature" })
+        .add(this.display, "colourBy", {
+          "one colour": "none",
+          "speed |v|": "speed",
+          "curvature κ": "curvature",
+          "retimed speed (Drive)": "retimed",
+        })
         .name("colour by")
         .onChange((colourBy: DisplayOptions["colourBy"]) => setDisplay({ colourBy })),
     );

@@ -2,11 +2,11 @@
 // them, over the stage. Text only (textContent); the gradient is set through the CSSOM, which a
 // strict CSP allows where a style attribute would not be.
 
-import type { Contour } from "../../core/index.ts";
-import { colourLegend, colourRange, type ColourBy } from "../../render/index.ts";
+import type { Contour, SpeedProfile } from "../../core/index.ts";
+import { colourLegend, colourRange, retimedProfileOf, type ColourBy } from "../../render/index.ts";
 
 export class LegendView {
-  private shown: { contour: Contour; by: ColourBy } | null = null;
+  private shown: { contour: Contour; by: ColourBy; profile: SpeedProfile | null } | null = null;
   private readonly label: HTMLElement;
   private readonly min: HTMLElement;
   private readonly max: HTMLElement;
@@ -28,8 +28,11 @@ export class LegendView {
   }
 
   update(contour: Contour, by: ColourBy): void {
-    if (this.shown !== null && this.shown.contour === contour && this.shown.by === by) return;
-    this.shown = { contour, by };
+    // Retimed colours also follow the profile set for the contour (render's setRetimedProfile).
+    const profile = by === "retimed" ? retimedProfileOf(contour) : null;
+    const same = this.shown !== null && this.shown.contour === contour && this.shown.by === by;
+    if (same && this.shown!.profile === profile) return;
+    this.shown = { contour, by, profile };
     if (by === "none") {
       this.root.hidden = true;
       return;

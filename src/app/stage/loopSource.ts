@@ -8,8 +8,10 @@
 import { generate, withViaPoints, type Generated, type ParamName } from "../../core/index.ts";
 import { seedAnalysisTable } from "../../render/plots/analysisSeries.ts";
 import { prepareScene, type Scene } from "../../render/index.ts";
-import { makeDocument, type LoopDocument } from "../store/index.ts";
+import { makeDocument, rememberTrackDraw, sameContour, type LoopDocument } from "../store/index.ts";
 import { GeneratorBridge, type GenerateJob, type Seeds } from "../worker/bridge.ts";
+import { generateJob } from "../worker/job.ts";
+import { isTrackDraw, sceneTrackOf, withoutTrack } from "./trackLoop.ts";
 
 /** Whether `next` differs from `previous` in its via points only. */
 function onlyViaPointsMoved(previous: LoopDocument, next: LoopDocument): boolean {
@@ -26,6 +28,8 @@ function onlyViaPointsMoved(previous: LoopDocument, next: LoopDocument): boolean
 export const WORKER_MIN_WORK = 200;
 
 function offThread(doc: LoopDocument): boolean {
+  // A track's draw may take up to 1 000 attempts: never on the page's thread when a worker can run.
+  if (isTrackDraw(doc)) return true;
   const n = doc.viaPoints?.length ?? doc.params.viaPointCount;
   return n + doc.params.randPointCount / 50 >= WORKER_MIN_WORK;
 }
@@ -60,13 +64,24 @@ export class LoopSource {
   ) {
     // A first loop heavy with random points: the curve at once, its points from the worker. (A
     // loop heavy with via points has no cheaper stand-in: it is built here, as before.)
+    // A track to draw: the seed's ordinary loop stands in while the worker draws it.
     const first =
-      events !== undefined && offThread(doc) && doc.params.randPointCount > 0
-        ? makeDocument({ ...doc.params, randPointCount: 0 }, doc.seed, doc.viaPoints)
-        : doc;
+      events !== undefined && isTrackDraw(doc)
+        ? makeDocument(doc.params, doc.seed, null)
+        : events !== undefined && offThread(doc) && doc.params.randPointCount > 0
+          ? makeDocument({ ...doc.params, randPointCount: 0 }, doc.seed, doc.viaPoints, null, doc.track)
+          : doc;
     this.doc = this.wanted = first;
-    this.result = generate(first.params, first.seed, first.viaPoints);
-    this.prepared = prepareScene(this.result);
+    let made: Generated;
+    try {
+      made = generateJob(first);
+    } catch {
+      // No worker to ask (events absent) and no valid track: the seed's ordinary loop.
+      made = generate(first.params, first.seed, first.viaPoints);
+      this.doc = this.wanted = makeDocument(first.params, first.seed, first.viaPoints);
+    }
+    this.result = made;
+    this.prepared = prepareScene(this.result, undefined, [], sceneTrackOf(this.doc, this.result));
     if (first !== doc) this.update(doc);
   }
 
@@ -94,23 +109,35 @@ export class LoopSource {
    * already shown or it is being generated (events.loop says when it arrives).
    */
   update(doc: LoopDocument): boolean {
-    if (doc === this.wanted && !this.framed) return false;
+    // The Drive limits are no part of the contour: a document that differs only in them is this loop.
+    if (!this.framed && sameContour(doc, this.wanted)) return false;
     this.wanted = doc;
-    if (doc === this.doc && !this.framed) {
+    if (!this.framed && sameContour(doc, this.doc)) {
       this.settle();
       return false;
     }
     const framed = this.framed;
     this.framed = false;
     if (!framed && !this.pending && onlyViaPointsMoved(this.doc, doc)) {
-      this.result = withViaPoints(this.result, doc.viaPoints!);
-      this.prepared = prepareScene(this.result, this.prepared);
+      this.result = withViaPoints(withoutTrack(this.result), doc.viaPoints!);
+      this.prepared = prepareScene(this.result, this.prepared, [], sceneTrackOf(doc, this.result));
     } else if (this.events !== undefined && offThread(doc) && this.worker() !== null) {
-      this.bridge!.request({ doc, params: doc.params, seed: doc.seed, viaPoints: doc.viaPoints });
+      const { params, seed, viaPoints, track } = doc;
+      this.bridge!.request({ doc, params, seed, viaPoints, track });
       return false;
     } else {
-      this.result = generate(doc.params, doc.seed, doc.viaPoints);
-      this.prepared = prepareScene(this.result);
+      let made: Generated;
+      try {
+        made = generateJob(doc);
+      } catch (error) {
+        // No valid track: the loop shown stays (events.failed says why).
+        this.settle();
+        this.events?.failed((error as Error).message);
+        return false;
+      }
+      this.result = made;
+      this.prepared = prepareScene(this.result, undefined, [], sceneTrackOf(doc, this.result));
+      rememberTrackDraw(doc, made.contour.viaPoints);
     }
     this.doc = doc;
     this.settle();
@@ -129,6 +156,33 @@ export class LoopSource {
     this.settle();
   }
 
+  /** The attempt a track's draw under way has reached, as its worker last said (0: not yet). */
+  get trackAttempt(): number {
+    return this.drawingTrack ? (this.bridge?.attempt ?? 0) : 0;
+  }
+
+  /** Whether the loop being generated is a track's draw (up to 1 000 attempts: Cancel is offered). */
+  get drawingTrack(): boolean {
+    return this.pending && isTrackDraw(this.wanted);
+  }
+
+  /**
+   * Stops the generation under way (the worker is ended and a fresh one made): the loop shown
+   * stays. Returns whether one was under way.
+   */
+  abort(): boolean {
+    if (!this.pending) return false;
+    this.bridge?.abort();
+    this.wanted = this.doc;
+    this.settle();
+    return true;
+  }
+
+  /** The document of the loop shown (after a failure or a Cancel, the last good one). */
+  get shownDocument(): LoopDocument {
+    return this.doc;
+  }
+
   dispose(): void {
     this.bridge?.dispose();
   }
@@ -138,7 +192,8 @@ export class LoopSource {
     this.bridge ??= new GeneratorBridge<Job>({
       result: (generated, job, seeds) => {
         this.result = generated;
-        this.prepared = prepareScene(generated, undefined, seeds.polylines);
+        this.prepared = prepareScene(generated, undefined, seeds.polylines, sceneTrackOf(job.doc, generated));
+        rememberTrackDraw(job.doc, generated.contour.viaPoints);
         if (seeds.analysis !== null) seedAnalysisTable(this.prepared, seeds.analysis);
         this.doc = job.doc;
         this.framed = false;

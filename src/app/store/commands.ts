@@ -9,11 +9,14 @@ import {
   seedProblem,
   type ContourParams,
   type ParamName,
+  type RetimeLimits,
   type ViaPoint,
 } from "../../core/index.ts";
-import { truncateSeed } from "../../core/internal.ts";
+import { checkRetimeLimits, givenLimits, truncateSeed } from "../../core/internal.ts";
 import { makeDocument, type LoopDocument, type Outcome } from "./document.ts";
 import { deleteViaPoint, insertViaPoint, setViaPoint } from "./viaEdits.ts";
+import { setTrack, setTrackOption, trackRefusal } from "./trackEdits.ts";
+import type { TrackKeys, TrackOption } from "../../core/internal.ts";
 
 export type Command =
   /** `value` as typed: the reducer corrects it. Mid-typing (not finished) a crossed pair is not applied. */
@@ -26,6 +29,12 @@ export type Command =
   | { readonly type: "deleteViaPoint"; readonly index: number }
   /** Drops the hand edits: the seed's draw again. */
   | { readonly type: "resetToSeed" }
+  /** The Drive limits (null: the loop keeps its own timing): checked whole, refused whole with the sentence. */
+  | { readonly type: "setRetime"; readonly limits: RetimeLimits | null }
+  /** The track on (its keys) or off (null): refused whole, with the sentence, when it cannot be. */
+  | { readonly type: "setTrack"; readonly track: TrackKeys | null }
+  /** One track key as typed (kmax null: no cap); a value that cannot be is refused with the sentence. */
+  | { readonly type: "setTrackOption"; readonly option: TrackOption; readonly value: unknown }
   /** A whole document at once (a link opened, a file loaded): trusted to be valid already. */
   | { readonly type: "replace"; readonly document: LoopDocument };
 
@@ -41,6 +50,12 @@ export function applyCommand(doc: LoopDocument, command: Command, finished = tru
       return setSeed(doc, command.seed);
     case "replace":
       return { document: command.document, notes: [] };
+    case "setRetime":
+      return setRetime(doc, command.limits);
+    case "setTrack":
+      return setTrack(doc, command.track);
+    case "setTrackOption":
+      return setTrackOption(doc, command.option, command.value, finished);
     case "setViaPoint":
       return setViaPoint(doc, command.index, command.point);
     case "insertViaPoint":
@@ -48,7 +63,10 @@ export function applyCommand(doc: LoopDocument, command: Command, finished = tru
     case "deleteViaPoint":
       return deleteViaPoint(doc, command.index);
     case "resetToSeed":
-      return { document: doc.viaPoints === null ? doc : makeDocument(doc.params, doc.seed, null), notes: [] };
+      return {
+        document: doc.viaPoints === null ? doc : makeDocument(doc.params, doc.seed, null, doc.retime, doc.track),
+        notes: [],
+      };
   }
 }
 
@@ -66,10 +84,18 @@ function setParam(doc: LoopDocument, name: ParamName, input: unknown, finished: 
   // good. Keep the document as it is until the typing ends and the order can be enforced.
   if (!finished && crossed.length > 0) return { document: doc, notes };
   const next: ContourParams = { ...params, [name]: value };
+  // A track that could not be drawn after the change: refused (silently while typing).
+  const refusal = trackRefusal(doc, next, doc.viaPoints !== null && name !== "viaPointCount");
+  if (refusal !== null) {
+    return {
+      document: doc,
+      notes: finished ? [...notes, `${spec.seedName}: ${refusal}; keeping ${params[name]}`] : notes,
+    };
+  }
   if (name === "viaPointCount" && doc.viaPoints !== null) {
     // A count typed over hand-set via points asks for the seed's draw of that many.
     if (finished) notes.push("VIA_POINT_COUNT changed: the hand edits are dropped (Undo brings them back)");
-    return { document: makeDocument(next, doc.seed, null), notes };
+    return { document: makeDocument(next, doc.seed, null, doc.retime, doc.track), notes };
   }
   for (const [lo, hi] of crossed) {
     // Keep the pair ordered by moving the partner, never the value just typed.
@@ -79,7 +105,7 @@ function setParam(doc: LoopDocument, name: ParamName, input: unknown, finished: 
       `${PARAM_SPEC[other].seedName} moved to ${value} so that ${PARAM_SPEC[lo].seedName} ≤ ${PARAM_SPEC[hi].seedName}`,
     );
   }
-  return { document: makeDocument(next, doc.seed, doc.viaPoints), notes };
+  return { document: makeDocument(next, doc.seed, doc.viaPoints, doc.retime, doc.track), notes };
 }
 
 function setSeed(doc: LoopDocument, input: string): Outcome {
@@ -93,5 +119,21 @@ function setSeed(doc: LoopDocument, input: string): Outcome {
   const notes = cut.problem === undefined ? [] : [cut.problem];
   if (cut.seed === doc.seed) return { document: doc, notes };
   // A new seed is a new loop: via points edited on the old one do not carry over.
-  return { document: makeDocument(doc.params, cut.seed, null), notes };
+  return { document: makeDocument(doc.params, cut.seed, null, doc.retime, doc.track), notes };
+}
+
+function setRetime(doc: LoopDocument, limits: RetimeLimits | null): Outcome {
+  if (limits === null) {
+    return {
+      document: doc.retime === null ? doc : makeDocument(doc.params, doc.seed, doc.viaPoints, null, doc.track),
+      notes: [],
+    };
+  }
+  try {
+    const given = givenLimits(checkRetimeLimits(limits));
+    return { document: makeDocument(doc.params, doc.seed, doc.viaPoints, given, doc.track), notes: [] };
+  } catch (error) {
+    // Refused whole: the limits in use stay.
+    return { document: doc, notes: [`${(error as Error).message}; the Drive limits stay as they were`] };
+  }
 }

@@ -2,6 +2,7 @@
 
 export { DocumentStore, movesTheLoop, type Change, type ChangeCause, type Listener } from "./store.ts";
 export { applyCommand, type Command } from "./commands.ts";
-export { makeDocument, sameDocument, type LoopDocument, type Outcome } from "./document.ts";
+export { makeDocument, sameContour, sameDocument, sameLimits, type LoopDocument, type Outcome } from "./document.ts";
 export { History } from "./history.ts";
 export { randomViaPoint, viaPointsOf } from "./viaEdits.ts";
+export { rememberTrackDraw, trackViaPoints } from "./trackEdits.ts";

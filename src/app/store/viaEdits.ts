@@ -6,10 +6,11 @@
 import { LIMITS, drawViaPoints, type ViaPoint } from "../../core/index.ts";
 import { VIA_FIELDS, clampViaPoint, drawViaPoint } from "../../core/internal.ts";
 import { makeDocument, type LoopDocument, type Outcome } from "./document.ts";
+import { trackViaPoints } from "./trackEdits.ts";
 
-/** The via points a document shows: its own, or the seed's draw. */
+/** The via points a document shows: its own, or its track's draw, or the seed's draw. */
 export function viaPointsOf(doc: LoopDocument): readonly Readonly<ViaPoint>[] {
-  return doc.viaPoints ?? drawViaPoints(doc.params, doc.seed);
+  return doc.viaPoints ?? trackViaPoints(doc) ?? drawViaPoints(doc.params, doc.seed);
 }
 
 function badIndex(doc: LoopDocument, index: number, count: number): Outcome | null {
@@ -29,7 +30,7 @@ export function setViaPoint(doc: LoopDocument, index: number, point: Readonly<Vi
   if (doc.viaPoints !== null && samePoint(via[index], checked.point)) return { document: doc, notes: checked.notes };
   const next = via.slice();
   next[index] = checked.point;
-  return { document: makeDocument(doc.params, doc.seed, next), notes: checked.notes };
+  return { document: makeDocument(doc.params, doc.seed, next, doc.retime, doc.track), notes: checked.notes };
 }
 
 export function insertViaPoint(doc: LoopDocument, index: number, point: Readonly<ViaPoint>): Outcome {
@@ -42,7 +43,7 @@ export function insertViaPoint(doc: LoopDocument, index: number, point: Readonly
   const checked = clampViaPoint(point, "the new via point");
   const next = via.slice();
   next.splice(index, 0, checked.point);
-  return { document: makeDocument(doc.params, doc.seed, next), notes: checked.notes };
+  return { document: makeDocument(doc.params, doc.seed, next, doc.retime, doc.track), notes: checked.notes };
 }
 
 export function deleteViaPoint(doc: LoopDocument, index: number): Outcome {
@@ -52,7 +53,7 @@ export function deleteViaPoint(doc: LoopDocument, index: number): Outcome {
   if (bad) return bad;
   const next = via.slice();
   next.splice(index, 1);
-  return { document: makeDocument(doc.params, doc.seed, next), notes: [] };
+  return { document: makeDocument(doc.params, doc.seed, next, doc.retime, doc.track), notes: [] };
 }
 
 /** A fresh via point from the document's ranges, as the seed draws them (whole numbers). */

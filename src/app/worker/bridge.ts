@@ -4,11 +4,12 @@
 // made, or the one made fails to load, the same job runs here instead: the loop still comes,
 // only the page waits for it.
 
-import { generate, generatedFromData, type Generated } from "../../core/index.ts";
+import { generatedFromData, type Generated } from "../../core/index.ts";
 import type { Trajectory } from "../../core/index.ts";
 import type { ScenePolyline } from "../../render/scene/scene.ts";
 import { LatestWins } from "./latest.ts";
 import type { GenerateReply, GenerateRequest, PolylineData } from "./protocol.ts";
+import { generateJob } from "./job.ts";
 
 export type GenerateJob = Omit<GenerateRequest, "id">;
 
@@ -44,15 +45,22 @@ function wellFormed(line: PolylineData): boolean {
 
 export class GeneratorBridge<J extends GenerateJob> {
   private worker: Worker | null = null;
-  private readonly latest = new LatestWins<J>();
+  private latest = new LatestWins<J>();
   /** A job to run in the page (the worker was lost), until it runs or is cancelled. */
   private here: J | null = null;
   private disposed = false;
+  /** The attempt the newest request's track draw has reached (0: none reported). */
+  private reached = 0;
 
   constructor(
     private readonly events: BridgeEvents<J>,
-    make: () => Worker = makeGeneratorWorker,
+    private readonly make: () => Worker = makeGeneratorWorker,
   ) {
+    this.start();
+  }
+
+  private start(): void {
+    const make = this.make;
     try {
       const worker = make();
       worker.addEventListener("message", (event: MessageEvent<GenerateReply>) => this.reply(event.data));
@@ -65,6 +73,11 @@ export class GeneratorBridge<J extends GenerateJob> {
     } catch {
       this.worker = null;
     }
+  }
+
+  /** The attempt a track's draw under way has reached, as last reported (0 before the first report). */
+  get attempt(): number {
+    return this.pending ? this.reached : 0;
   }
 
   /** Whether requests go to a worker (otherwise the caller generates in the page). */
@@ -89,6 +102,22 @@ export class GeneratorBridge<J extends GenerateJob> {
     this.here = null;
   }
 
+  /**
+   * Stops the generation under way (a track's attempts can take seconds): the worker is ended and
+   * a fresh one started; no reply to the requests so far will come. Returns whether one was under way.
+   */
+  abort(): boolean {
+    const was = this.pending;
+    this.cancel();
+    if (this.worker !== null && was) {
+      this.worker.terminate();
+      this.worker = null;
+      this.latest = new LatestWins<J>();
+      this.start();
+    }
+    return was;
+  }
+
   dispose(): void {
     this.disposed = true;
     this.cancel();
@@ -97,7 +126,13 @@ export class GeneratorBridge<J extends GenerateJob> {
   }
 
   private post(id: number, job: J): void {
-    const request: GenerateRequest = { id, params: job.params, seed: job.seed, viaPoints: job.viaPoints };
+    const request: GenerateRequest = {
+      id,
+      params: job.params,
+      seed: job.seed,
+      viaPoints: job.viaPoints,
+      track: job.track ?? null,
+    };
     try {
       this.worker!.postMessage(request);
     } catch {
@@ -106,6 +141,11 @@ export class GeneratorBridge<J extends GenerateJob> {
   }
 
   private reply(reply: GenerateReply): void {
+    if ("progress" in reply) {
+      if (reply.id === this.latest.newestId) this.reached = reply.progress;
+      return;
+    }
+    this.reached = 0;
     const { accept, job, send } = this.latest.settle(reply.id);
     if (send !== null) this.post(send.id, send.job);
     if (!accept || job === null || this.disposed) return;
@@ -113,6 +153,8 @@ export class GeneratorBridge<J extends GenerateJob> {
     let generated: Generated;
     try {
       generated = generatedFromData(reply.data);
+      // A drawn track's object (attempts, start, margins) crosses beside the loop's data.
+      if (reply.track != null) generated = Object.freeze({ ...generated, track: reply.track });
     } catch (error) {
       return this.events.failed((error as Error).message, job);
     }
@@ -136,7 +178,7 @@ export class GeneratorBridge<J extends GenerateJob> {
       if (this.here !== job || this.disposed) return;
       this.here = null;
       try {
-        this.events.result(generate(job.params, job.seed, job.viaPoints), job, { polylines: [], analysis: null });
+        this.events.result(generateJob(job), job, { polylines: [], analysis: null });
       } catch (error) {
         this.events.failed((error as Error).message, job);
       }

@@ -6,10 +6,11 @@
 // same as generating there, and seeds its scene with the polylines: flattening n = 10 000 at
 // two tolerances costs longer than a frame, and it would otherwise be the page's.
 
-import { generate, generatedTransfer, type Contour } from "../../core/index.ts";
+import { generatedTransfer, type Contour, type GeneratedTrack } from "../../core/index.ts";
 import { sampleAnalysisTable } from "../../render/plots/analysisSeries.ts";
 import { scenePolyline, seedTolerances } from "../../render/scene/scene.ts";
-import type { GenerateReply, GenerateRequest, PolylineData } from "./protocol.ts";
+import { PROGRESS_MS, type GenerateReply, type GenerateRequest, type PolylineData } from "./protocol.ts";
+import { generateJob } from "./job.ts";
 
 /** The seeds that could be flattened (one past the point cap is left to the page), trimmed to size. */
 function polylines(contour: Contour): PolylineData[] {
@@ -32,15 +33,22 @@ function polylines(contour: Contour): PolylineData[] {
 }
 
 addEventListener("message", (event: MessageEvent<GenerateRequest>) => {
-  const { id, params, seed, viaPoints } = event.data;
+  const { id } = event.data;
   let reply: GenerateReply;
   let transfer: Transferable[] = [];
   try {
-    const generated = generate(params, seed, viaPoints);
+    let said = performance.now();
+    const generated = generateJob(event.data, (attempt) => {
+      const now = performance.now();
+      if (now - said < PROGRESS_MS) return;
+      said = now;
+      postMessage({ id, progress: attempt } satisfies GenerateReply);
+    });
     const lines = polylines(generated.contour);
     const analysis = sampleAnalysisTable(generated.contour);
     const result = generatedTransfer(generated);
-    reply = { id, ok: true, data: result.data, polylines: lines, analysis: { ...analysis } };
+    const track = "track" in generated ? (generated as GeneratedTrack).track : null;
+    reply = { id, ok: true, data: result.data, polylines: lines, analysis: { ...analysis }, track };
     const buffers = new Set<ArrayBufferLike>(result.transfer as ArrayBufferLike[]);
     for (const line of lines) for (const a of [line.xy, line.t, line.segmentStart]) buffers.add(a.buffer);
     for (const column of Object.values(analysis)) if (column instanceof Float64Array) buffers.add(column.buffer);

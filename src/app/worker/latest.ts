@@ -14,6 +14,11 @@ export class LatestWins<J> {
   /** The request whose reply is wanted; 0 when none is. */
   private wanted = 0;
 
+  /** The request whose reply is wanted (0 when none is). */
+  get newestId(): number {
+    return this.wanted;
+  }
+
   /** Whether a reply is awaited. */
   get pending(): boolean {
     return this.wanted !== 0;

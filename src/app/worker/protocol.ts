@@ -3,13 +3,16 @@
 // polylines flattened for drawing (or the error's message). The page keeps the numbers; the
 // worker only echoes them.
 
-import type { ContourParams, GeneratedData, Trajectory, ViaPoint } from "../../core/index.ts";
+import type { ContourParams, GeneratedData, TrackInfo, Trajectory, ViaPoint } from "../../core/index.ts";
+import type { TrackKeys } from "../../core/internal.ts";
 
 export interface GenerateRequest {
   readonly id: number;
   readonly params: Readonly<ContourParams>;
   readonly seed: string;
   readonly viaPoints: readonly Readonly<ViaPoint>[] | null;
+  /** A track's keys: without via points, the loop is generateTrack's (the format's track draw). */
+  readonly track?: TrackKeys | null;
 }
 
 /** A polyline of the loop flattened in the worker (render/scene.ts's scenePolyline). */
@@ -30,5 +33,12 @@ export type GenerateReply =
       readonly polylines: readonly PolylineData[];
       /** The analysis plots' table (render/analysisSeries.ts), sampled here too. */
       readonly analysis: Trajectory | null;
+      /** generateTrack's `track` object (attempts, start, margins), when the loop is a drawn track. */
+      readonly track?: TrackInfo | null;
     }
-  | { readonly id: number; readonly ok: false; readonly message: string };
+  | { readonly id: number; readonly ok: false; readonly message: string }
+  /** A track's draw under way: the attempt it has reached (at most every PROGRESS_MS). */
+  | { readonly id: number; readonly progress: number };
+
+/** How often a track's draw reports its attempt. */
+export const PROGRESS_MS = 100;

@@ -37,11 +37,10 @@ import type { ContourData } from "../contour/contourData.ts";
 import { EdgeGrid } from "./edgeGrid.ts";
 import {
   cutEdges,
-  edgeErrors,
   edgeErrorsAfterCut,
   edgeTurns,
   edgeTurnsAfterCut,
-  flattenLoop,
+  flattenLoopWithErrors,
   type LoopPolyline,
 } from "./loopPolyline.ts";
 import { edgesCross } from "./edgeRule.ts";
@@ -208,8 +207,8 @@ function firstRound(r: Round): RootPairs {
     const a1 = a + 1 < M ? a + 1 : 0;
     for (let q = 0; q < count; q++) {
       const b = partners[q]; // above a
-      testPair(r, a, b);
-      if (r.found.length > MAX_CROSSINGS || pairs.length > 16 * MAX_CROSSINGS) break search;
+      // Boxes apart by the root reach are apart by testPair's narrower one too (the same sum,
+      // widened, and rounding is monotone): such a pair is neither tested nor kept.
       const near = ROOT_REACH * (error[a] + error[b]) + 2 * r.slack;
       const b1 = b + 1 < M ? b + 1 : 0;
       if (
@@ -220,6 +219,8 @@ function firstRound(r: Round): RootPairs {
       ) {
         continue;
       }
+      testPair(r, a, b);
+      if (r.found.length > MAX_CROSSINGS || pairs.length > 16 * MAX_CROSSINGS) break search;
       pairs.push(a, b);
       degree[a + 1]++;
       degree[b + 1]++;
@@ -325,7 +326,8 @@ function laterRound(r: Round, p: LoopPolyline, fresh: Uint8Array, roots: RootPai
 function refine(data: ContourData): { polyline: CrossingPolyline; crossings: number | null } {
   const b = data.bounds;
   const size = Math.max(b.maxX - b.minX, b.maxY - b.minY);
-  let p = flattenLoop(data, INITIAL_TOLERANCE * size);
+  const first = flattenLoopWithErrors(data, INITIAL_TOLERANCE * size);
+  let p = first.polyline;
   const rootCount = p.count;
   // A stretch the loop runs along twice never settles: stop cutting when it would only grow.
   // The budget is sized for INITIAL_TOLERANCE: from a much coarser first flattening it stops
@@ -338,7 +340,7 @@ function refine(data: ContourData): { polyline: CrossingPolyline; crossings: num
   let roots: RootPairs | null = null;
   // Crossing pairs (a·M + b) between edges no round has cut since.
   let pairs: number[] = [];
-  let error = edgeErrors(data, p);
+  let error = first.error;
   let turn = edgeTurns(data, p);
   for (let round = 0; ; round++) {
     const c = { count: p.count, x: p.x, y: p.y, error, turn };

@@ -146,40 +146,34 @@ function edgeTurn(data: ContourData, p: LoopPolyline, k: number): number {
  */
 export function edgeTurnsAfterCut(data: ContourData, cut: Cut, before: Float64Array): Float64Array {
   const p = cut.polyline;
-  const { fresh, origin } = cut;
+  const { origin } = cut;
   const M = p.count;
   const previous = before.length;
   const turn = new Float64Array(M);
   for (let k = 0; k < M; k++) {
     const o = origin[k];
     const next = origin[k + 1 < M ? k + 1 : 0];
-    if (fresh[k] === 0 && o >= 0 && next === (o + 1 < previous ? o + 1 : 0)) turn[k] = before[o];
+    if (o >= 0 && next === (o + 1 < previous ? o + 1 : 0)) turn[k] = before[o];
     else turn[k] = edgeTurn(data, p, k);
   }
   return turn;
 }
 
-/** Each edge's chord error bound: its arc lies within this of its chord. */
-export function edgeErrors(data: ContourData, p: LoopPolyline): Float64Array {
-  const error = new Float64Array(p.count);
-  for (let k = 0; k < p.count; k++) error[k] = chordError(data.coef, p.segment[k], p.w[k], endW(p, k));
-  return error;
-}
-
 /**
- * Each edge's chord error bound after a cut: an edge that the cut left as it was (not fresh, its
- * ends the same two vertices) keeps its bound from before, the others get theirs computed.
+ * Each edge's chord error bound after a cut: an edge that the cut left as it was (its ends the
+ * same two vertices, as those after a cut edge are, though fresh for the vertex rule) keeps its
+ * bound from before, the others get theirs computed.
  */
 export function edgeErrorsAfterCut(data: ContourData, cut: Cut, before: Float64Array): Float64Array {
   const p = cut.polyline;
-  const { fresh, origin } = cut;
+  const { origin } = cut;
   const M = p.count;
   const previous = before.length;
   const error = new Float64Array(M);
   for (let k = 0; k < M; k++) {
     const o = origin[k];
     const next = origin[k + 1 < M ? k + 1 : 0];
-    if (fresh[k] === 0 && o >= 0 && next === (o + 1 < previous ? o + 1 : 0)) error[k] = before[o];
+    if (o >= 0 && next === (o + 1 < previous ? o + 1 : 0)) error[k] = before[o];
     else error[k] = chordError(data.coef, p.segment[k], p.w[k], endW(p, k));
   }
   return error;
@@ -188,11 +182,19 @@ export function edgeErrorsAfterCut(data: ContourData, cut: Cut, before: Float64A
 /**
  * The loop flattened to `tolerance`: each segment from its via point (exactly: two branches
  * through one via point share that vertex) through the points where halving stops. Each edge is
- * its own root.
+ * its own root. With it, each edge's chord error bound: the halving has it in hand where it
+ * stops (the same call on the same w), so only an edge that a skipped vertex merged has it
+ * computed again.
  */
-export function flattenLoop(data: ContourData, tolerance: number): LoopPolyline {
+export function flattenLoopWithErrors(
+  data: ContourData,
+  tolerance: number,
+): { polyline: LoopPolyline; error: Float64Array } {
   const { coef, count: n } = data;
   let p = emptyPolyline(1024);
+  // The bound of the halving's interval that starts at vertex k, and where that interval ends.
+  let leafError = new Float64Array(1024);
+  let leafEnd = new Float64Array(1024).fill(NaN);
   // Halving depth first, left half first, without recursion: the right halves wait on a stack.
   const ends = new Float64Array(MAX_DEPTH + 1);
   const depths = new Int32Array(MAX_DEPTH + 1);
@@ -204,7 +206,21 @@ export function flattenLoop(data: ContourData, tolerance: number): LoopPolyline 
     let depth = 0;
     let waiting = 0;
     for (;;) {
-      if (chordError(coef, i, a, b) <= tolerance || depth >= MAX_DEPTH) {
+      const error = chordError(coef, i, a, b);
+      if (error <= tolerance || depth >= MAX_DEPTH) {
+        const last = p.count - 1;
+        if (leafEnd.length < p.x.length) {
+          const e2 = new Float64Array(p.x.length);
+          e2.set(leafError);
+          leafError = e2;
+          const w2 = new Float64Array(p.x.length).fill(NaN);
+          w2.set(leafEnd);
+          leafEnd = w2;
+        }
+        if (p.segment[last] === i && p.w[last] === a) {
+          leafError[last] = error;
+          leafEnd[last] = b;
+        }
         if (b < 1) p = push(p, i, b, quintic(coef, o, b), quintic(coef, o + 6, b), p.count);
         if (waiting === 0) break;
         waiting--;
@@ -220,7 +236,13 @@ export function flattenLoop(data: ContourData, tolerance: number): LoopPolyline 
       }
     }
   }
-  return close(p);
+  const polyline = close(p);
+  const error = new Float64Array(polyline.count);
+  for (let k = 0; k < polyline.count; k++) {
+    const end = endW(polyline, k);
+    error[k] = leafEnd[k] === end ? leafError[k] : chordError(coef, polyline.segment[k], polyline.w[k], end);
+  }
+  return { polyline, error };
 }
 
 /** A polyline after a cut: which edges are new or must be looked at again, and where the others were. */

@@ -12,8 +12,8 @@ import type { Contour } from "../contour/contour.ts";
 import { checkContour, type ContourData } from "../contour/contourData.ts";
 import { countSelfCrossings } from "./crossings.ts";
 import { lengthAtTime } from "../contour/evaluate.ts";
-import { add, derivative, horner, multiply, rootsInInterval } from "../math/polynomial.ts";
-import { coordinatePolynomial } from "../spline/segments.ts";
+import { horner, rootsInInterval } from "../math/polynomial.ts";
+import { SEGMENT_STRIDE } from "../spline/segments.ts";
 
 /** An extreme of a quantity along the contour and where it happens. */
 export interface Extreme {
@@ -74,17 +74,80 @@ class Tracker {
   }
 }
 
-/** f·f' of a vector polynomial (fx, fy): half the derivative of |f|². */
-function halfSquareSlope(fx: number[], fy: number[]): number[] {
-  return add(multiply(fx, derivative(fx)), multiply(fy, derivative(fy)));
+// Scratch polynomials, lowest degree first, each of its exact length (rootsInInterval reads the
+// length): built with the same products and sums, in the same order, as polynomial.ts's
+// multiply and add (each coefficient from 0, terms by ascending index), so every bit is theirs,
+// without the arrays those allocate a segment.
+const p1x = new Float64Array(5);
+const p1y = new Float64Array(5);
+const p2x = new Float64Array(4);
+const p2y = new Float64Array(4);
+const p3x = new Float64Array(3);
+const p3y = new Float64Array(3);
+const p4x = new Float64Array(2);
+const p4y = new Float64Array(2);
+const slope1 = new Float64Array(8);
+const slope2 = new Float64Array(6);
+const slope3 = new Float64Array(4);
+const cross = new Float64Array(8);
+const crossSlope = new Float64Array(7);
+const square = new Float64Array(9);
+const squareSlope = new Float64Array(8);
+const turning = new Float64Array(15);
+const termA = new Float64Array(15);
+const termB = new Float64Array(15);
+/** termA's and termB's first k numbers, for each length k a product here has. */
+const viewsA = [4, 6, 8, 9].map((k) => termA.subarray(0, k));
+const viewsB = [4, 6, 8, 9].map((k) => termB.subarray(0, k));
+const LENGTHS = [4, 6, 8, 9];
+const termsA = (k: number) => viewsA[LENGTHS.indexOf(k)];
+const termsB = (k: number) => viewsB[LENGTHS.indexOf(k)];
+
+/** out = the derivative of c (out.length = c.length − 1). */
+function derive(c: Float64Array, out: Float64Array): Float64Array {
+  for (let k = 1; k < c.length; k++) out[k - 1] = k * c[k];
+  return out;
+}
+
+/** out = a · b, as polynomial.ts's multiply (out.length = a.length + b.length − 1). */
+function product(a: Float64Array, b: Float64Array, out: Float64Array): Float64Array {
+  out.fill(0);
+  for (let i = 0; i < a.length; i++) for (let j = 0; j < b.length; j++) out[i + j] += a[i] * b[j];
+  return out;
+}
+
+/** out = ka·a + kb·b termwise, as add(a.map(ka·c), b.map(kb·c)) (equal lengths; ka = 1 leaves a as it is). */
+function combine(a: Float64Array, ka: number, b: Float64Array, kb: number, out: Float64Array): Float64Array {
+  for (let k = 0; k < out.length; k++) {
+    let v = 0;
+    v += ka === 1 ? a[k] : ka * a[k];
+    v += kb === 1 ? b[k] : kb * b[k];
+    out[k] = v;
+  }
+  return out;
+}
+
+/** f·f' of a vector polynomial (fx, fy), with f' = (dx, dy): half the derivative of |f|². */
+function halfSquareSlope(
+  fx: Float64Array,
+  fy: Float64Array,
+  dx: Float64Array,
+  dy: Float64Array,
+  out: Float64Array,
+): Float64Array {
+  product(fx, dx, termsA(out.length));
+  product(fy, dy, termsB(out.length));
+  return combine(termA, 1, termB, 1, out);
 }
 
 /** Candidates in w: both ends and the roots of p inside. */
-function candidates(p: number[]): number[] {
-  return [0, 1, ...rootsInInterval(p, 0, 1)];
+function candidates(p: Float64Array): number[] {
+  const roots = rootsInInterval(p, 0, 1);
+  roots.unshift(0, 1);
+  return roots;
 }
 
-function norm(px: number[], py: number[], w: number): number {
+function norm(px: Float64Array, py: Float64Array, w: number): number {
   const x = horner(px, 0, px.length - 1, w);
   const y = horner(py, 0, py.length - 1, w);
   return Math.sqrt(x * x + y * y);
@@ -118,33 +181,45 @@ export function contourStats(contour: Contour): ContourStats {
   const maxAcceleration = new Tracker(true);
   const maxJerk = new Tracker(true);
   const maxCurvature = new Tracker(true);
+  const coef = data.coef;
   for (let i = 0; i < data.count; i++) {
-    const x1 = derivative(coordinatePolynomial(data, i, 0));
-    const y1 = derivative(coordinatePolynomial(data, i, 1));
-    const x2 = derivative(x1);
-    const y2 = derivative(y1);
-    const x3 = derivative(x2);
-    const y3 = derivative(y2);
-    const speedStops = candidates(halfSquareSlope(x1, y1));
+    const o = i * SEGMENT_STRIDE;
+    for (let k = 1; k < 6; k++) {
+      p1x[k - 1] = k * coef[o + k];
+      p1y[k - 1] = k * coef[o + 6 + k];
+    }
+    const x1 = p1x,
+      y1 = p1y;
+    const x2 = derive(x1, p2x);
+    const y2 = derive(y1, p2y);
+    const x3 = derive(x2, p3x);
+    const y3 = derive(y2, p3y);
+    const speedStops = candidates(halfSquareSlope(x1, y1, x2, y2, slope1));
     for (const w of speedStops) {
       const v = norm(x1, y1, w) / T;
       maxSpeed.offer(v, i, w);
       minSpeed.offer(v, i, w);
     }
-    for (const w of candidates(halfSquareSlope(x2, y2))) maxAcceleration.offer(norm(x2, y2, w) / (T * T), i, w);
-    for (const w of candidates(halfSquareSlope(x3, y3))) maxJerk.offer(norm(x3, y3, w) / (T * T * T), i, w);
+    for (const w of candidates(halfSquareSlope(x2, y2, x3, y3, slope2)))
+      maxAcceleration.offer(norm(x2, y2, w) / (T * T), i, w);
+    const x4 = derive(x3, p4x);
+    const y4 = derive(y3, p4y);
+    for (const w of candidates(halfSquareSlope(x3, y3, x4, y4, slope3)))
+      maxJerk.offer(norm(x3, y3, w) / (T * T * T), i, w);
     // |κ|, in w (it does not depend on the time scale): at 2C'S − 3CS' = 0, and at the speed's
     // stops too, near which a sharp turn's peak sits when the speed nearly vanishes.
-    const C = add(
-      multiply(x1, y2),
-      multiply(y1, x2).map((c) => -c),
+    const C = combine(product(x1, y2, termsA(8)), 1, product(y1, x2, termsB(8)), -1, cross);
+    const S = combine(product(x1, x1, termsA(9)), 1, product(y1, y1, termsB(9)), 1, square);
+    const R = combine(
+      product(derive(C, crossSlope), S, termA),
+      2,
+      product(C, derive(S, squareSlope), termB),
+      -3,
+      turning,
     );
-    const S = add(multiply(x1, x1), multiply(y1, y1));
-    const R = add(
-      multiply(derivative(C), S).map((c) => 2 * c),
-      multiply(C, derivative(S)).map((c) => -3 * c),
-    );
-    for (const w of [...candidates(R), ...speedStops]) {
+    const turns = candidates(R);
+    for (let q = 0, all = turns.length + speedStops.length; q < all; q++) {
+      const w = q < turns.length ? turns[q] : speedStops[q - turns.length];
       const dx = horner(x1, 0, 4, w);
       const dy = horner(y1, 0, 4, w);
       const s2 = dx * dx + dy * dy;

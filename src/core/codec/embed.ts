@@ -6,6 +6,8 @@ import { PARAM_SPECS } from "../params/params.ts";
 import { show } from "../params/show.ts";
 import { parseQuery, toQuery } from "./query.ts";
 import { VIA_KEY, writeVia } from "./viaQuery.ts";
+import { writeRetimeQuery } from "./retimeQuery.ts";
+import { writeTrackQuery } from "./trackQuery.ts";
 
 /** Markup to paste into another page: the element with its module, or an iframe. */
 export interface EmbedSnippets {
@@ -40,7 +42,13 @@ export function embedSnippets(query: string, baseUrl: string): EmbedSnippets {
   }
   // An edited loop's via points go along, or the page would show the seed's draw instead.
   if (parsed.viaPoints !== null) attributes.push(`${VIA_KEY}="${escapeAttribute(writeVia(parsed.viaPoints))}"`);
-  const canonical = parsed.seed === null ? "" : toQuery(parsed.params, parsed.seed, parsed.viaPoints);
+  // A track's keys and the driving limits are the widget's attributes of the same names.
+  for (const part of [writeTrackQuery(parsed.track), writeRetimeQuery(parsed.retime)].join("&").split("&")) {
+    const at = part.indexOf("=");
+    if (at > 0) attributes.push(`${part.slice(0, at)}="${escapeAttribute(decodeURIComponent(part.slice(at + 1)))}"`);
+  }
+  const extras = { track: parsed.track, retime: parsed.retime };
+  const canonical = parsed.seed === null ? "" : toQuery(parsed.params, parsed.seed, parsed.viaPoints, extras);
   const module = new URL("widget/quintic-loop.js", baseUrl).href;
   const frame = new URL("embed.html", baseUrl);
   frame.search = canonical;

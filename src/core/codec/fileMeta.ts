@@ -85,7 +85,8 @@ export function readLink(link: string, where: string): ParsedJSON {
   if (parsed.viaPoints !== null && parsed.viaPoints.length > LIMITS.maxLinkViaPoints) {
     return refused(`${where} holds more than ${LIMITS.maxLinkViaPoints} via points`);
   }
-  return { params: parsed.params, seed: parsed.seed, viaPoints: parsed.viaPoints, problems: parsed.problems };
+  const { params, seed, viaPoints, problems, track, retime } = parsed;
+  return { params, seed, viaPoints, problems, track, retime };
 }
 
 /** A plotter page's stated plot time (its `<ql:plot>`): mm down and up, seconds; null without one. */

@@ -16,6 +16,9 @@ import {
 } from "../params/params.ts";
 import { show } from "../params/show.ts";
 import { truncateSeed } from "./query.ts";
+import { readRetimeQuery } from "./retimeQuery.ts";
+import { readTrackQuery, type TrackKeys } from "./trackQuery.ts";
+import type { RetimeLimits } from "../retime/limits.ts";
 import { isTrajectoryTable, trajectoryTableProblem } from "./trajectoryFile.ts";
 import type { ViaPoint } from "../spline/segments.ts";
 
@@ -28,6 +31,30 @@ export interface ParsedJSON {
   viaPoints: ViaPoint[] | null;
   /** One sentence for each value corrected, or the one reason the file was refused. */
   problems: string[];
+  /** A track's keys (its JSON's `track` object, its link's track keys); absent or null: not a track. */
+  track?: TrackKeys | null;
+  /** The driving limits (its JSON's `retime` object, its link's keys); absent or null: none. */
+  retime?: RetimeLimits | null;
+}
+
+/**
+ * An export's `track` or `retime` object read by the link's rules: each field given as the text a
+ * link would carry (numbers as JavaScript writes them), so the ranges and sentences are the link's.
+ */
+function objectTexts(value: unknown, name: string, keys: readonly string[], problems: string[]): Map<string, string> {
+  const texts = new Map<string, string>();
+  if (value === undefined) return texts;
+  if (value === null || typeof value !== "object" || Array.isArray(value)) {
+    problems.push(`${name} must be an object, got ${show(value)}; ignored`);
+    return texts;
+  }
+  for (const key of keys) {
+    const v = (value as Record<string, unknown>)[key];
+    if (v === undefined || v === null) continue;
+    if (typeof v === "number" || typeof v === "string") texts.set(key, String(v));
+    else problems.push(`${name}.${key} must be a number, got ${show(v)}; ignored`);
+  }
+  return texts;
 }
 
 /**
@@ -197,7 +224,15 @@ function read(text: unknown): ParsedJSON {
       params.viaPointCount = viaPoints.length;
     }
   }
-  return { params, seed, viaPoints, problems };
+  // A track's object names its keys by option (width, gap, kmax); the link reads them as track, gap, kmax.
+  const trackTexts = objectTexts(field(root, "track"), "track", ["width", "gap", "kmax"], problems);
+  const width = trackTexts.get("width");
+  trackTexts.delete("width");
+  if (width !== undefined) trackTexts.set("track", width);
+  const track = readTrackQuery(trackTexts, params, viaPoints !== null, problems);
+  const retimeTexts = objectTexts(field(root, "retime"), "retime", ["vmax", "alat", "along", "adec", "grip"], problems);
+  const retime = readRetimeQuery(retimeTexts, problems);
+  return { params, seed, viaPoints, problems, track, retime };
 }
 
 /**
@@ -222,7 +257,8 @@ function readTrajectoryTable(root: Record<string, unknown>, problems: string[]):
  * Reads an exported JSON file (toJSON's) back into the state it describes, for generate; the
  * app's trajectory table (toTrajectoryJSON's) too, as the seed's loop it was sampled from (an
  * edited loop's table is refused: it holds no via points). Only
- * format, formatVersion, seed, params, edited and (when edited) viaPoints are read; the rest is
+ * format, formatVersion, seed, params, edited, (when edited) viaPoints, a track's `track` and a
+ * retimed loop's `retime` limits are read; the rest is
  * derived from them and written anew by toJSON, so `toJSON(generate(params, seed, viaPoints))`
  * gives the file's bytes again. Values out of range are corrected as a share link's are, each
  * with a sentence. Never throws: a file that is not an export (not JSON, another format or

@@ -24,6 +24,7 @@ import type { ViaPoint } from "../spline/segments.ts";
 import type { RetimeLimits } from "../retime/limits.ts";
 import { isRetimeKey, readRetimeQuery, writeRetimeQuery } from "./retimeQuery.ts";
 import { VIA_KEY, readViaInto, writeVia } from "./viaQuery.ts";
+import { isTrackKey, readTrackQuery, writeTrackQuery, type TrackKeys } from "./trackQuery.ts";
 
 /** The share link's key of the seed. */
 export const SEED_KEY = "seed";
@@ -47,6 +48,11 @@ export interface ParsedQuery {
    * link has no valid vmax: the loop keeps its own timing.
    */
   retime: RetimeLimits | null;
+  /**
+   * The track's keys (the format's `track`, `gap`, `kmax`), or null when the link has no valid track:
+   * the loop is the seed's ordinary draw (or its via points).
+   */
+  track: TrackKeys | null;
   /** One sentence for each key corrected or ignored. */
   problems: string[];
 }
@@ -62,19 +68,21 @@ export interface ParsedQuery {
  * @param viaPoints - optional: 1 to 1 000 via points set by hand (a link holds no more), each
  *   value finite and within ±1e6; null or absent: the seed's draw
  * @param extras - optional: `retime`, the limits of a retimed lap (docs/format.md's Retiming keys,
- *   written after the parameters and before `via`; null or absent: none)
+ *   written after the parameters and before `via`; null or absent: none) and `track`, a track's
+ *   keys (the format's `track`, `gap`, `kmax`, written after the parameters; null or absent: not a track)
  * @returns the query, without "?"
  * @throws TypeError or RangeError naming the parameter, the value and the allowed range
  * @example
  * toQuery({ viaPointCount: 7 }, "misty-heron-42"); // "seed=misty-heron-42&n=7"
  * toQuery({}, "s", [{ x: 0, y: 0, vx: 1, vy: 0, ax: 0, ay: 0.5 }]); // "seed=s&n=1&via=0,0,1,0,0,0.5"
  * toQuery({}, "s", null, { retime: { vmax: 30, alat: 9.81 } }); // "seed=s&vmax=30&alat=9.81"
+ * toQuery({ viaPointCount: 8 }, "s", null, { track: { width: 20, gap: 10 } }); // "seed=s&n=8&track=20&gap=10"
  */
 export function toQuery(
   params: Partial<ContourParams>,
   seed: string,
   viaPoints?: readonly ViaPoint[] | null,
-  extras?: { retime?: RetimeLimits | null },
+  extras?: { retime?: RetimeLimits | null; track?: TrackKeys | null },
 ): string {
   const p = resolveParams(params);
   checkSeed(seed);
@@ -86,7 +94,8 @@ export function toQuery(
     p.viaPointCount = viaPoints.length;
   }
   const retime = writeRetimeQuery(extras?.retime);
-  const rest = [paramsQuery(p), retime].filter((part) => part !== "").join("&");
+  const track = writeTrackQuery(extras?.track);
+  const rest = [paramsQuery(p), track, retime].filter((part) => part !== "").join("&");
   const out = `${new URLSearchParams({ [SEED_KEY]: seed }).toString()}${rest === "" ? "" : `&${rest}`}`;
   // Written by hand, not through URLSearchParams: docs/format.md lets `,` and `;` stay unescaped, and its
   // digits, ".", "-" and "e" need no escaping either (no "+": |v| ≤ 1e6 never takes "e+").
@@ -218,6 +227,7 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
 
   const seen = new Map<string, number>();
   const retimeTexts = new Map<string, string>();
+  const trackTexts = new Map<string, string>();
   let viaText: string | null = null;
   let countKey: number | null = null;
   for (const [key, value] of search) {
@@ -252,6 +262,10 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
       retimeTexts.set(key, value);
       continue;
     }
+    if (isTrackKey(key)) {
+      trackTexts.set(key, value);
+      continue;
+    }
     const spec = PARAM_SPECS.find((s) => s.key === key);
     if (spec === undefined) {
       problems.push(`unknown key ${show(key)} ignored`);
@@ -266,12 +280,13 @@ export function parseQuery(query: string | URLSearchParams): ParsedQuery {
   orderPairs(params, problems);
   const viaPoints = viaText === null ? null : readViaInto(viaText, params, countKey, problems);
   const retime = readRetimeQuery(retimeTexts, problems);
+  const track = readTrackQuery(trackTexts, params, viaPoints !== null, problems);
 
   if (problems.length > MAX_PROBLEMS) {
     const more = problems.length - (MAX_PROBLEMS - 1);
     problems.splice(MAX_PROBLEMS - 1, problems.length, `and ${more} more problems`);
   }
-  return { params, seed, formatVersion: FORMAT_VERSION, viaPoints, retime, problems };
+  return { params, seed, formatVersion: FORMAT_VERSION, viaPoints, retime, track, problems };
 }
 
 /**

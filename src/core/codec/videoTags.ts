@@ -1,5 +1,5 @@
-// The text tags of a recorded lap, read back: a WebM's Tags (Matroska SimpleTag strings) and an
-// MP4's udta (iTunes-style ilst items and QuickTime ©-strings). Elements and boxes are walked by
+// The text tags of a recorded lap, read back: a WebM's Tags (Matroska SimpleTag strings) and
+// attached JSON files (Attachments, application/json: a loop no link can hold), and an MP4's udta (iTunes-style ilst items and QuickTime ©-strings). Elements and boxes are walked by
 // their sizes, never read past the file's end, nested at most a few deep; nothing is decoded but
 // the tags' UTF-8 strings. Never throws.
 
@@ -18,6 +18,10 @@ const TAGS = 0x1254c367;
 const TAG = 0x7373;
 const SIMPLE_TAG = 0x67c8;
 const TAG_STRING = 0x4487;
+const ATTACHMENTS = 0x1941a469;
+const ATTACHED_FILE = 0x61a7;
+const FILE_MEDIA_TYPE = 0x4660;
+const FILE_DATA = 0x465c;
 
 /** An EBML variable-length integer at `at`: its value (marker kept for IDs) and its length. */
 function vint(
@@ -65,6 +69,7 @@ function readWebM(bytes: Uint8Array, maxBytes: number, found: VideoTagReading): 
   for (const top of children(bytes, 0, bytes.length)) {
     if (top.id !== SEGMENT) continue;
     for (const level1 of children(bytes, top.data, top.end)) {
+      if (level1.id === ATTACHMENTS) readAttachments(bytes, level1, maxBytes, found);
       if (level1.id !== TAGS) continue;
       for (const tag of children(bytes, level1.data, level1.end)) {
         if (tag.id !== TAG) continue;
@@ -82,6 +87,24 @@ function readWebM(bytes: Uint8Array, maxBytes: number, found: VideoTagReading): 
     return;
   }
   found.problems.push("it has no Segment");
+}
+
+/** The attached JSON files among a WebM's attachments, as strings (others are skipped). */
+function readAttachments(bytes: Uint8Array, attachments: Element, maxBytes: number, found: VideoTagReading): void {
+  for (const file of children(bytes, attachments.data, attachments.end)) {
+    if (file.id !== ATTACHED_FILE) continue;
+    let type = "";
+    let data: Element | null = null;
+    for (const field of children(bytes, file.data, file.end)) {
+      if (field.id === FILE_MEDIA_TYPE && field.end - field.data <= 255)
+        type = utf8.decode(bytes.subarray(field.data, field.end));
+      else if (field.id === FILE_DATA) data = field;
+    }
+    if (type !== "application/json" || data === null) continue;
+    if (data.end - data.data > maxBytes)
+      found.problems.push(`an attached file holds more than the ${maxBytes} bytes read`);
+    else found.comments.push(utf8.decode(bytes.subarray(data.data, data.end)));
+  }
 }
 
 // --- MP4 (ISO BMFF) ---

@@ -2,6 +2,7 @@ import { checkContour } from "../contour/contourData.ts";
 import type { Generated } from "../build/generate.ts";
 import { LIMITS } from "../params/params.ts";
 import { toQuery } from "../codec/query.ts";
+import { trackPartOf } from "./trackPart.ts";
 
 /**
  * The whole generated state as a JSON document: what a share URL means, spelled out. The same
@@ -11,7 +12,8 @@ import { toQuery } from "../codec/query.ts";
  * A contour edited by hand (result.edited) adds `"edited": true` after `query`, and its `query`
  * carries `via`; with more than 1 000 via points no link can hold it (docs/format.md), so `query` is
  * null and the file alone keeps the edit, in `viaPoints`. Without edits the document is exactly
- * what format 1 always wrote.
+ * what format 1 always wrote. A track (generateTrack's result) adds its `track` object, last, and
+ * its `query` carries the track keys.
  *
  * @param result - the result of generate (or generatedFromData)
  * @returns the document, indented, ending in a newline
@@ -34,6 +36,7 @@ export function toJSON(result: Generated): string {
     throw new TypeError("toJSON expects the result of generate(params, seed)");
   }
   const { contour } = result;
+  const track = trackPartOf(result);
   const edited = result.edited === true;
   const linkable = !edited || result.viaPoints.length <= LIMITS.maxLinkViaPoints;
   const segments = [];
@@ -42,7 +45,9 @@ export function toJSON(result: Generated): string {
     format: "quintic-loops",
     formatVersion: result.formatVersion,
     seed: result.seed,
-    query: linkable ? toQuery(result.params, result.seed, edited ? result.viaPoints : null) : null,
+    query: linkable
+      ? toQuery(result.params, result.seed, edited ? result.viaPoints : null, { track: track?.keys ?? null })
+      : null,
     ...(edited ? { edited } : {}),
     params: result.params,
     viaPoints: result.viaPoints,
@@ -51,6 +56,8 @@ export function toJSON(result: Generated): string {
     length: contour.length,
     bounds: contour.bounds,
     randomPoints: result.randomPoints,
+    // A track's one added object, last (docs/format.md, "Tracks").
+    ...(track === null ? {} : { track: track.object }),
   };
   return `${JSON.stringify(document, null, 2)}\n`;
 }

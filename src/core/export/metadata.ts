@@ -6,6 +6,7 @@ import type { Generated } from "../build/generate.ts";
 import { LIMITS } from "../params/params.ts";
 import { show } from "../params/show.ts";
 import { toQuery } from "../codec/query.ts";
+import { trackPartOf } from "./trackPart.ts";
 import {
   COMMENT_PREFIX,
   META_KEYWORD,
@@ -44,7 +45,8 @@ export function fileMetadata(result: Generated, baseUrl?: string): FileMetadata 
   const json = toJSON(result);
   const linkable = !result.edited || result.viaPoints.length <= LIMITS.maxLinkViaPoints;
   if (!linkable) return { link: null, json };
-  const query = toQuery(result.params, result.seed, result.edited ? result.viaPoints : null);
+  const track = trackPartOf(result)?.keys ?? null;
+  const query = toQuery(result.params, result.seed, result.edited ? result.viaPoints : null, { track });
   if (baseUrl === undefined) return { link: `?${query}`, json };
   if (typeof baseUrl !== "string" || !URL.canParse(baseUrl)) {
     throw new TypeError(`baseUrl must be an absolute address such as location.href, got ${show(baseUrl)}`);

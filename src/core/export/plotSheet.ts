@@ -2,6 +2,8 @@
 // gutters in mm) and drawn in its own Inkscape layer named by its seed, starting at its seam as
 // the single plotter page does. Each cell is the single page's path (toPlotterSVG at the cell's
 // size), moved into place; the metadata holds every loop's link and the sheet's plot time.
+// With `labels`, each cell keeps a line at its foot for its seed, written in a single-stroke font
+// (strokeFont.ts) as one more path of the layer, so that a plotter draws each letter once.
 
 import type { Generated } from "../build/generate.ts";
 import { escapeAttribute } from "../codec/embed.ts";
@@ -11,6 +13,7 @@ import { roundedNumber } from "./exactNumber.ts";
 import { fileMetadata } from "./metadata.ts";
 import { pageSize, toPlotterSVG } from "./plotterSvg.ts";
 import { AXIDRAW_DEFAULTS, plotTime } from "./plotTime.ts";
+import { CAP_UNITS, LINE_UNITS, strokeText } from "./strokeFont.ts";
 import { DECIMALS, type PaperSize } from "./svgParts.ts";
 
 /** How a sheet is laid out. */
@@ -28,7 +31,14 @@ export interface PlotSheetOptions {
   strokeWidth?: number;
   /** Arc length where each loop's path starts (default 0). */
   seam?: number;
+  /** A label line under each loop, its seed in single strokes (default false). */
+  labels?: boolean;
+  /** The labels' cap height, mm (default 2.5); a label wider than its cell is drawn smaller. */
+  labelHeight?: number;
 }
+
+/** Space between a loop and its label, mm. */
+const LABEL_GAP = 1;
 
 /** Most loops on one sheet. */
 export const MAX_SHEET_LOOPS = 400;
@@ -58,6 +68,10 @@ export function toPlotSheet(loops: readonly Generated[], options: PlotSheetOptio
   const n = loops.length;
   const innerW = W - 2 * margin;
   const innerH = H - 2 * margin;
+  if (!(innerW > 0 && innerH > 0)) {
+    const most = show(Math.min(W, H) / 2);
+    throw new RangeError(`margin must leave room on the page: below ${most} mm on this page, got ${show(margin)}`);
+  }
   const fitted = Math.round(Math.sqrt((n * innerW) / Math.max(innerH, 1e-9)));
   const columns = options.columns ?? Math.min(n, Math.max(1, fitted));
   if (!Number.isInteger(columns) || columns < 1 || columns > n) {
@@ -71,13 +85,25 @@ export function toPlotSheet(loops: readonly Generated[], options: PlotSheetOptio
       `${n} loops in ${rows} × ${columns} cells leave cells of ${roundedNumber(cellW, 3)} × ${roundedNumber(cellH, 3)} mm: use a larger page or smaller margin and gutter`,
     );
   }
+  const labels = options.labels ?? false;
+  if (typeof labels !== "boolean") throw new TypeError(`labels must be true or false, got ${show(labels)}`);
+  const capHeight = checkMM("labelHeight", options.labelHeight, 2.5);
+  if (labels && !(capHeight > 0)) throw new RangeError(`labelHeight must be above 0 mm, got ${show(capHeight)}`);
+  // The label line: descenders included, and the gap above it.
+  const labelLine = labels ? (capHeight * LINE_UNITS) / CAP_UNITS + LABEL_GAP : 0;
+  const loopH = cellH - labelLine;
+  if (labels && !(loopH > 1)) {
+    throw new RangeError(
+      `cells of ${roundedNumber(cellH, 3)} mm leave no room for a label line of ${roundedNumber(labelLine, 3)} mm: use a smaller labelHeight or fewer rows`,
+    );
+  }
   const mm = (v: number) => roundedNumber(v, DECIMALS);
   const layers: string[] = [];
   const links: string[] = [];
   const strokes: number[][] = [];
   loops.forEach((g, i) => {
     const cell = toPlotterSVG(g.contour, {
-      size: { width: cellW, height: cellH, unit: "mm" },
+      size: { width: cellW, height: loopH, unit: "mm" },
       margin: 0,
       fit: true,
       strokeWidth: options.strokeWidth,
@@ -88,8 +114,16 @@ export function toPlotSheet(loops: readonly Generated[], options: PlotSheetOptio
     const y = margin + Math.floor(i / columns) * (cellH + gutter);
     const path = /<path [^>]*\/>/.exec(cell)![0].replace(/d="[^"]*"/, `d="${moved(d, x, y, mm)}"`);
     const label = escapeAttribute(g.seed.length <= 100 ? g.seed : `${g.seed.slice(0, 99)}…`);
-    layers.push(`<g inkscape:groupmode="layer" inkscape:label="${label}" id="layer${i + 1}">\n${path}\n</g>`);
     strokes.push(points(moved(d, x, y, mm)));
+    let text = "";
+    if (labels) {
+      const written = labelPath(g.seed, x, y + cellH, cellW, capHeight, mm);
+      // The loop's pen: the same stroke, width and round ends.
+      const pen = path.replace(/^<path d="[^"]*"/, "");
+      text = `\n<path id="label${i + 1}" d="${written.d}"${pen}`;
+      strokes.push(...written.strokes);
+    }
+    layers.push(`<g inkscape:groupmode="layer" inkscape:label="${label}" id="layer${i + 1}">\n${path}${text}\n</g>`);
     const link = fileMetadata(g).link;
     if (link !== null) links.push(`<${SVG_LINK}>${escapeXmlText(link)}</${SVG_LINK}>`);
   });
@@ -106,6 +140,37 @@ export function toPlotSheet(loops: readonly Generated[], options: PlotSheetOptio
     ...layers,
     `</svg>`,
   ].join("\n")}\n`;
+}
+
+/**
+ * A label's path: `text` in single strokes, its left end at `x`, its lowest descender at `bottom`
+ * (mm), cap height `cap` mm or less so that it fits `width`. The strokes as written, for the plot time.
+ */
+function labelPath(
+  text: string,
+  x: number,
+  bottom: number,
+  width: number,
+  cap: number,
+  mm: (v: number) => string,
+): { d: string; strokes: number[][] } {
+  const shown = text.length <= 100 ? text : `${text.slice(0, 99)}…`;
+  const { strokes, width: units } = strokeText(shown);
+  const unit = Math.min(cap / CAP_UNITS, units > 0 ? width / units : Infinity);
+  const top = bottom - LINE_UNITS * unit;
+  const parts: string[] = [];
+  const written: number[][] = [];
+  for (const stroke of strokes) {
+    const xy: number[] = [];
+    for (let k = 0; k < stroke.length; k += 2) {
+      const px = mm(x + stroke[k] * unit);
+      const py = mm(top + stroke[k + 1] * unit);
+      parts.push(`${k === 0 ? "M" : "L"}${px} ${py}`);
+      xy.push(Number(px), Number(py));
+    }
+    written.push(xy);
+  }
+  return { d: parts.join(""), strokes: written };
 }
 
 /** A path's M/L coordinates moved by (x, y), written again at the page's precision. */

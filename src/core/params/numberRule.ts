@@ -11,14 +11,20 @@ export interface NumberRule {
   readonly min: number;
   readonly max: number;
   readonly integer?: boolean;
+  /** The lower end is excluded (0 < w): a value at or below it is refused, not moved. */
+  readonly open?: boolean;
 }
 
 /** The allowed values in words, as describeRange words a parameter's: "a whole number from 1 to 10". */
-export function describeNumberRule(rule: Pick<NumberRule, "min" | "max" | "integer">): string {
+export function describeNumberRule(rule: Pick<NumberRule, "min" | "max" | "integer" | "open">): string {
+  if (rule.open) return `${rule.integer ? "a whole number" : "a number"} above ${rule.min}, up to ${rule.max}`;
   return `${rule.integer ? "a whole number" : "a number"} from ${rule.min} to ${rule.max}`;
 }
 
-/** The nearest allowed value to a finite number (rounded first when whole numbers are wanted). */
+/**
+ * The nearest allowed value to a finite number (rounded first when whole numbers are wanted); an
+ * open rule's lower end is returned as it is for the caller to refuse.
+ */
 export function nearestInRule(rule: NumberRule, value: number): number {
   const v = Math.min(rule.max, Math.max(rule.min, rule.integer ? Math.round(value) : value));
   return v === 0 ? 0 : v; // no −0 from Math.round(−0.4)
@@ -40,6 +46,9 @@ export function readNumberField(
     return { value: null, note: `${rule.label}: ${shown} is not a number; keeping ${kept} ${allowed}` };
   }
   const raw = Number(typed);
+  if (rule.open && raw <= rule.min) {
+    return { value: null, note: `${rule.label}: ${typed} is out of range; keeping ${kept} ${allowed}` };
+  }
   const value = nearestInRule(rule, raw);
   if (value === raw) return { value, note: null };
   const why = !Number.isFinite(raw) || raw < rule.min || raw > rule.max ? "is out of range" : "is not a whole number";

@@ -28,6 +28,15 @@ export function ceilingAt(shape: SegmentShape, limits: CheckedLimits, w: number)
   return lateral < vmax2 ? lateral : vmax2;
 }
 
+/** The ceiling just inside a piece from its end w at a stall, toward its other end: its limit there. */
+function ceilingNear(shape: SegmentShape, limits: CheckedLimits, w: number, toward: number): number {
+  for (const f of [1e-6, 1e-4, 1e-2]) {
+    const x = w + f * (toward - w);
+    if (!shape.isStall(x)) return ceilingAt(shape, limits, x);
+  }
+  return 0;
+}
+
 function sortedUnique(values: number[]): number[] {
   const sorted = values.filter((w) => w >= 0 && w <= 1).sort((a, b) => a - b);
   return sorted.filter((w, i) => i === 0 || w > sorted[i - 1]);
@@ -43,12 +52,24 @@ export function breakpoints(shape: SegmentShape, limits: CheckedLimits): number[
     // |κ| = alat/vmax² on each stretch where |κ| is monotone: at most one crossing each.
     const k0 = alat / (vmax * vmax);
     const f = (w: number) => shape.absCurvature(w) - k0;
+    const crossings: number[] = [];
     for (let j = 0; j + 1 < turns.length; j++) {
       const fa = f(turns[j]);
       const fb = f(turns[j + 1]);
-      if (fa < 0 !== fb < 0 && fa !== 0 && fb !== 0) points.push(bracketRoot(f, turns[j], turns[j + 1], fa, fb));
+      if (fa < 0 !== fb < 0 && fa !== 0 && fb !== 0) crossings.push(bracketRoot(f, turns[j], turns[j + 1], fa, fb));
     }
-    if (along < Infinity || adec < Infinity) points.push(...shape.slopeRoots(alat, along, adec));
+    points.push(...crossings);
+    if (along < Infinity || adec < Infinity) {
+      // The ceiling's slope matters only where the ceiling is alat/|κ| (|κ| > k0): where it is
+      // vmax², it is flat. Between the turns and the crossings |κ| − k0 keeps its sign, so the
+      // slope roots are searched only in the stretches whose middle is above k0 (a stall counts).
+      const cuts = sortedUnique([...turns, ...crossings]);
+      const lateral: number[] = [];
+      for (let j = 0; j + 1 < cuts.length; j++) {
+        if (!(f(0.5 * (cuts[j] + cuts[j + 1])) <= 0)) lateral.push(cuts[j], cuts[j + 1]);
+      }
+      if (lateral.length > 0) points.push(...shape.slopeRoots(alat, along, adec, lateral));
+    }
   }
   return sortedUnique(points);
 }
@@ -129,20 +150,24 @@ export function boxSpans(data: ContourData, limits: CheckedLimits): Spans {
       const A = (s: number) => (a2 < Infinity ? iF + a2 * s : Infinity);
       const B = (s: number) => (b2 < Infinity ? iB - b2 * s : Infinity);
       const U = (w: number) => ceilingAt(shape, limits, w);
+      // At a stall the ceiling is 0 at one point only (its cones count, through IF and IB); inside
+      // the piece it is its limit there, which on a straight stretch is not 0 (a jump).
+      const pu = p.u > 0 ? p.u : ceilingNear(shape, limits, p.w, q.w);
+      const qu = q.u > 0 ? q.u : ceilingNear(shape, limits, q.w, p.w);
       const inside: number[] = [];
       const cut = (f: (w: number) => number, fa: number, fb: number) => {
         if (Number.isFinite(fa) && Number.isFinite(fb) && fa < 0 !== fb < 0 && fa !== 0 && fb !== 0) {
           inside.push(bracketRoot(f, p.w, q.w, fa, fb));
         }
       };
-      cut((w) => U(w) - A(sOf(w)), p.u - A(p.s), q.u - A(q.s));
-      cut((w) => U(w) - B(sOf(w)), p.u - B(p.s), q.u - B(q.s));
+      cut((w) => U(w) - A(sOf(w)), pu - A(p.s), qu - A(q.s));
+      cut((w) => U(w) - B(sOf(w)), pu - B(p.s), qu - B(q.s));
       cut((w) => A(sOf(w)) - B(sOf(w)), A(p.s) - B(p.s), A(q.s) - B(q.s));
       const ws = sortedUnique([p.w, q.w, ...inside.filter((w) => w > p.w && w < q.w)]);
       const ss = ws.map((w, k) => (k === 0 ? p.s : k === ws.length - 1 ? q.s : sOf(w)));
       const ceilingKind =
         shape.absCurvature(0.5 * (p.w + q.w)) * limits.vmax * limits.vmax > limits.alat ? LATERAL : TOP_SPEED;
-      const us = ws.map((w, k) => (k === 0 ? p.u : k === ws.length - 1 ? q.u : U(w)));
+      const us = ws.map((w, k) => (k === 0 ? pu : k === ws.length - 1 ? qu : U(w)));
       for (let k = 0; k + 1 < ws.length; k++) {
         const w0 = ws[k];
         const w1 = ws[k + 1];

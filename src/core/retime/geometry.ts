@@ -71,9 +71,10 @@ export class SegmentShape {
   /**
    * Where the ceiling's slope is +2·along or −2·adec: the roots in (0, 1) of sgn(C)·alat·Q ∓ 2a·C²,
    * that is of alat·Q − k·C² for k = ±2·along and k = ±2·adec (the sign of C folded into k's).
-   * With adec = along these are two polynomials, not four.
+   * With adec = along these are two polynomials, not four. `intervals`: [lo, hi] pairs, one
+   * after the other, that the roots are searched in (strictly inside each); default (0, 1).
    */
-  slopeRoots(alat: number, along: number, adec: number): number[] {
+  slopeRoots(alat: number, along: number, adec: number, intervals: readonly number[] = [0, 1]): number[] {
     const C2 = multiply(this.C, this.C);
     const ks = new Set<number>();
     if (along < Infinity) ks.add(2 * along).add(-2 * along);
@@ -81,16 +82,11 @@ export class SegmentShape {
     const Q = this.Q.map((c) => alat * c);
     const out: number[] = [];
     for (const k of ks) {
-      out.push(
-        ...rootsInInterval(
-          add(
-            Q,
-            C2.map((c) => -k * c),
-          ),
-          0,
-          1,
-        ),
+      const p = add(
+        Q,
+        C2.map((c) => -k * c),
       );
+      for (let j = 0; j + 1 < intervals.length; j += 2) out.push(...rootsInInterval(p, intervals[j], intervals[j + 1]));
     }
     return out;
   }

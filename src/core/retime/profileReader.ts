@@ -61,7 +61,11 @@ export class ProfileReader {
     const kind = spans.kind[k];
     const vmax2 = limits.vmax * limits.vmax;
     let u: number;
-    if (kind === TOP_SPEED) return vmax2;
+    if (kind === TOP_SPEED) {
+      // A stall on a straight stretch (|κ| = 0 either side, the tangent reversing): v = 0 there.
+      const c = curvatureAtSegment(this.data, this.at.segment, this.at.w);
+      return c === c ? vmax2 : 0;
+    }
     if (this.hasNodes(k)) u = this.nodeValueAt(k, this.at.w, 1);
     else if (kind === LATERAL) {
       const c = curvatureAtSegment(this.data, this.at.segment, this.at.w);

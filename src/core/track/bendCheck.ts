@@ -5,7 +5,7 @@
 
 import { curvatureAtSegment } from "../contour/derivatives.ts";
 import type { Segments } from "../spline/segments.ts";
-import { TRACK_MARGIN } from "./trackStats.ts";
+import { TRACK_MARGIN } from "./keys.ts";
 
 /** Samples per segment, at the middles of equal slices of its time. */
 const SAMPLES = 16;

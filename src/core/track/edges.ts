@@ -25,11 +25,14 @@ export interface TrackEdges {
  * @param width - the track's width w (> 0)
  * @param count - samples, at least 3 (default: one per w/4 of length, 256 … 20 000)
  * @param startS - the arc length of the first sample (default 0: t = 0)
+ * @returns the samples' arc lengths, the centre line, both edges and the signed curvature
+ * @throws RangeError on a width that is not a positive number or fewer than 3 samples
  */
 export function trackEdges(contour: Contour, width: number, count?: number, startS = 0): TrackEdges {
   const data = checkContour(contour);
   const L = data.arcLength.length;
-  if (!(width > 0) || !Number.isFinite(width)) throw new RangeError(`track width must be a number above 0, got ${width}`);
+  if (!(width > 0) || !Number.isFinite(width))
+    throw new RangeError(`track width must be a number above 0, got ${width}`);
   const N = count ?? Math.min(20_000, Math.max(256, Math.ceil((4 * L) / width)));
   if (!Number.isInteger(N) || N < 3) throw new RangeError(`edge samples must be an integer of at least 3, got ${N}`);
   const s = new Float64Array(N);

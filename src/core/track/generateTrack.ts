@@ -1,5 +1,5 @@
-// generateTrack: SPEC's draw for tracks. Attempt after attempt from the seed's one via-point
-// stream (drawTrack.ts's rule), the first that passes every condition of trackStats with SPEC's
+// generateTrack: the format's draw for tracks. Attempt after attempt from the seed's one via-point
+// stream (drawTrack.ts's rule), the first that passes every condition of trackStats with the format's
 // margin is kept; at most MAX_ATTEMPTS, then a sentence naming the condition that failed most.
 
 import { buildContour, type Contour } from "../contour/contour.ts";
@@ -13,18 +13,9 @@ import { checkSeed, resolveParams, type ContourParams } from "../params/params.t
 import { viaPointStream } from "../params/random.ts";
 import { show } from "../params/show.ts";
 import { drawTrackViaPoints } from "./drawTrack.ts";
-import {
-  checkTrackOptions,
-  measureTrack,
-  type TrackCondition,
-  type TrackOptions,
-  type TrackStats,
-} from "./trackStats.ts";
+import { checkTrackOptions, MAX_ATTEMPTS, TRACK_VIA_POINTS, type TrackOptions } from "./keys.ts";
+import { measureTrack, type TrackCondition, type TrackStats } from "./trackStats.ts";
 
-/** SPEC: at most this many draws. */
-export const MAX_ATTEMPTS = 1000;
-/** SPEC: n for a track. */
-export const TRACK_VIA_POINTS = { min: 3, max: 100 } as const;
 /** The start's stretch: the longest with |κ| at most this fraction of the loop's largest. */
 export const STRAIGHT_FRACTION = 0.25;
 /** Samples of the loop, evenly in arc length, for finding that stretch. */
@@ -40,7 +31,7 @@ export interface TrackStart {
   readonly dy: number;
 }
 
-/** SPEC's `track` object. */
+/** the format's `track` object. */
 export interface TrackInfo {
   readonly width: number;
   readonly gap: number;
@@ -50,6 +41,7 @@ export interface TrackInfo {
   readonly stats: TrackStats;
 }
 
+/** What generateTrack returns: a Generated loop and its `track` object. */
 export interface GeneratedTrack extends Generated {
   readonly track: TrackInfo;
 }
@@ -62,7 +54,13 @@ const WORDS: Record<TrackCondition, string> = {
   chord: "facing stretches came within the width plus the gap",
 };
 
-/** The middle of the longest stretch with |κ| ≤ STRAIGHT_FRACTION of its largest (s = 0 if none). */
+/**
+ * The start/finish pose: the middle of the longest stretch (1 024 samples evenly in arc length)
+ * with |κ| ≤ STRAIGHT_FRACTION of the largest, its heading as a unit vector (s = 0 if none).
+ * @param contour - the centre line
+ * @param maxCurvature - the loop's largest |κ| (contourStats' or trackStats')
+ * @returns the pose { t, s, x, y, dx, dy }, frozen
+ */
 export function trackStart(contour: Contour, maxCurvature: number): TrackStart {
   const data = checkContour(contour);
   const L = data.arcLength.length;
@@ -109,19 +107,25 @@ function checkTrackParams(p: ContourParams, width: number, gap: number): void {
 }
 
 /**
- * A track: the first of at most 1 000 draws of SPEC's track rule (docs/tracks.md) from the seed's
+ * A track: the first of at most 1 000 draws of the format's track rule (docs/tracks.md) from the seed's
  * via-point stream that is a valid track of width w with gap g (and |κ| ≤ kmax when given), with
- * SPEC's 1e-6 margin. Random points keep their own stream, as for any loop.
+ * the format's 1e-6 margin. Random points keep their own stream, as for any loop.
  * @param params - any subset of the parameters; n from 3 to 100
  * @param seed - 1 to 64 characters
  * @param options - { width: 0 < w ≤ 100 000, gap: 0 ≤ g ≤ 100 000 (default 0), kmax: 0 < kmax ≤ 1e6 (optional) }
+ * @param onAttempt - called with 1, 2, … as each attempt begins (a progress report; optional)
  * @returns the Generated with its `track`: width, gap, kmax, attempts, start pose and margins
- * @throws TypeError or RangeError on a bad value, before any attempt; RangeError with SPEC's sentence when no attempt is valid
+ * @throws TypeError or RangeError on a bad value, before any attempt; RangeError with the format's sentence when no attempt is valid
  * @example
  * const { contour, track } = generateTrack({ viaPointCount: 8 }, "misty-heron-42", { width: 20, gap: 10 });
  * track.attempts; // draws taken, e.g. 2
  */
-export function generateTrack(params: Partial<ContourParams>, seed: string, options: TrackOptions): GeneratedTrack {
+export function generateTrack(
+  params: Partial<ContourParams>,
+  seed: string,
+  options: TrackOptions,
+  onAttempt?: (attempt: number) => void,
+): GeneratedTrack {
   const { width, gap, kmax } = checkTrackOptions(options);
   const p = Object.freeze(resolveParams(params));
   checkSeed(seed);
@@ -129,7 +133,10 @@ export function generateTrack(params: Partial<ContourParams>, seed: string, opti
   const stream = viaPointStream(seed);
   const failures: Record<TrackCondition, number> = { speed: 0, curvature: 0, kmax: 0, simple: 0, chord: 0 };
   const keys = kmax === null ? { width, gap } : { width, gap, kmax };
+  if (onAttempt !== undefined && typeof onAttempt !== "function")
+    throw new TypeError(`onAttempt must be a function or absent, got ${show(onAttempt)}`);
   for (let attempt = 1; attempt <= MAX_ATTEMPTS; attempt++) {
+    onAttempt?.(attempt);
     const points = drawTrackViaPoints(p, 0.5 * (width + gap), stream);
     const bend = sampledBendFails(buildSegments(packViaPoints(points), p.stepSize), width, kmax);
     if (bend !== null) {

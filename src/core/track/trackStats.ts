@@ -1,4 +1,4 @@
-// SPEC.md's three validity conditions of a track, each as a margin: how far it is from failing,
+// docs/format.md's three validity conditions of a track, each as a margin: how far it is from failing,
 // relative, so that a condition holds when its margin is at least MARGIN (1e-6). Simplicity is
 // the exact crossing count (analysis/crossings.ts) being 0; a touch is a double normal of length
 // 0, so the chord condition refuses it. The curvature is contourStats' exact extreme.
@@ -6,18 +6,8 @@
 import type { Contour } from "../contour/contour.ts";
 import { checkContour } from "../contour/contourData.ts";
 import { contourStats } from "../analysis/stats.ts";
-import { show } from "../params/show.ts";
 import { shortestDoubleNormal } from "./chords.ts";
-
-/** SPEC's relative margin: anything closer to failing counts as failing. */
-export const TRACK_MARGIN = 1e-6;
-
-/** The track's keys: width w, gap g (default 0), an optional curvature cap. */
-export interface TrackOptions {
-  readonly width: number;
-  readonly gap?: number;
-  readonly kmax?: number;
-}
+import { checkTrackOptions, TRACK_MARGIN, type TrackOptions } from "./keys.ts";
 
 /** The conditions, in the order they are reported. */
 export type TrackCondition = "speed" | "curvature" | "kmax" | "simple" | "chord";
@@ -43,32 +33,8 @@ export interface TrackStats {
   readonly fails: TrackCondition | null;
 }
 
-const RANGES = { width: [0, 100_000], gap: [0, 100_000], kmax: [0, 1_000_000] } as const;
-
-/** Checks the track keys: a sentence naming the value and its range. */
-export function checkTrackOptions(options: unknown): { width: number; gap: number; kmax: number | null } {
-  if (typeof options !== "object" || options === null)
-    throw new TypeError(`track options must be an object { width, gap, kmax }, got ${show(options)}`);
-  const o = options as Record<string, unknown>;
-  const read = (name: "width" | "gap" | "kmax", fallback: number | null): number | null => {
-    const value = o[name];
-    if (value === undefined && fallback !== undefined && name !== "width") return fallback;
-    const [lo, hi] = RANGES[name];
-    const open = name === "gap" ? "0 ≤" : "0 <";
-    if (typeof value !== "number" || !Number.isFinite(value))
-      throw new TypeError(`track ${name} must be a number, ${open} ${name} ≤ ${hi}, got ${show(value)}`);
-    if (!(name === "gap" ? value >= lo : value > lo) || value > hi)
-      throw new RangeError(`track ${name} must be ${open} ${name} ≤ ${hi}, got ${show(value)}`);
-    return value;
-  };
-  const width = read("width", null) as number;
-  const gap = read("gap", 0) as number;
-  const kmax = read("kmax", null);
-  return { width, gap, kmax };
-}
-
 /**
- * How far the contour is from each of SPEC's track conditions at width w, gap g and cap kmax.
+ * How far the contour is from each of the format's track conditions at width w, gap g and cap kmax.
  * @param contour - any contour
  * @param options - { width, gap (default 0), kmax (optional) }
  * @returns the margins, frozen; `fails` names the first condition below 1e-6, or null

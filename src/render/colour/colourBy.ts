@@ -3,12 +3,15 @@
 // the colour range is one per contour, found once and cached, so that zooming or a new frame
 // never shifts the colours.
 
-import type { Contour } from "../../core/index.ts";
+import type { Contour, SpeedProfile } from "../../core/index.ts";
 import { contourSegments, wrapModulo } from "../../core/internal.ts";
-import { VIRIDIS_STOPS } from "./colourMap.ts";
+import { VIRIDIS_GRADIENT, VIRIDIS_STOP_COLOURS } from "./colourMap.ts";
 
-/** What colours the loop: nothing ("none"), its speed or its curvature (a perceptual map). */
-export type ColourBy = "none" | "speed" | "curvature";
+/**
+ * What colours the loop: nothing ("none"), its speed, its curvature, or the speed of its retimed
+ * lap ("retimed": the profile set by setRetimedProfile; |v| while the loop has none).
+ */
+export type ColourBy = "none" | "speed" | "curvature" | "retimed";
 export type ColourQuantity = Exclude<ColourBy, "none">;
 
 export const COLOUR_BY_CHOICES: readonly ColourBy[] = Object.freeze(["none", "speed", "curvature"]);
@@ -180,6 +183,42 @@ function computeRange(contour: Contour, by: ColourQuantity): ColourRange {
 }
 
 const ranges = new WeakMap<Contour, Partial<Record<ColourQuantity, ColourRange>>>();
+const retimed = new WeakMap<Contour, SpeedProfile>();
+const retimedRanges = new WeakMap<SpeedProfile, ColourRange>();
+
+/** The retimed lap that "retimed" colours `contour` by (null: none, coloured by |v|). */
+export function setRetimedProfile(contour: Contour, profile: SpeedProfile | null): void {
+  if (profile === null) retimed.delete(contour);
+  else retimed.set(contour, profile);
+}
+
+/** The retimed lap set for `contour`, or null. */
+export function retimedProfileOf(contour: Contour): SpeedProfile | null {
+  return retimed.get(contour) ?? null;
+}
+
+/** The retimed speed at t (the profile's v at the arc length reached at t). */
+export function retimedSpeedAt(contour: Contour, profile: SpeedProfile, t: number): number {
+  return profile.speedAt(contour.lengthAt(t));
+}
+
+/** min…max of a retimed lap's speed, from a dense scan in s (its extremes are where phases meet). */
+function retimedRange(profile: SpeedProfile): ColourRange {
+  let range = retimedRanges.get(profile);
+  if (range === undefined) {
+    let lo = Infinity,
+      hi = -Infinity;
+    const count = 4096;
+    for (let k = 0; k < count; k++) {
+      const v = profile.speedAt((k / count) * profile.length);
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+    range = Object.freeze({ min: lo, max: hi, clipped: false });
+    retimedRanges.set(profile, range);
+  }
+  return range;
+}
 
 /**
  * The range the colour map spans for `contour` coloured `by` speed (the actual min…max of |v|
@@ -187,6 +226,10 @@ const ranges = new WeakMap<Contour, Partial<Record<ColourQuantity, ColourRange>>
  * colour). Computed once per contour and cached: the app's legend and the painter share it.
  */
 export function colourRange(contour: Contour, by: ColourQuantity): ColourRange {
+  if (by === "retimed") {
+    const profile = retimed.get(contour);
+    return profile === undefined ? colourRange(contour, "speed") : retimedRange(profile);
+  }
   let entry = ranges.get(contour);
   if (entry === undefined) ranges.set(contour, (entry = {}));
   return (entry[by] ??= Object.freeze(computeRange(contour, by)));
@@ -216,14 +259,13 @@ export function formatValue(value: number): string {
   return text.startsWith("-") ? `−${text.slice(1)}` : text;
 }
 
-const STOP_COLOURS: readonly string[] = Object.freeze(VIRIDIS_STOPS.map((c) => `#${c.toString(16).padStart(6, "0")}`));
-/** The colour map as a CSS linear-gradient, left (low) to right (high): constant, so it can live in a stylesheet. */
-export const VIRIDIS_GRADIENT = `linear-gradient(to right, ${STOP_COLOURS.join(", ")})`;
+// The gradient lives with the colour map (a stylesheet needs it without colour-by's figures).
+export { VIRIDIS_GRADIENT } from "./colourMap.ts";
 
 export function colourLegend(range: ColourRange, by: ColourQuantity): ColourLegend {
   return {
     label: by,
-    unit: by === "speed" ? "units per time unit" : "1 / unit",
+    unit: by === "speed" ? "units per time unit" : by === "retimed" ? "units per second" : "1 / unit",
     min: formatValue(range.min),
     max: formatValue(range.max),
     clipped: range.clipped,
@@ -231,7 +273,7 @@ export function colourLegend(range: ColourRange, by: ColourQuantity): ColourLege
     ends: range.clipped
       ? [`≤ ${formatValue(range.min)}`, `≥ ${formatValue(range.max)}`]
       : [formatValue(range.min), formatValue(range.max)],
-    stops: STOP_COLOURS,
+    stops: VIRIDIS_STOP_COLOURS,
     gradient: VIRIDIS_GRADIENT,
   };
 }

@@ -3,11 +3,9 @@
 // 18 of matplotlib's 256 entries (every 15th, both ends included) linearly interpolated stay within
 // 5/255 of the full table, which no eye tells apart on a thin line.
 
-/** sRGB stops, 0xRRGGBB, at u = k / 17 (matplotlib's _viridis_data rows 0, 15, …, 255, rounded). */
-export const VIRIDIS_STOPS: readonly number[] = Object.freeze([
-  0x440154, 0x481769, 0x472a7a, 0x433d84, 0x3d4e8a, 0x355e8d, 0x2e6d8e, 0x297b8e, 0x23898e, 0x1f978b, 0x21a585,
-  0x2eb37c, 0x46c06f, 0x65cb5e, 0x89d548, 0xb0dd2f, 0xd8e219, 0xfde725,
-]);
+import { VIRIDIS_STOPS } from "./gradient.ts";
+
+export { VIRIDIS_GRADIENT, VIRIDIS_STOP_COLOURS, VIRIDIS_STOPS } from "./gradient.ts";
 
 const LAST = VIRIDIS_STOPS.length - 1;
 

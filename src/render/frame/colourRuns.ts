@@ -4,12 +4,20 @@
 // one path per colour, as colourSegments does, never one stroke per sample. Computed once per
 // polyline (a scene's polyline is one zoom level of one contour) and cached with it.
 
+import type { SpeedProfile } from "../../core/index.ts";
 import { contourSegments } from "../../core/internal.ts";
-import { colourRange, quantityAt, type ColourQuantity, type ColourRange } from "../colour/colourBy.ts";
+import {
+  colourRange,
+  quantityAt,
+  retimedProfileOf,
+  retimedSpeedAt,
+  type ColourQuantity,
+  type ColourRange,
+} from "../colour/colourBy.ts";
 import { BUCKET_COLOURS, COLOUR_BUCKETS, bucketOf } from "../colour/colourMap.ts";
 import type { Scene, ScenePolyline } from "../scene/scene.ts";
 import { tracePolyline, type DirtyBox } from "./polylinePath.ts";
-import type { Surface } from "./layer.ts";
+import type { ColourStroke, Surface } from "./layer.ts";
 
 export interface ColourRuns {
   readonly range: ColourRange;
@@ -20,18 +28,24 @@ export interface ColourRuns {
   /** First and last polyline point of each run. */
   readonly runFrom: Int32Array;
   readonly runTo: Int32Array;
+  /** The retimed lap the runs were coloured by ("retimed"), else null. */
+  readonly profile: SpeedProfile | null;
 }
 
 function buildRuns(scene: Scene, line: ScenePolyline, by: ColourQuantity): ColourRuns {
   const range = colourRange(scene.contour, by);
   const { coef, count: n, stepSize: T } = contourSegments(scene.contour);
+  const profile = by === "retimed" ? retimedProfileOf(scene.contour) : null;
+  const own = by === "retimed" ? "speed" : by;
+  const valueAt = (t: number) =>
+    profile !== null ? retimedSpeedAt(scene.contour, profile, t) : quantityAt(coef, n, T, t, own);
   const pieces = Math.max(0, line.count - 1);
   const pieceBucket = new Uint8Array(pieces);
   const perBucket = new Int32Array(COLOUR_BUCKETS + 1);
-  let before = quantityAt(coef, n, T, line.t[0], by);
+  let before = valueAt(line.t[0]);
   let runs = 0;
   for (let k = 0; k < pieces; k++) {
-    const after = quantityAt(coef, n, T, line.t[k + 1], by);
+    const after = valueAt(line.t[k + 1]);
     // A stall (NaN curvature) at one end: the other end's value.
     const mean = Number.isNaN(before) ? after : Number.isNaN(after) ? before : 0.5 * (before + after);
     const b = bucketOf(mean, range.min, range.max);
@@ -56,7 +70,7 @@ function buildRuns(scene: Scene, line: ScenePolyline, by: ColourQuantity): Colou
     runTo[r] = end;
     k = end;
   }
-  return { range, pieceBucket, bucketStart, runFrom, runTo };
+  return { range, pieceBucket, bucketStart, runFrom, runTo, profile };
 }
 
 const cache = new WeakMap<ScenePolyline, Partial<Record<ColourQuantity, ColourRuns>>>();
@@ -65,7 +79,10 @@ const cache = new WeakMap<ScenePolyline, Partial<Record<ColourQuantity, ColourRu
 export function colourRuns(scene: Scene, line: ScenePolyline, by: ColourQuantity): ColourRuns {
   let entry = cache.get(line);
   if (entry === undefined) cache.set(line, (entry = {}));
-  return (entry[by] ??= buildRuns(scene, line, by));
+  const runs = entry[by];
+  // Retimed colours follow the profile set for the contour: another profile, new runs.
+  if (runs !== undefined && (by !== "retimed" || runs.profile === retimedProfileOf(scene.contour))) return runs;
+  return (entry[by] = buildRuns(scene, line, by));
 }
 
 /** The colour of the piece leaving point `index` (the last piece's at the end). */
@@ -116,3 +133,6 @@ export function strokeColoured(
     ctx.stroke();
   }
 }
+
+/** Colour-by's painter step (layer.ts's Surface.colour): the painter draws plain without it. */
+export const COLOUR_STEPS: ColourStroke = { stroke: strokeColoured, at: colourAtIndex };

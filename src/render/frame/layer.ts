@@ -1,7 +1,9 @@
 // Canvas set-up: an offscreen bitmap for a cached part of the picture, and the 2D contexts of
 // the three stacked canvases the app and the widget draw on.
 
-import type { DeviceTransform } from "./polylinePath.ts";
+import type { ColourQuantity } from "../colour/colourBy.ts";
+import type { Scene, ScenePolyline } from "../scene/scene.ts";
+import type { DeviceTransform, DirtyBox } from "./polylinePath.ts";
 
 export type Ctx2D = CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
 
@@ -67,4 +69,22 @@ export interface Surface {
   readonly dpr: number;
   /** World to device pixels. */
   readonly toDevice: DeviceTransform;
+  /** How the curve is drawn coloured by a quantity (colourRuns.ts); absent: drawn plain. */
+  readonly colour?: ColourStroke | undefined;
+}
+
+/** Colour-by's strokes (colourRuns.ts's COLOUR_STEPS): a painter step a widget loads when used. */
+export interface ColourStroke {
+  /** Points from..to, one stroke per colour; `box` grows to cover them. */
+  stroke(
+    s: Surface,
+    scene: Scene,
+    line: ScenePolyline,
+    from: number,
+    to: number,
+    by: ColourQuantity,
+    box?: DirtyBox,
+  ): void;
+  /** The colour of the piece leaving point `index`. */
+  at(scene: Scene, line: ScenePolyline, by: ColourQuantity, index: number): string;
 }

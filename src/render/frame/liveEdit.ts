@@ -125,3 +125,11 @@ export function drawLiveParts(
     growBox(box, a * (point.x + vx * k) + e, d * (point.y + vy * k) + f, 60 * dpr);
   }
 }
+
+/** Edit mode's painter step (painter.ts's PainterSteps): the handles and a drag's live and still parts. */
+export const EDIT_STEPS = {
+  handles: drawHandles,
+  liveParts: drawLiveParts,
+  stillViaPoints: drawStillViaPoints,
+  strokeStill,
+} as const;

@@ -2,7 +2,6 @@
 // numbers, and the random points. Each kind of mark is one path, filled or stroked once, in the
 // style the view's density allows (markStyle.ts: thinned when crowded).
 
-import { strokeColoured } from "./colourRuns.ts";
 import type { Surface } from "./layer.ts";
 import type { DisplayOptions } from "../scene/options.ts";
 import { FULL_MARKS, type MarkStyle } from "./markStyle.ts";
@@ -47,8 +46,8 @@ export function strokeRange(
   ctx.lineWidth = line.count > DENSE_POINTS ? 1 : options.lineWidth * s.dpr;
   ctx.lineJoin = "round";
   ctx.lineCap = "round";
-  if (options.colourBy !== "none") {
-    strokeColoured(s, scene, line, from, to, options.colourBy, box);
+  if (options.colourBy !== "none" && s.colour !== undefined) {
+    s.colour.stroke(s, scene, line, from, to, options.colourBy, box);
     return;
   }
   if (!options.colourSegments) {

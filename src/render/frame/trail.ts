@@ -4,7 +4,6 @@
 import type { DisplayOptions } from "../scene/options.ts";
 import { indexAtTime, type Scene, type ScenePolyline } from "../scene/scene.ts";
 import type { Theme } from "../colour/theme.ts";
-import { colourAtIndex, strokeColoured } from "./colourRuns.ts";
 import type { Surface } from "./layer.ts";
 import { tracePolyline, type DeviceTransform, type DirtyBox } from "./polylinePath.ts";
 
@@ -33,11 +32,13 @@ export function drawTrail(
   ctx.lineCap = "round";
   ctx.lineJoin = "round";
   ctx.strokeStyle = theme.trail;
-  const by = options.colourBy;
+  // Coloured only with colour-by's strokes (a widget loads them with the feature).
+  const by = surface.colour === undefined ? "none" : options.colourBy;
+  const colour = surface.colour;
   // Plain: added to the chunk's path. Coloured: stroked at once, a stroke per colour there.
   const piece = (from: number, to: number) => {
     if (by === "none") tracePolyline(ctx, line.xy, from, to, toDevice, width, height, box);
-    else strokeColoured(surface, scene, line, from, to, by, box);
+    else colour?.stroke(surface, scene, line, from, to, by, box);
   };
   const current = indexAtTime(line, t);
   for (let age = TRAIL_CHUNKS - 1; age >= 0; age--) {
@@ -62,7 +63,7 @@ export function drawTrail(
     if (age === 0) {
       piece(from, current);
       if (by !== "none") {
-        ctx.strokeStyle = colourAtIndex(scene, line, by, current);
+        ctx.strokeStyle = colour?.at(scene, line, by, current) ?? theme.trail;
         ctx.beginPath();
       }
       if (current === from || by !== "none")

@@ -2,19 +2,38 @@
 // WebCodecs chunks in order (each waits for the muxer to take the one before), writing the
 // file's duration itself and the loop's link in its title and comment tags (WebM Tags, MP4
 // udta/ilst ©nam and ©cmt) so that any player or ffprobe shows it and fromFile reads it back.
+// A loop no link can hold carries its JSON: a WebM as an attached file (Matroska Attachments,
+// application/json), which is made for files of any size, with a comment saying so; an MP4
+// in its comment.
 
 import {
+  AttachedFile,
   BufferTarget,
   EncodedPacket,
   EncodedVideoPacketSource,
   Mp4OutputFormat,
   Output,
   WebMOutputFormat,
+  type MetadataTags,
   type VideoCodec as MuxerCodec,
 } from "mediabunny";
 import type { ChunkTarget } from "./videoEncoding.ts";
 
 export type { MuxerCodec };
+
+/** The name of a WebM's attached JSON. */
+export const ATTACHED_JSON_NAME = "quintic-loop.json";
+
+/** The tags (and attachment) a recording carries for `comment`: a share link, or a loop's JSON. */
+export function recordingTags(container: "webm" | "mp4", comment: string): MetadataTags {
+  if (!comment.startsWith("{")) return { title: comment, comment };
+  // The title stays a title.
+  if (container === "mp4") return { title: "Quintic loop (its JSON is in the comment)", comment };
+  const note = `Quintic loop (its JSON is the attached file ${ATTACHED_JSON_NAME})`;
+  const json = new AttachedFile(new TextEncoder().encode(comment), "application/json", ATTACHED_JSON_NAME, "the loop");
+  // Matroska's FileUID: any number but 0, unique in the file.
+  return { title: note, comment: note, raw: { "1": json } };
+}
 
 export class PacketMuxer implements ChunkTarget {
   private readonly output: Output<WebMOutputFormat | Mp4OutputFormat, BufferTarget>;
@@ -32,9 +51,7 @@ export class PacketMuxer implements ChunkTarget {
     this.output = new Output({ format, target: new BufferTarget() });
     this.source = new EncodedVideoPacketSource(codec);
     this.output.addVideoTrack(this.source, { frameRate: fps });
-    // A loop no link can hold carries its JSON: in the comment only, the title stays a title.
-    const title = comment?.startsWith("{") ? "Quintic loop (its JSON is in the comment)" : comment;
-    if (comment !== undefined) this.output.setMetadataTags({ title, comment });
+    if (comment !== undefined) this.output.setMetadataTags(recordingTags(container, comment));
   }
 
   /** Resolves when the muxer takes packets. */

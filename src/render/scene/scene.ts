@@ -11,6 +11,7 @@ import {
   type Polyline,
 } from "../../core/index.ts";
 import { changedSegments, reflatten } from "./reflatten.ts";
+import type { SceneTrack } from "./trackScene.ts";
 
 export interface ScenePolyline extends Polyline {
   /** The tolerance (world units) it was flattened to. */
@@ -34,6 +35,8 @@ export interface Scene {
   polyline(tolerance: number): ScenePolyline;
   /** The polylines flattened so far, by tolerance exponent: what the next scene of an edit starts from. */
   polylines(): ReadonlyMap<number, ScenePolyline>;
+  /** The loop as a track (trackScene.ts's prepareTrack): its edges and start/finish line are drawn too. */
+  readonly track?: SceneTrack | null;
 }
 
 /** The exponent of the power-of-two tolerance a scene flattens `tolerance` to. */
@@ -111,9 +114,14 @@ function meanAcceleration(contour: Contour): number {
  * polylines of this very loop flattened elsewhere (scenePolyline in the generator worker); a
  * tolerance none of them has exactly is then served by a seed up to four times finer or two
  * times coarser (within the "never coarser than twice" promise) rather than by flattening the
- * whole loop on the page's thread.
+ * whole loop on the page's thread. `track`: the loop's edges and start pose (prepareTrack), or none.
  */
-export function prepareScene(generated: Generated, previous?: Scene, seeds: readonly ScenePolyline[] = []): Scene {
+export function prepareScene(
+  generated: Generated,
+  previous?: Scene,
+  seeds: readonly ScenePolyline[] = [],
+  track: SceneTrack | null = null,
+): Scene {
   const { contour } = generated;
   const cache = new Map<number, ScenePolyline>();
   const seeded = new Map<number, ScenePolyline>();
@@ -183,6 +191,7 @@ export function prepareScene(generated: Generated, previous?: Scene, seeds: read
     },
     polyline,
     polylines: () => cache,
+    track,
   };
 }
 

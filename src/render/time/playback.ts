@@ -3,7 +3,7 @@
 // (step). A lap takes LAP_SECONDS / speed whatever the contour, so a new contour keeps the
 // point's phase of the lap, not its t.
 
-import type { Contour } from "../../core/index.ts";
+import type { Contour, SpeedProfile } from "../../core/index.ts";
 import { SPEED_RANGE, advanceTime, wrapTime, type Pacing } from "./pacing.ts";
 
 /** The longest step one frame may take (s): a slow frame or a stalled tab must not make the point jump. */
@@ -13,6 +13,8 @@ export class Playback {
   /** Laps per LAP_SECONDS. */
   speed: number = SPEED_RANGE.default;
   pacing: Pacing = "time";
+  /** The retimed lap that "retimed" pacing follows (of the contour shown); null: paced as "time". */
+  profile: SpeedProfile | null = null;
   private time = 0;
   private moving: boolean;
   /** requestAnimationFrame time of the last tick while playing; null: the next tick only starts the clock. */
@@ -49,7 +51,9 @@ export class Playback {
 
   /** Advances exactly `dt` seconds of playback, playing or not (a video frame: step(1 / fps)). */
   step(dt: number): number {
-    if (this.current !== null) this.time = advanceTime(this.current, this.time, dt, this.speed, this.pacing);
+    if (this.current !== null) {
+      this.time = advanceTime(this.current, this.time, dt, this.speed, this.pacing, this.profile);
+    }
     return this.time;
   }
 

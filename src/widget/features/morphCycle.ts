@@ -6,10 +6,22 @@
 // built on the page's thread (the widget has no worker): above MAX_MORPH_VIA_POINTS a frame
 // would hold the page too long, and the mode stays off, with a warning.
 
-import { drawViaPoints, generate, interpolateViaPoints, toQuery, type Generated } from "../core/index.ts";
-import { morphSeedAt, planMorph, smootherstep, type MorphPlan } from "../core/internal.ts";
-import { MAX_FRAME_STEP } from "../render/index.ts";
-import type { WidgetConfig } from "./attributes.ts";
+import {
+  drawViaPoints,
+  generate,
+  interpolateViaPoints,
+  toQuery,
+  type ContourParams,
+  type Generated,
+} from "../../core/index.ts";
+import { morphSeedAt, planMorph, smootherstep, type MorphPlan } from "../../core/internal.ts";
+import { MAX_FRAME_STEP } from "../../render/index.ts";
+
+/** What a cycle needs of the widget's configuration (attributes.ts's WidgetConfig has it). */
+export interface MorphConfig {
+  readonly params: ContourParams;
+  readonly seed: string;
+}
 
 /** About 15 ms a frame to build and flatten (0.45 ms at n = 5, 6 ms at n = 100). */
 export const MAX_MORPH_VIA_POINTS = 200;
@@ -35,7 +47,7 @@ interface Leg {
 
 export class MorphCycle {
   private seconds: number | null = null;
-  private config: WidgetConfig | null = null;
+  private config: MorphConfig | null = null;
   /** The loop the current leg starts from (the attributes' loop, then each target reached). */
   private from: Generated | null = null;
   private leg: Leg | null = null;
@@ -51,7 +63,7 @@ export class MorphCycle {
    * The attributes' loop and morph time, after each update: a new loop or a new time starts the
    * cycle again from that loop (the same loop and time leave a cycle under way alone).
    */
-  configure(seconds: number | null, config: WidgetConfig, generated: Generated, changed: boolean): void {
+  configure(seconds: number | null, config: MorphConfig, generated: Generated, changed: boolean): void {
     const same = !changed && seconds === this.seconds && this.config !== null;
     this.config = config;
     if (same) return;

@@ -4,9 +4,16 @@
 // progress with Cancel (Escape cancels too). The recorder and its encoders load on the first
 // recording, so a page that never records does not download them.
 
-import { saveBlob } from "../render/file/download.ts";
-import { fitView, type DisplayOptions, type Pacing, type Scene, type Theme, type Viewport } from "../render/index.ts";
-import type { RecordRequest } from "../render/record/request.ts";
+import { saveBlob } from "../../render/file/download.ts";
+import {
+  fitView,
+  type DisplayOptions,
+  type Pacing,
+  type Scene,
+  type Theme,
+  type Viewport,
+} from "../../render/index.ts";
+import type { RecordRequest } from "../../render/record/request.ts";
 
 /** The loop as the widget shows it now: what a recording is made from. */
 export interface WidgetLap {
@@ -17,6 +24,8 @@ export interface WidgetLap {
   theme: Theme;
   speed: number;
   pacing: Pacing;
+  /** The address the file's link starts from ("Open in app"'s, issue 20); absent: the query alone. */
+  linkBase?: string;
 }
 
 /** A recording's width at most (device px): a large widget on a dense screen stays 720p-ish. */
@@ -163,7 +172,7 @@ export class RecordLapControl {
     this.close.focus();
     this.announce.textContent = `Recording ${name}`;
     const request = widgetRecordRequest(lap);
-    import("../render/record/recorder.ts")
+    import("../../render/record/recorder.ts")
       .then(({ recordLap }) =>
         recordLap(
           request,

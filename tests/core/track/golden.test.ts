@@ -2,13 +2,13 @@
 // must give the same attempt, the same via points and random points to the bit, and the same start.
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { generateTrack } from "../../../src/core/index.ts";
+import { generateTrack, type ContourParams, type TrackOptions } from "../../../src/core/index.ts";
 import { TRACK_CASES } from "../../golden/trackCases.ts";
 import { trackRecord } from "../../golden/trackRecord.ts";
 
 const golden = JSON.parse(readFileSync(new URL("../../golden/tracks-v1.json", import.meta.url), "utf8")) as {
   formatVersion: number;
-  cases: { seed: string; params: object; options: object; track: unknown }[];
+  cases: { seed: string; params: Partial<ContourParams>; options: TrackOptions; track: unknown }[];
 };
 
 describe("tracks of format v1", () => {

@@ -1,7 +1,7 @@
 // src/render/time/pacing.ts: how far the tracing point moves in dt seconds, by time or by length.
 
 import { describe, expect, it } from "vitest";
-import { generate } from "../../../src/core/index.ts";
+import { generate, retime } from "../../../src/core/index.ts";
 import { LAP_SECONDS, advanceTime, wrapTime } from "../../../src/render/index.ts";
 
 const { contour } = generate({ viaPointCount: 6, stepSize: 3 }, "pacing-loop-5");
@@ -72,5 +72,48 @@ describe("wrapTime", () => {
     expect(wrapTime(-1, 10)).toBeCloseTo(9, 12);
     expect(wrapTime(10, 10)).toBe(0);
     expect(wrapTime(0, 10)).toBe(0);
+  });
+});
+
+describe("advanceTime, retimed", () => {
+  const profile = retime(contour, { vmax: 2, alat: 0.5, along: 0.3 });
+  /** Retimed time from s = 0 to the point at t. */
+  const tau = (t: number) => profile.timeAt(contour.lengthAt(t));
+
+  it("moves the point by dt · speed / LAP_SECONDS of the retimed lap's time, wherever it is", () => {
+    const dt = 1 / 60;
+    const expected = ((dt * 1.5) / LAP_SECONDS) * profile.lapTime;
+    let t = 0.3;
+    for (let k = 0; k < 300; k++) {
+      const next = advanceTime(contour, t, dt, 1.5, "retimed", profile);
+      const step = wrapTime(tau(next) - tau(t), profile.lapTime);
+      expect(Math.abs(step - expected)).toBeLessThan(1e-6 * profile.lapTime);
+      t = next;
+    }
+  });
+
+  it("goes slow where the retimed speed is low and fast where it is high", () => {
+    // Equal retimed-time steps cover arc length in proportion to the retimed speed (to first
+    // order: a step of Δτ ≈ 0.024 s at |a| ≤ 0.5 and v ≈ 1 is off by at most a few 1e-3).
+    const dt = 1e-4;
+    let slow = Infinity,
+      fast = 0;
+    for (let k = 0; k < 50; k++) {
+      const t = (k / 50) * period;
+      const ds = forward(t, advanceTime(contour, t, dt, 1, "retimed", profile));
+      const v = profile.speedAt(contour.lengthAt(t));
+      const expected = v * (dt / LAP_SECONDS) * profile.lapTime;
+      expect(Math.abs(ds - expected)).toBeLessThan(1e-2 * expected + 2e-9 * length);
+      slow = Math.min(slow, ds);
+      fast = Math.max(fast, ds);
+    }
+    expect(fast).toBeGreaterThan(1.5 * slow);
+  });
+
+  it("without a profile (or one of another loop) it moves as by time", () => {
+    const t = 4.25;
+    expect(advanceTime(contour, t, 0.5, 1, "retimed")).toBe(advanceTime(contour, t, 0.5, 1, "time"));
+    const other = retime(generate({ viaPointCount: 4 }, "another-loop").contour, { vmax: 1 });
+    expect(advanceTime(contour, t, 0.5, 1, "retimed", other)).toBe(advanceTime(contour, t, 0.5, 1, "time"));
   });
 });

@@ -2,11 +2,11 @@
 // (morphCycle.ts has no DOM): it reaches each seed's exact loop, in the order its seed gives.
 
 import { describe, expect, it } from "vitest";
-import { generate, toJSON, toQuery, type Generated } from "../../src/core/index.ts";
-import { morphSeedAt } from "../../src/core/internal.ts";
-import { readAttributes } from "../../src/widget/attributes.ts";
-import { MAX_MORPH_VIA_POINTS, MorphCycle } from "../../src/widget/morphCycle.ts";
-import { expectC2 } from "../support/contourChecks.ts";
+import { generate, toJSON, toQuery, type Generated } from "../../../src/core/index.ts";
+import { morphSeedAt } from "../../../src/core/internal.ts";
+import { readAttributes } from "../../../src/widget/attributes.ts";
+import { MAX_MORPH_VIA_POINTS, MorphCycle } from "../../../src/widget/features/morphCycle.ts";
+import { expectC2 } from "../../support/contourChecks.ts";
 
 const read = (attributes: Record<string, string>) =>
   readAttributes(
