@@ -9,7 +9,7 @@
 import { mkdir, writeFile } from "node:fs/promises";
 import { join } from "node:path";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
-import { generate, parseQuery, toJSON, toQuery } from "../../src/core/index.ts";
+import { generate, generateTrack, parseQuery, toJSON, toQuery } from "../../src/core/index.ts";
 import { ROOT } from "../browser/support/server.ts";
 import { launchChromiumEngine } from "./support/chromium.ts";
 import { ENGINE_NAMES, within, type Engine, type EngineName } from "./support/engine.ts";
@@ -51,8 +51,14 @@ interface Expected {
 const expected = new Map<string, Expected>();
 for (const { query } of ENGINE_QUERIES) {
   const parsed = parseQuery(query);
-  const json = toJSON(generate(parsed.params, parsed.seed!, parsed.viaPoints));
-  expected.set(query, { json, hash: hashText(json), query: toQuery(parsed.params, parsed.seed!, parsed.viaPoints) });
+  // A track's query: the track rule's draw, its JSON with the track object (docs/tracks.md).
+  const generated =
+    parsed.track === null
+      ? generate(parsed.params, parsed.seed!, parsed.viaPoints)
+      : generateTrack(parsed.params, parsed.seed!, parsed.track);
+  const json = toJSON(generated);
+  const canonical = toQuery(parsed.params, parsed.seed!, parsed.viaPoints, { track: parsed.track });
+  expected.set(query, { json, hash: hashText(json), query: canonical });
 }
 
 const cells = new Map<string, Cell>();

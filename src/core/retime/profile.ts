@@ -10,6 +10,7 @@ import { wrapModulo } from "../math/wrap.ts";
 import { show } from "../params/show.ts";
 import { boxSpans } from "./boxPasses.ts";
 import { ellipseSpans } from "./ellipsePasses.ts";
+import { SegmentShape } from "./geometry.ts";
 import { checkRetimeLimits, givenLimits, type CheckedLimits, type RetimeLimits } from "./limits.ts";
 import { ProfileReader } from "./profileReader.ts";
 import { PHASE_KINDS, spanAt, spanAtTime, type PhaseKind, type Spans } from "./spans.ts";
@@ -85,7 +86,29 @@ export function buildSpans(data: ContourData, limits: CheckedLimits): Spans {
       "this loop has length 0 (every via point is the same point at rest): it has no retimed lap; move a via point or give it a velocity",
     );
   }
-  return limits.grip === "ellipse" ? ellipseSpans(data, limits) : boxSpans(data, limits);
+  if (limits.grip === "ellipse") {
+    const stall = firstStall(data);
+    // The ellipse's passes are not yet right where the loop stops (a cusp): refuse rather than
+    // give a wrong lap. The box passes handle stalls.
+    if (stall !== null) {
+      throw new RangeError(
+        `grip=ellipse cannot retime a loop that stops (its speed is 0 at t = ${show(stall)}): use grip=box, or give the via points a velocity`,
+      );
+    }
+    return ellipseSpans(data, limits);
+  }
+  return boxSpans(data, limits);
+}
+
+/** The time of the loop's first stall (speed 0), or null when it never stops. */
+function firstStall(data: ContourData): number | null {
+  const shape = new SegmentShape();
+  for (let i = 0; i < data.count; i++) {
+    shape.load(data, i);
+    const stalls = shape.stalls();
+    if (stalls.length > 0) return (i + Math.min(...stalls)) * data.stepSize;
+  }
+  return null;
 }
 
 /**
