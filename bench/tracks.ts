@@ -62,7 +62,8 @@ for (const n of [3, 4, 6, 8, 12, 20, 40]) {
   const row: Record<string, string> = {};
   for (const w of [5, 20, 50, 100]) {
     const r = run(n, w, 10, GRID_SEEDS);
-    row[`w = ${w}`] = `${(100 * r.first).toFixed(0)}% (${quantile(r.attempts.length ? r.attempts : [NaN], 0.5)})`;
+    const median = r.attempts.length > 0 ? String(quantile(r.attempts, 0.5)) : "no track";
+    row[`w = ${w}`] = `${(100 * r.first).toFixed(0)}% (${median})`;
   }
   grid[`n = ${n}`] = row;
 }
@@ -75,6 +76,7 @@ for (const [n, w, g] of [
   [100, 20, 10],
   [100, 100, 100],
   [40, 200, 200],
+  [100, 5, 300],
 ]) {
   const t0 = performance.now();
   let outcome = "track";

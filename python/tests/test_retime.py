@@ -23,7 +23,12 @@ def contour_of(case):
     return generate({SNAKE[k]: v for k, v in case["params"].items()}, case["seed"]).contour
 
 
-@pytest.mark.parametrize("case", CASES, ids=[f"{c['seed']}-{'-'.join(map(str, c['limits'].values()))}" for c in CASES])
+def case_id(c):
+    params = "-".join(f"{k}{v}" for k, v in c["params"].items())
+    return "-".join([c["seed"], *([params] if params else []), *map(str, c["limits"].values())])
+
+
+@pytest.mark.parametrize("case", CASES, ids=[case_id(c) for c in CASES])
 def test_lap_time_and_phases_are_the_javascript_cores(case):
     profile = retime(contour_of(case), case["limits"])
     assert profile.lap_time == case["lapTime"]
@@ -34,7 +39,11 @@ def test_lap_time_and_phases_are_the_javascript_cores(case):
 def test_the_fixtures_hold_every_phase_kind():
     kinds = {p[0] for c in CASES for p in c["phases"]}
     assert kinds == {"topSpeed", "lateral", "throttle", "braking"}
-    assert len(CASES) == 23
+    assert len(CASES) == 30
+    # Loops that stall (velThresh 0 or accThresh 0) with a lateral limit, with and without cones.
+    stalling = [c for c in CASES if c["params"].get("velThresh") == 0 or c["params"].get("accThresh") == 0]
+    assert len([c for c in stalling if "alat" in c["limits"]]) == 10
+    assert any("alat" in c["limits"] and "along" not in c["limits"] for c in stalling)
 
 
 @settings(max_examples=8, deadline=None)

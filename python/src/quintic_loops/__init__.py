@@ -15,6 +15,7 @@ from .generate import FORMAT_VERSION, Generated, draw_via_points, evenly_spaced_
 from .files import ParsedFile, from_file
 from .stats import ContourStats, Extreme, contour_stats
 from .retime import Phase, SpeedProfile, retime
+from .track import GeneratedTrack, TrackEdges, TrackInfo, TrackStart, TrackStats, generate_track, track_edges, track_start, track_stats
 from .retime_limits import RETIME_KEYS, check_retime_limits, given_limits
 from .params import DEFAULT_PARAMS, LIMITS, ORDERED_PAIRS, PARAM_SPEC, PARAM_SPECS, ParamSpec, check_seed, describe_range, resolve_params, seed_problem
 
@@ -52,6 +53,15 @@ __all__ = [
     "from_file",
     "from_json",
     "generate",
+    "generate_track",
+    "track_edges",
+    "track_start",
+    "track_stats",
+    "GeneratedTrack",
+    "TrackEdges",
+    "TrackInfo",
+    "TrackStart",
+    "TrackStats",
     "given_limits",
     "parse_query",
     "random_points",

@@ -202,12 +202,43 @@ def _lateral_rate(shape: _Shape, alat: float, w: float) -> float:
     return math.sqrt(abs(shape.cross(w)) / (alat * math.sqrt(S)))
 
 
+#: A span's panels at most; a tail within NOISE_FACTOR times the samples' rounding bound is noise.
+MAX_PANELS = 4096
+NOISE_FACTOR = 4
+
+
+def _js_max(a: float, b: float) -> float:
+    """Math.max(a, b): NaN when either is NaN."""
+    if a != a or b != b:
+        return math.nan
+    return a if a >= b else b
+
+
+def _rate_noise(shape: _Shape, abs_: tuple[list[float], list[float], list[float], list[float]], w: float) -> float:
+    """lateralPanels.ts's rateNoise: a bound on the relative rounding error of the lateral rate at w."""
+    ax1 = _horner(abs_[0], 4, w)
+    ay1 = _horner(abs_[1], 4, w)
+    ax2 = _horner(abs_[2], 3, w)
+    ay2 = _horner(abs_[3], 3, w)
+    S = shape.speed_squared(w)
+    C = abs(shape.cross(w))
+    dS = 8 * EPSILON * 2 * (ax1 * ax1 + ay1 * ay1)
+    dC = 8 * EPSILON * 2 * (ax1 * ay2 + ay1 * ax2)
+    s_noise = dS / S  # S > 0: w is not a stall
+    c_noise = dC / C if C > 0 else INF
+    return _js_max(0.5 * c_noise + 0.25 * s_noise, 0.5 * s_noise)
+
+
 def _lateral_time(shape: _Shape, alat: float, w0: float, w1: float) -> float:
     """lateralPanels.ts's buildLateralPanels from t0 = 0: the time of a lateral span."""
     t = 0.0
+    abs_ = tuple([abs(v) for v in c] for c in (shape.x1, shape.y1, shape.x2, shape.y2))
+    panels = 0
     stack: list[tuple[float, float, int]] = [(w0, w1, 0)]
     while stack:
         a, b, depth = stack.pop()
+        noise = 0.0
+        stalled = True
         t_values = [0.0] * (N + 1)
         s_values = [0.0] * (N + 1)
         for k in range(N + 1):
@@ -215,15 +246,28 @@ def _lateral_time(shape: _Shape, alat: float, w0: float, w1: float) -> float:
             t_values[k] = _lateral_rate(shape, alat, w)
             S = shape.speed_squared(w)
             s_values[k] = math.sqrt(S) if S > 0 else 0.0
+            if not shape.is_stall(w):
+                noise = _js_max(noise, _rate_noise(shape, abs_, w))
+                stalled = False
         t_series = _cheb_coefficients(t_values)
         s_series = _cheb_coefficients(s_values)
         m = 0.5 * (a + b)
         tail = max(_cheb_tail(t_series), _cheb_tail(s_series))
-        resolved = tail <= 1e-12 or (depth >= 10 and tail <= 1e-9) or b - a <= 6e-8 * (w1 - w0)
-        if depth < 40 and m > a and m < b and not resolved:
+        at_stall = shape.is_stall(a) or shape.is_stall(b)
+        # Away from a stall, a tail at the samples' rounding noise is all that can be resolved; a
+        # panel stalled throughout takes no time; only a panel ending at a stall meets the width floor.
+        resolved = (
+            stalled
+            or tail <= 1e-12
+            or (depth >= 10 and tail <= 1e-9)
+            or (b - a <= 6e-8 * (w1 - w0) if at_stall else tail <= NOISE_FACTOR * noise)
+        )
+        room = panels + len(stack) + 2 <= MAX_PANELS
+        if depth < 40 and m > a and m < b and not resolved and room:
             stack.append((m, b, depth + 1))
             stack.append((a, m, depth + 1))
             continue
+        panels += 1
         t += _cheb_integral(t_series, 0.5 * (b - a))
     return t
 

@@ -18,6 +18,7 @@ from ._quintic import VIA_FIELDS
 from .contour import _check_via_points
 from .generate import FORMAT_VERSION
 from .retime_limits import RETIME_KEYS, read_retime_query, write_retime_query
+from .track_query import TRACK_KEYS, object_texts, read_track_query
 from .params import (
     DEFAULT_PARAMS,
     LIMITS,
@@ -181,6 +182,8 @@ class ParsedQuery:
     #: The retiming limits the link's keys vmax, alat, along, adec, grip say (docs/format.md's
     #: Retiming), as a dict of the keys given; None when there is no valid vmax.
     retime: Optional[dict[str, Any]] = None
+    #: The track's keys (track, gap, kmax: trackQuery.ts) as {"width", "gap", "kmax"?}; None: not a track.
+    track: Optional[dict[str, float]] = None
 
 
 def _js_round(x: float) -> float:
@@ -354,6 +357,7 @@ def parse_query(query: Union[str, Sequence[tuple[str, str]]]) -> ParsedQuery:
             problems.append("the link's query could not be read; using the defaults")
     seen: dict[str, int] = {}
     retime_texts: dict[str, str] = {}
+    track_texts: dict[str, str] = {}
     via_text: Optional[str] = None
     count_key: Optional[float] = None
     for key, value in pairs:
@@ -384,6 +388,9 @@ def parse_query(query: Union[str, Sequence[tuple[str, str]]]) -> ParsedQuery:
         if key in RETIME_KEYS:
             retime_texts[key] = value
             continue
+        if key in TRACK_KEYS:
+            track_texts[key] = value
+            continue
         spec = next((s for s in PARAM_SPECS if s.key == key), None)
         if spec is None:
             problems.append(f"unknown key {show(key)} ignored")
@@ -406,11 +413,12 @@ def parse_query(query: Union[str, Sequence[tuple[str, str]]]) -> ParsedQuery:
                 )
             params["via_point_count"] = len(via_points)
     retime = read_retime_query(retime_texts, problems)
+    track = read_track_query(track_texts, params, via_points is not None, problems)
     if len(problems) > MAX_PROBLEMS:
         more = len(problems) - (MAX_PROBLEMS - 1)
         del problems[MAX_PROBLEMS - 1 :]
         problems.append(f"and {more} more problems")
-    return ParsedQuery(params=params, seed=seed, via_points=via_points, problems=problems, retime=retime)
+    return ParsedQuery(params=params, seed=seed, via_points=via_points, problems=problems, retime=retime, track=track)
 
 
 # -- an exported JSON read back -----------------------------------------------------------------
@@ -422,6 +430,10 @@ class ParsedJSON:
     seed: Optional[str]
     via_points: Optional[list[dict[str, float]]]
     problems: list[str] = field(default_factory=list)
+    #: A track's keys (the JSON's ``track`` object {width, gap, kmax}), or None: not a track.
+    track: Optional[dict[str, float]] = None
+    #: The driving limits (the JSON's ``retime`` object), or None.
+    retime: Optional[dict[str, Any]] = None
 
 
 MAX_JSON_LENGTH = 32 * 1024 * 1024
@@ -569,7 +581,14 @@ def _read(text: Any) -> ParsedJSON:
                 f"{len(via_points)} via points; using {len(via_points)}"
             )
             params["via_point_count"] = len(via_points)
-    return ParsedJSON(params=params, seed=seed, via_points=via_points, problems=problems)
+    # A track's object names its keys by option (width, gap, kmax); the link reads them as track, gap, kmax.
+    track_texts = object_texts(root.get("track"), "track", ("width", "gap", "kmax"), "track" in root, problems)
+    if "width" in track_texts:
+        track_texts = {"track": track_texts.pop("width"), **track_texts}
+    track = read_track_query(track_texts, params, via_points is not None, problems)
+    retime_texts = object_texts(root.get("retime"), "retime", RETIME_KEYS, "retime" in root, problems)
+    retime = read_retime_query(retime_texts, problems)
+    return ParsedJSON(params=params, seed=seed, via_points=via_points, problems=problems, track=track, retime=retime)
 
 
 def _read_via_points(value: Any, problems: list[str]) -> list[dict[str, float]]:

@@ -1,11 +1,11 @@
 """from_file: any file the app writes, read back into the loop it came from (src/core/codec's
-fromFile.ts, fileMeta.ts, pngText.ts and gifComment.ts, with their sentences): a JSON export, an SVG with its
-<metadata>, a PNG with its iTXt chunks, a CSV with its ``# quintic-loops:`` link line.
+fromFile.ts, fileMeta.ts, pngText.ts, gifComment.ts and videoTags.ts, with their sentences): a JSON
+export, an SVG with its <metadata>, a PNG with its iTXt chunks, a GIF with its comment, a WebM with
+its Tags or attached JSON, an MP4 with its udta, a CSV with its ``# quintic-loops:`` link line.
 
 Like the core's, it never raises, never runs or expands anything (an SVG is searched as text,
 never parsed as a document; no entity beyond XML's five and numeric references is read; no chunk
 is inflated), bounds its work by the file's size, and gives the whole state or nothing.
-a GIF with its comment. WebM and MP4 tags are not read here yet (a sentence says so).
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional, Union
 
+from ._video_tags import read_video_comment
 from .codec import _JS_SPACE, MAX_JSON_LENGTH, from_json, link_query, parse_query
 from .params import LIMITS
 
@@ -36,7 +37,8 @@ PNG_SIGNATURE = bytes([0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A])
 class ParsedFile:
     """What a file says: the state to generate (params, seed, via_points) or Nones and the reason;
     ``kind`` is what the file was read as ("JSON", "SVG", "PNG", "CSV", …), ``source`` whether the
-    loop came from its "json" or its "link" (None when refused)."""
+    loop came from its "json" or its "link" (None when refused); ``track`` the track's keys
+({"width", "gap", "kmax"?}) and ``retime`` the driving limits when the JSON or link holds them."""
 
     params: Optional[dict[str, float]]
     seed: Optional[str]
@@ -44,6 +46,8 @@ class ParsedFile:
     problems: list[str] = field(default_factory=list)
     kind: str = "file"
     source: Optional[str] = None
+    track: Optional[dict[str, float]] = None
+    retime: Optional[dict[str, Any]] = None
 
 
 def _units(text: str) -> int:
@@ -64,7 +68,7 @@ def _read_link(link: str, where: str) -> ParsedFile:
         return _refused("", f"{where} has no seed, so it names no loop")
     if parsed.via_points is not None and len(parsed.via_points) > LIMITS.max_link_via_points:
         return _refused("", f"{where} holds more than {LIMITS.max_link_via_points} via points")
-    return ParsedFile(parsed.params, parsed.seed, parsed.via_points, list(parsed.problems))
+    return ParsedFile(parsed.params, parsed.seed, parsed.via_points, list(parsed.problems), track=parsed.track, retime=parsed.retime)
 
 
 _NAMED = {"amp": "&", "lt": "<", "gt": ">", "quot": '"', "apos": "'"}
@@ -108,12 +112,14 @@ def _from_texts(kind: str, json_text: Optional[str], link: Optional[str], proble
         parsed = from_json(json_text)
         if parsed.params is None:
             return _refused(kind, f"this {kind}'s loop JSON cannot be read: {parsed.problems[0]}")
-        return ParsedFile(parsed.params, parsed.seed, parsed.via_points, [*problems, *parsed.problems], kind, "json")
+        return ParsedFile(
+            parsed.params, parsed.seed, parsed.via_points, [*problems, *parsed.problems], kind, "json", parsed.track, parsed.retime
+        )
     if link is not None:
         read = _read_link(link, f"this {kind}'s share link")
         if read.params is None:
             return _refused(kind, read.problems[0])
-        return ParsedFile(read.params, read.seed, read.via_points, [*problems, *read.problems], kind, "link")
+        return ParsedFile(read.params, read.seed, read.via_points, [*problems, *read.problems], kind, "link", read.track, read.retime)
     why = f" ({problems[0]})" if problems else ""
     return _refused(kind, f"this {kind} was not made by Quintic Loops{why}")
 
@@ -289,7 +295,8 @@ def _from_text(text: str) -> ParsedFile:
     head = _js_trim_start(text)
     if head.startswith("{"):
         parsed = from_json(text)
-        return ParsedFile(parsed.params, parsed.seed, parsed.via_points, list(parsed.problems), "JSON", None if parsed.params is None else "json")
+        source = None if parsed.params is None else "json"
+        return ParsedFile(parsed.params, parsed.seed, parsed.via_points, list(parsed.problems), "JSON", source, parsed.track, parsed.retime)
     if head.startswith(COMMENT_PREFIX):
         nl = head.find("\n")
         if nl < 0:
@@ -344,8 +351,9 @@ def from_file(file: Union[bytes, bytearray, memoryview, str, Path, Any]) -> Pars
         if kind == "GIF":
             comments, problems = read_gif_comments(b, MAX_TEXT_BYTES)
             return _from_comment("GIF", comments, problems)
-        if kind is not None:
-            return _refused(kind, f"this {kind}'s tags are not read by the Python package yet: use the CLI's `generate --from FILE`")
+        if kind is not None:  # WebM or MP4
+            comments, problems = read_video_comment(b, kind, MAX_TEXT_BYTES)
+            return _from_comment(kind, comments, problems)
         if len(b) > MAX_TEXT_FILE_BYTES:
             return _refused("file", f"the file is {len(b)} bytes, more than the {MAX_TEXT_FILE_BYTES} read as text")
         text = b.decode("utf-8", "replace")

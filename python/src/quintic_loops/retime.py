@@ -37,6 +37,15 @@ def _ceiling_at(shape: _Shape, lim: Mapping[str, Any], w: float) -> float:
     return lateral if lateral < vmax2 else vmax2
 
 
+def _ceiling_near(shape: _Shape, lim: Mapping[str, Any], w: float, toward: float) -> float:
+    """boxPasses.ts's ceilingNear: the ceiling just inside a piece from its end w at a stall, toward its other end."""
+    for f in (1e-6, 1e-4, 1e-2):
+        x = w + f * (toward - w)
+        if not shape.is_stall(x):
+            return _ceiling_at(shape, lim, x)
+    return 0.0
+
+
 def _sorted_unique(values: list[float]) -> list[float]:
     s = sorted(w for w in values if 0 <= w <= 1)
     return [w for i, w in enumerate(s) if i == 0 or w > s[i - 1]]
@@ -149,20 +158,24 @@ def _box_spans(contour: Contour, lim: Mapping[str, Any]) -> tuple[list[tuple[int
             def B(s: float, iB: float = iB) -> float:
                 return iB - b2 * s if b2 < INF else INF
 
+            # At a stall the ceiling is 0 at one point only (its cones count, through IF and IB);
+            # inside the piece it is its limit there, which on a straight stretch is not 0.
+            pu_in = pu if pu > 0 else _ceiling_near(shape, lim, pw, qw)
+            qu_in = qu if qu > 0 else _ceiling_near(shape, lim, qw, pw)
             inside: list[float] = []
 
             def cut(f: Callable[[float], float], fa: float, fb: float, pw: float = pw, qw: float = qw) -> None:
                 if math.isfinite(fa) and math.isfinite(fb) and (fa < 0) != (fb < 0) and fa != 0 and fb != 0:
                     inside.append(_bracket_root(f, pw, qw, fa, fb))
 
-            cut(lambda w: U(w) - A(s_of(w)), pu - A(ps), qu - A(qs))
-            cut(lambda w: U(w) - B(s_of(w)), pu - B(ps), qu - B(qs))
+            cut(lambda w: U(w) - A(s_of(w)), pu_in - A(ps), qu_in - A(qs))
+            cut(lambda w: U(w) - B(s_of(w)), pu_in - B(ps), qu_in - B(qs))
             cut(lambda w: A(s_of(w)) - B(s_of(w)), A(ps) - B(ps), A(qs) - B(qs))
             ws = _sorted_unique([pw, qw, *(w for w in inside if pw < w < qw)])
             last = len(ws) - 1
             ss = [ps if k == 0 else (qs if k == last else s_of(w)) for k, w in enumerate(ws)]
             ceiling_kind = LATERAL if shape.abs_curvature(0.5 * (pw + qw)) * vmax * vmax > alat else TOP_SPEED
-            us = [pu if k == 0 else (qu if k == last else U(w)) for k, w in enumerate(ws)]
+            us = [pu_in if k == 0 else (qu_in if k == last else U(w)) for k, w in enumerate(ws)]
             for k in range(last):
                 w0, w1 = ws[k], ws[k + 1]
                 s0, s1 = ss[k], ss[k + 1]

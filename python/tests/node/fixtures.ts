@@ -8,7 +8,11 @@
 //   toQuery's text for some limits;
 // - retime.json: retime's lap time and phases (box grip) for some loops and limits;
 // - files/*: small files the app writes (SVG, PNG, CSV, JSON) and hostile ones, and
-//   files/expected.json: what fromFile reads from each.
+//   files/expected.json: what fromFile reads from each (track and retime only when it reads one);
+// - files/*.webm, *.mp4: recordings muxed by Mediabunny here in Node from a stand-in frame, with the
+//   tags (and, for a loop's JSON, the WebM's attached quintic-loop.json) the recorder writes, and
+//   hostile ones (cut, no Segment or moov, sizes past the end, wrong IDs); a track's JSON and link,
+//   a retimed loop's JSON.
 
 import { createHash } from "node:crypto";
 import { readFileSync, writeFileSync } from "node:fs";
@@ -17,6 +21,7 @@ import {
   fileMetadata,
   fromFile,
   generate,
+  generateTrack,
   linkComment,
   parseQuery,
   retime,
@@ -28,6 +33,27 @@ import {
 } from "../../../src/core/index.ts";
 import { mediaComment, withGIFComment } from "../../../src/core/internal.ts";
 import { mkdirSync } from "node:fs";
+import { BufferTarget, EncodedPacket, EncodedVideoPacketSource, Mp4OutputFormat, Output, WebMOutputFormat } from "mediabunny";
+import { recordingTags } from "../../../src/render/record/muxer.ts";
+
+/** A one-frame recording with the tags the recorder writes for `comment` (tests/render/record/recordingTags.test.ts). */
+async function mux(container: "webm" | "mp4", comment: string): Promise<Uint8Array> {
+  const format = container === "webm" ? new WebMOutputFormat() : new Mp4OutputFormat({ fastStart: "in-memory" });
+  const output = new Output({ format, target: new BufferTarget() });
+  const source = new EncodedVideoPacketSource(container === "webm" ? "vp9" : "avc");
+  output.addVideoTrack(source, { frameRate: 30 });
+  // A fixed creation time: the same bytes on every run.
+  output.setMetadataTags({ ...recordingTags(container, comment), creationTime: new Date(Date.UTC(2026, 0, 1)) });
+  await output.start();
+  const decoderConfig =
+    container === "webm"
+      ? { codec: "vp09.00.10.08", codedWidth: 16, codedHeight: 16 }
+      : { codec: "avc1.42001f", codedWidth: 16, codedHeight: 16, description: Uint8Array.of(1, 0x42, 0, 0x1f, 0xff, 0xe0, 0) };
+  await source.add(new EncodedPacket(new Uint8Array(64), "key", 0, 1 / 30), { decoderConfig });
+  source.close();
+  await output.finalize();
+  return new Uint8Array(output.target.buffer!);
+}
 
 const root = new URL("../../../", import.meta.url);
 const out = (name: string, value: unknown) =>
@@ -156,6 +182,50 @@ const limits = [
 ];
 const written = limits.map((retime) => ({ retime, query: toQuery({ viaPointCount: 7 }, "s", null, { retime }) }));
 out("retime-query.json", { read, written });
+// The track keys of a share link (trackQuery.ts), read.
+const trackLinks = [
+  "seed=a&track=20",
+  "seed=a&n=8&track=20&gap=10&kmax=0.25",
+  "seed=a&track=%2020%20&gap=+3",
+  "seed=a&track=",
+  "seed=a&track=0",
+  "seed=a&track=-0",
+  "seed=a&track=100000",
+  "seed=a&track=100000.0001",
+  "seed=a&track=1e400",
+  "seed=a&track=abc",
+  "seed=a&track=0x10",
+  "seed=a&track=Infinity",
+  "seed=a&track=20&gap=",
+  "seed=a&track=20&gap=-1",
+  "seed=a&track=20&gap=100001",
+  "seed=a&track=20&kmax=0",
+  "seed=a&track=20&kmax=1000000",
+  "seed=a&track=20&kmax=1e7",
+  "seed=a&gap=3",
+  "seed=a&kmax=3",
+  "seed=a&gap=3&kmax=1",
+  "seed=a&track=x&gap=3&kmax=1",
+  "seed=a&n=2&track=10",
+  "seed=a&n=101&track=10",
+  "seed=a&n=100&track=10",
+  "seed=a&track=590&gap=10",
+  "seed=a&track=589.5&gap=10",
+  "seed=a&track=1e3&via=0,0,10,0,0,0;100,0,0,10,0,0;50,50,-10,0,0,0",
+  "seed=a&n=2&track=5&via=0,0,10,0,0,0;100,0,0,10,0,0",
+  "seed=a&track=20&track=30&gap=1&gap=x",
+  "seed=a&track=5.&gap=.5&kmax=2E1",
+  "seed=a&track=20&vmax=30&alat=2&gap=4",
+  "seed=a&x0=0&x1=10&track=9.99",
+  "seed=a&x0=0&x1=10&track=5&gap=5",
+];
+out(
+  "track-query.json",
+  trackLinks.map((link) => {
+    const q = parseQuery(link);
+    return { link, track: q.track, retime: q.retime, problems: q.problems };
+  }),
+);
 // retime (box grip): lap time and phases.
 const retimeLoops = [
   { seed: "misty-heron-42", params: {} },
@@ -171,16 +241,24 @@ const retimeLimits = [
   { vmax: 1e9, alat: 1, adec: 2 },
   { vmax: 0.5, along: 1e-9 },
 ];
-// Left out: "slow" with alat and no along/adec, where the core's retime runs out of memory (a
-// lateral span ending at a stall is cut into panels 6e-8 wide: millions of them).
-const retimed = retimeLoops.flatMap((c) =>
-  retimeLimits
-    .filter((l) => !(c.seed === "slow" && l.alat !== undefined && l.along === undefined && l.adec === undefined))
-    .map((limits) => {
-    const profile = retime(generate(c.params, c.seed).contour, limits);
-    return { seed: c.seed, params: c.params, limits, lapTime: profile.lapTime, phases: profile.phases.map((p) => [p.kind, p.from, p.to]) };
-  }),
-);
+// Loops that stall (tests/core/retime/stalls.test.ts's cases): velThresh 0, accThresh 0.
+const stallLoops = [
+  { seed: "a", params: { velThresh: 0, viaPointCount: 12 } },
+  { seed: "slow", params: { accThresh: 0 } },
+  { seed: "slow", params: { velThresh: 0, accThresh: 0 } },
+];
+const stallLimits = [
+  { vmax: 300, alat: 9.81 },
+  { vmax: 30, alat: 9.81, along: 3, adec: 5 },
+];
+const retimeCase = (c: { seed: string; params: object }, limits: object) => {
+  const profile = retime(generate(c.params, c.seed).contour, limits as { vmax: number });
+  return { seed: c.seed, params: c.params, limits, lapTime: profile.lapTime, phases: profile.phases.map((p) => [p.kind, p.from, p.to]) };
+};
+const retimed = [
+  ...retimeLoops.flatMap((c) => retimeLimits.map((limits) => retimeCase(c, limits))),
+  ...stallLoops.flatMap((c) => stallLimits.map((limits) => retimeCase(c, limits))),
+];
 out("retime.json", retimed);
 console.log(`wrote ${retimed.length} retimed laps`);
 
@@ -234,12 +312,70 @@ files["plain.gif"] = withGIFComment(GIF, mediaComment(fileMetadata(plain, "https
 files["edited-json.gif"] = withGIFComment(GIF, mediaComment({ link: null, json: toJSON(edited) }));
 files["no-comment.gif"] = GIF;
 files["cut.gif"] = withGIFComment(GIF, mediaComment(fileMetadata(plain))).slice(0, 40);
+// Recordings: the link in title and comment; a loop's JSON attached (WebM) or in the comment (MP4).
+const plainLink = mediaComment(fileMetadata(plain, "https://example.org/loops/"));
+const editedJSON = mediaComment({ link: null, json: toJSON(edited) });
+files["plain.webm"] = await mux("webm", plainLink);
+files["plain.mp4"] = await mux("mp4", plainLink);
+files["edited-json.webm"] = await mux("webm", editedJSON);
+files["edited-json.mp4"] = await mux("mp4", editedJSON);
+// A track's JSON, its link in a recording, and a loop's JSON with driving limits.
+const track = generateTrack({ viaPointCount: 5 }, "file-track", { width: 20, gap: 5, kmax: 0.5 });
+files["track.json"] = toJSON(track);
+const retimeLink = toQuery(plain.params, plain.seed, null, {
+  track: { width: 30, gap: 0 },
+  retime: { vmax: 30, alat: 9.81, along: 3, grip: "ellipse" },
+});
+files["track-link.webm"] = await mux("webm", `https://example.org/loops/?${retimeLink}`);
+files["bad-track-link.mp4"] = await mux("mp4", `https://example.org/loops/?seed=t&n=2&track=abc&gap=5&kmax=-1&vmax=0`);
+{
+  const doc = JSON.parse(toJSON(plain)) as Record<string, unknown>;
+  files["retimed.json"] = JSON.stringify({ ...doc, retime: { vmax: 30, alat: 9.81, adec: 5, grip: "box" } });
+  files["bad-retime.json"] = JSON.stringify({ ...doc, retime: [1], track: { width: "wide", gap: true } });
+}
+// Track keys refused by the fit checks (n outside 3 … 100; w + g not less than the bounds' side).
+files["track-n.csv"] = "# quintic-loops: ?seed=t&n=2&track=10&kmax=3\nt,x\n";
+files["track-wide.csv"] = "# quintic-loops: ?seed=t&n=5&track=790&gap=10.5&x1=800\nt,x\n";
+files["track-via.csv"] = "# quintic-loops: ?seed=t&track=1e3&gap=0&via=0,0,10,0,0,0;100,0,0,10,0,0;50,50,-10,0,0,0\nt,x\n";
+// Hostile recordings.
+{
+  const webm = files["plain.webm"] as Uint8Array;
+  const at = Buffer.from(webm).indexOf(Uint8Array.of(0x12, 0x54, 0xc3, 0x67)); // Tags, after the clusters
+  files["cut.webm"] = webm.slice(0, at + 10); // cut inside the Tags
+  files["cut-early.webm"] = webm.slice(0, 60);
+  const mp4 = files["plain.mp4"] as Uint8Array;
+  files["cut.mp4"] = mp4.slice(0, 200);
+  // the Segment's first byte changed: a wrong ID, so no Segment
+  const header = Buffer.from(webm).indexOf(Uint8Array.of(0x18, 0x53, 0x80, 0x67));
+  const wrong = webm.slice();
+  wrong[header] = 0x28;
+  files["wrong-id.webm"] = wrong;
+  // a TagString claiming 2^56 − 2 bytes: clipped to its parent, never read past the end
+  const huge = webm.slice();
+  const tagString = Buffer.from(huge).indexOf(Uint8Array.of(0x44, 0x87), at);
+  huge.set([0x01, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xfe], tagString + 2);
+  files["huge-size.webm"] = huge;
+  // an MP4 whose moov claims a 64-bit size far past the file's end, and one without moov
+  const ftyp = mp4.slice(0, (mp4[0] << 24) | (mp4[1] << 16) | (mp4[2] << 8) | mp4[3]);
+  files["huge-box.mp4"] = Uint8Array.from([...ftyp, 0, 0, 0, 1, ...Buffer.from("moov"), 0xff, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 8, ...Buffer.from("udta")]);
+  files["no-moov.mp4"] = Uint8Array.from([...ftyp, 0, 0, 0, 11, ...Buffer.from("mdat"), 1, 2, 3]);
+  files["bare.webm"] = Uint8Array.from([0x1a, 0x45, 0xdf, 0xa3, 0x84, 0x42, 0x82, 0x81, 0x00]);
+}
 const expected: Record<string, unknown> = {};
 for (const [name, bytes] of Object.entries(files)) {
   file(name, bytes);
   const data = typeof bytes === "string" ? new TextEncoder().encode(bytes) : bytes;
   const r = fromFile(data);
-  expected[name] = { kind: r.kind, from: r.from, params: r.params, seed: r.seed, viaPoints: r.viaPoints, problems: r.problems };
+  expected[name] = {
+    kind: r.kind,
+    from: r.from,
+    params: r.params,
+    seed: r.seed,
+    viaPoints: r.viaPoints,
+    problems: r.problems,
+    ...(r.track ? { track: r.track } : {}),
+    ...(r.retime ? { retime: r.retime } : {}),
+  };
 }
 out("files/expected.json", expected);
 console.log(`wrote ${Object.keys(files).length} files`);

@@ -21,6 +21,7 @@ import {
   toTrackJSON,
   toTrackSVG,
   toTumCSV,
+  type Generated,
   type GeneratedTrack,
 } from "../../../src/core/index.ts";
 import { encodeGreyPNG } from "../../../src/core/trackFiles/png.ts";
@@ -350,12 +351,14 @@ describe("toTrackSVG", () => {
 });
 
 describe("toTrackJSON", () => {
-  it("is the loop's JSON with SPEC's track object last, and the loop's own JSON is unchanged", () => {
+  it("is the loop's JSON with the track object last and the track keys in its link; a loop without a track is unchanged", () => {
     const text = toTrackJSON(track);
     const doc = JSON.parse(text);
     const { track: object, ...rest } = doc;
-    const loop = JSON.parse(toJSON(track));
-    // The loop's JSON but for the link, which carries the track keys (and reads back to this track).
+    // toJSON of a track is this document; the same loop without its track writes what it always did.
+    expect(text).toBe(toJSON(track));
+    const loop = JSON.parse(toJSON({ ...track, track: undefined } as Generated));
+    expect(loop.track).toBeUndefined();
     expect({ ...rest, query: loop.query }).toEqual(loop);
     expect(Object.keys(rest)).toEqual(Object.keys(loop));
     expect(rest.query).toBe(`${loop.query}&track=20&gap=10`);
