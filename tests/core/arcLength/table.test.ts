@@ -133,7 +133,9 @@ function exactLengthOnAxis(c: Contour): number {
   const scan = 4096;
   for (let i = 0; i < c.viaPointCount; i++) {
     const { x } = c.segmentCoefficients(i);
-    const X = (u: number) => x.reduceRight((acc, ck) => acc * u + ck, 0);
+    // x(u) − x(0), by Horner without the constant term: a loop that moves 1e-7 about x = 1 would
+    // otherwise lose its digits to x(0)'s rounding, and the reference would be the inexact side.
+    const X = (u: number) => x.reduceRight((acc, ck, k) => (k === 0 ? acc * u : acc * u + ck), 0);
     const V = (u: number) => x.reduceRight((acc, ck, k) => (k === 0 ? acc : acc * u + k * ck), 0);
     const turns: number[] = [];
     for (let k = 1; k <= scan; k++) {
@@ -180,7 +182,8 @@ describe("arc length", () => {
         if (exact === 0) expect(c.length).toBe(0);
         else expect(relative(c.length, exact)).toBeLessThanOrEqual(1e-10);
       }),
-      { numRuns: 120 },
+      // The example: a loop 1e-6 long about x = 1, where the old reference lost digits to x(0).
+      { numRuns: 120, examples: [[[{ x: 1, vx: 0, ax: 1 }], 0.0025576275089789135]] },
     );
   });
 
