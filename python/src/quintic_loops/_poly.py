@@ -174,11 +174,32 @@ def _roots_of_degree(c: np.ndarray, deg: int, lo: float, hi: float) -> list[np.n
 
 
 # -- the same in plain Python floats (IEEE doubles): a port line for line ------------------------
-def _horner_list(c: list[float], deg: int, x: float) -> float:
+def horner_list(c: list[float], deg: int, x: float) -> float:
     v = c[deg]
     for k in range(deg - 1, -1, -1):
         v = v * x + c[k]
     return v
+
+
+def derivative_list(c: list[float]) -> list[float]:
+    return [k * c[k] for k in range(1, len(c))]
+
+
+def multiply_list(a: list[float], b: list[float]) -> list[float]:
+    out = [0.0] * (len(a) + len(b) - 1)
+    for i in range(len(a)):
+        for j in range(len(b)):
+            out[i + j] += a[i] * b[j]
+    return out
+
+
+def add_list(a: list[float], b: list[float]) -> list[float]:
+    out = [0.0] * max(len(a), len(b))
+    for i, v in enumerate(a):
+        out[i] += v
+    for i, v in enumerate(b):
+        out[i] += v
+    return out
 
 
 def _make_bracketed(deg: int):  # type: ignore[no-untyped-def]
@@ -261,11 +282,11 @@ def scalar_roots(c: list[float], lo: float, hi: float) -> list[float]:
         p = chain[k]
         nxt: list[float] = []
         a = lo
-        fa = _horner_list(p, k, a)
+        fa = horner_list(p, k, a)
         count = len(roots)
         for j in range(count + 1):
             b = roots[j] if j < count else hi
-            fb = _horner_list(p, k, b)
+            fb = horner_list(p, k, b)
             if fa == 0:
                 if a > lo:
                     nxt.append(a)

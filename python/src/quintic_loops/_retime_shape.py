@@ -9,6 +9,10 @@ from typing import Callable
 
 import numpy as np
 
+from ._poly import add_list as _add
+from ._poly import derivative_list as _der
+from ._poly import horner_list as _horner
+from ._poly import multiply_list as _mul
 from ._poly import scalar_roots
 
 INF = math.inf
@@ -16,32 +20,6 @@ EPSILON = 2.0**-52
 
 
 # -- polynomial.ts's list forms --------------------------------------------------------------
-def _der(c: list[float]) -> list[float]:
-    return [k * c[k] for k in range(1, len(c))]
-
-
-def _mul(a: list[float], b: list[float]) -> list[float]:
-    out = [0.0] * (len(a) + len(b) - 1)
-    for i in range(len(a)):
-        for j in range(len(b)):
-            out[i + j] += a[i] * b[j]
-    return out
-
-
-def _add(a: list[float], b: list[float]) -> list[float]:
-    out = [0.0] * max(len(a), len(b))
-    for i, v in enumerate(a):
-        out[i] += v
-    for i, v in enumerate(b):
-        out[i] += v
-    return out
-
-
-def _horner(c: list[float], degree: int, x: float) -> float:
-    v = c[degree]
-    for k in range(degree - 1, -1, -1):
-        v = v * x + c[k]
-    return v
 
 
 def _max0(x: float) -> float:

@@ -11,6 +11,10 @@ from typing import Optional
 import numpy as np
 
 from ._crossings import count_self_crossings
+from ._poly import add_list as _add
+from ._poly import derivative_list as _der
+from ._poly import horner_list as _horner
+from ._poly import multiply_list as _mul
 from ._poly import scalar_roots
 from .contour import Contour
 
@@ -54,34 +58,6 @@ class _Tracker:
             self.value = value
             self.segment = segment
             self.w = w
-
-
-def _der(c: list[float]) -> list[float]:
-    return [k * c[k] for k in range(1, len(c))]
-
-
-def _mul(a: list[float], b: list[float]) -> list[float]:
-    out = [0.0] * (len(a) + len(b) - 1)
-    for i in range(len(a)):
-        for j in range(len(b)):
-            out[i + j] += a[i] * b[j]
-    return out
-
-
-def _add(a: list[float], b: list[float]) -> list[float]:
-    out = [0.0] * max(len(a), len(b))
-    for i, v in enumerate(a):
-        out[i] += v
-    for i, v in enumerate(b):
-        out[i] += v
-    return out
-
-
-def _horner(c: list[float], deg: int, x: float) -> float:
-    v = c[deg]
-    for k in range(deg - 1, -1, -1):
-        v = v * x + c[k]
-    return v
 
 
 def _half_square_slope(fx: list[float], fy: list[float]) -> list[float]:

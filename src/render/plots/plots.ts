@@ -106,7 +106,8 @@ function horizontalFraction(scene: Scene, t: number, options: PlotOptions): numb
   return period > 0 ? t / period : 0;
 }
 
-function formatValue(v: number): string {
+/** An axis label's number: 4 significant digits, exponent form beyond 1e5 and below 1e-3. */
+export function formatAxisValue(v: number): string {
   if (v === 0) return "0";
   const a = Math.abs(v);
   if (a >= 1e5 || a < 1e-3) return v.toExponential(2);
@@ -243,15 +244,15 @@ export class PlotPainter {
       ctx.fillStyle = theme.text;
       ctx.textBaseline = "top";
       ctx.textAlign = "right";
-      ctx.fillText(formatValue(hi), rect.x - 4, rect.y);
+      ctx.fillText(formatAxisValue(hi), rect.x - 4, rect.y);
       ctx.textBaseline = "bottom";
-      ctx.fillText(formatValue(lo), rect.x - 4, rect.y + rect.h);
+      ctx.fillText(formatAxisValue(lo), rect.x - 4, rect.y + rect.h);
       ctx.textAlign = "left";
       ctx.fillText(options.unshifted ? `${series.label}, segments from t = 0` : series.label, rect.x, rect.y - 2);
       ctx.textBaseline = "top";
       ctx.fillText("0", rect.x, rect.y + rect.h + 3);
       ctx.textAlign = "right";
-      ctx.fillText(`${bySpace ? "s" : "t"} = ${formatValue(span)}`, rect.x + rect.w, rect.y + rect.h + 3);
+      ctx.fillText(`${bySpace ? "s" : "t"} = ${formatAxisValue(span)}`, rect.x + rect.w, rect.y + rect.h + 3);
       ctx.textAlign = "left";
 
       ctx.save();

@@ -7,6 +7,7 @@ import type { PhaseKind, SpeedProfile } from "../../core/index.ts";
 import { createLayer, type Ctx2D, type Layer } from "../frame/layer.ts";
 import type { Theme } from "../colour/theme.ts";
 import type { Viewport } from "../scene/view.ts";
+import { formatAxisValue } from "./plots.ts";
 
 /** The phases' colours, by theme, and their names in the legend. */
 export const PHASE_COLOURS: Readonly<Record<Theme["name"], Readonly<Record<PhaseKind, string>>>> = Object.freeze({
@@ -58,13 +59,6 @@ export function speedProfileSamples(profile: SpeedProfile, count: number): Profi
     phase.push(phases.length > 0 ? phases[p].kind : "topSpeed");
   }
   return { count: n, s, v, ceiling, phase, top: profile.limits.vmax };
-}
-
-function formatValue(v: number): string {
-  if (v === 0) return "0";
-  const a = Math.abs(v);
-  if (a >= 1e5 || a < 1e-3) return v.toExponential(2);
-  return String(Number(v.toPrecision(4)));
 }
 
 interface Cache {
@@ -157,12 +151,12 @@ export class SpeedProfilePainter {
     ctx.textAlign = "left";
     ctx.fillText("v(s), retimed", rect.x, rect.y - 4);
     ctx.textAlign = "right";
-    ctx.fillText(formatValue(data.top), rect.x - 4, Y(data.top) + 4);
+    ctx.fillText(formatAxisValue(data.top), rect.x - 4, Y(data.top) + 4);
     ctx.fillText("0", rect.x - 4, rect.y + rect.h);
     ctx.textAlign = "left";
     ctx.fillText("s = 0", rect.x, rect.y + rect.h + 12);
     ctx.textAlign = "right";
-    ctx.fillText(`L = ${formatValue(L)}`, rect.x + rect.w, rect.y + rect.h + 12);
+    ctx.fillText(`L = ${formatAxisValue(L)}`, rect.x + rect.w, rect.y + rect.h + 12);
 
     // The ceiling, dashed.
     ctx.save();
