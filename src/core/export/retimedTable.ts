@@ -15,12 +15,10 @@ import {
   RetimedSampler,
   type RetimedOptions,
 } from "../retime/retimedTable.ts";
-import { MAX_NUMBER_BYTES, writeShortest } from "./shortestDecimal.ts";
+import { rowBytes, writeRows } from "./trajectoryTable.ts";
 
 const BLOCK_ROWS = 4096;
 const COLUMN_COUNT = RETIMED_COLUMNS.length;
-const COMMA = 44;
-const NEWLINE = 10;
 
 /** The retimed CSV's header line. */
 export const RETIMED_CSV_HEADER = RETIMED_COLUMNS.join(",");
@@ -29,35 +27,13 @@ function* blocks(profile: SpeedProfile, options: RetimedOptions, json: boolean):
   const columns = allocateRetimedColumns(Math.min(BLOCK_ROWS, options.count));
   const list = RETIMED_COLUMNS.map((name) => columns[name]);
   const sampler = new RetimedSampler(profile, options);
-  const bytes = new Uint8Array(columns.t.length * (COLUMN_COUNT * (MAX_NUMBER_BYTES + 5) + 8));
+  const bytes = rowBytes(columns.t.length, COLUMN_COUNT);
   const decoder = new TextDecoder();
   while (sampler.row < options.count) {
     const first = sampler.row;
     const rows = Math.min(columns.t.length, options.count - first);
     sampler.fill(columns, rows);
-    let pos = 0;
-    for (let j = 0; j < rows; j++) {
-      if (json) {
-        for (let b = 0; b < 4; b++) bytes[pos++] = 32;
-        bytes[pos++] = 91; // [
-      }
-      for (let c = 0; c < COLUMN_COUNT; c++) {
-        const v = list[c][j];
-        if (v === v) pos = writeShortest(v, bytes, pos);
-        else if (json) {
-          bytes[pos++] = 110; // null
-          bytes[pos++] = 117;
-          bytes[pos++] = 108;
-          bytes[pos++] = 108;
-        }
-        if (c < COLUMN_COUNT - 1) bytes[pos++] = COMMA;
-      }
-      if (json) {
-        bytes[pos++] = 93; // ]
-        if (first + j + 1 < options.count) bytes[pos++] = COMMA;
-      }
-      bytes[pos++] = NEWLINE;
-    }
+    const pos = writeRows(list, rows, json, options.count - 1 - first, bytes);
     yield decoder.decode(bytes.subarray(0, pos));
   }
 }

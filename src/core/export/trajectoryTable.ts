@@ -22,8 +22,55 @@ import { MAX_NUMBER_BYTES, writeShortest } from "./shortestDecimal.ts";
 const BLOCK_ROWS = 4096;
 const COLUMN_COUNT = TRAJECTORY_COLUMNS.length;
 
+// The rows of a block, written as bytes, for this table and the retimed one: the numbers by the
+// shortest-decimal writer, commas between, and for JSON each row an indented array with a comma
+// after all but the table's last. A NaN cell (no value: a stall's curvature) is empty in CSV,
+// null in JSON. One loop on both tables' hot path, with no allocation a row.
 const COMMA = 44;
 const NEWLINE = 10;
+
+/** Bytes that `rows` rows of `columns` numbers can take: each number, its comma, "    [", "],\n", or null. */
+export function rowBytes(rows: number, columns: number): Uint8Array {
+  return new Uint8Array(rows * (columns * (MAX_NUMBER_BYTES + 5) + 8));
+}
+
+/**
+ * Writes rows 0 … rows − 1 of the columns into `bytes` from 0; returns the end.
+ * @param last - the index in this block of the table's last row (no comma after it in JSON), or −1
+ */
+export function writeRows(
+  list: readonly Float64Array[],
+  rows: number,
+  json: boolean,
+  last: number,
+  bytes: Uint8Array,
+): number {
+  const columns = list.length;
+  let pos = 0;
+  for (let j = 0; j < rows; j++) {
+    if (json) {
+      for (let b = 0; b < 4; b++) bytes[pos++] = 32;
+      bytes[pos++] = 91; // [
+    }
+    for (let c = 0; c < columns; c++) {
+      const v = list[c][j];
+      if (v === v) pos = writeShortest(v, bytes, pos);
+      else if (json) {
+        bytes[pos++] = 110; // null
+        bytes[pos++] = 117;
+        bytes[pos++] = 108;
+        bytes[pos++] = 108;
+      }
+      if (c < columns - 1) bytes[pos++] = COMMA;
+    }
+    if (json) {
+      bytes[pos++] = 93; // ]
+      if (j !== last) bytes[pos++] = COMMA;
+    }
+    bytes[pos++] = NEWLINE;
+  }
+  return pos;
+}
 
 /** The CSV's header line (docs/format.md's columns, in order). */
 export const TRAJECTORY_CSV_HEADER = TRAJECTORY_COLUMNS.join(",");
@@ -33,43 +80,15 @@ type Style = "csv" | "json";
 function* blocks(data: ContourData, options: CheckedTrajectoryOptions, style: Style): Generator<string> {
   const columns = allocateColumns(Math.min(BLOCK_ROWS, options.count));
   const list = TRAJECTORY_COLUMNS.map((name) => columns[name]);
-  const curvature = columns.curvature;
   const sampler = new TrajectorySampler(data, options);
-  // Per row: the numbers, their commas, "    [", "],\n".
-  const bytes = new Uint8Array(columns.t.length * (COLUMN_COUNT * (MAX_NUMBER_BYTES + 1) + 8));
+  const bytes = rowBytes(columns.t.length, COLUMN_COUNT);
   const decoder = new TextDecoder();
   const json = style === "json";
   while (sampler.row < options.count) {
     const first = sampler.row;
     const rows = Math.min(columns.t.length, options.count - first);
     sampler.fill(columns, rows);
-    let pos = 0;
-    for (let j = 0; j < rows; j++) {
-      if (json) {
-        bytes[pos++] = 32;
-        bytes[pos++] = 32;
-        bytes[pos++] = 32;
-        bytes[pos++] = 32;
-        bytes[pos++] = 91; // [
-      }
-      for (let c = 0; c < COLUMN_COUNT - 1; c++) {
-        pos = writeShortest(list[c][j], bytes, pos);
-        bytes[pos++] = COMMA;
-      }
-      const k = curvature[j];
-      if (k === k) pos = writeShortest(k, bytes, pos);
-      else if (json) {
-        bytes[pos++] = 110; // null
-        bytes[pos++] = 117;
-        bytes[pos++] = 108;
-        bytes[pos++] = 108;
-      }
-      if (json) {
-        bytes[pos++] = 93; // ]
-        if (first + j + 1 < options.count) bytes[pos++] = COMMA;
-      }
-      bytes[pos++] = NEWLINE;
-    }
+    const pos = writeRows(list, rows, json, options.count - 1 - first, bytes);
     yield decoder.decode(bytes.subarray(0, pos));
   }
 }
