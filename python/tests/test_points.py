@@ -75,3 +75,25 @@ def test_blocks_change_nothing(seed, n, extra, span):
     assert shaped.shape == (3, 4, 2)
     np.testing.assert_array_equal(shaped.reshape(12, 2), got[:12])
     assert contour.point_at_length(float(s[5])) == tuple(got[5])
+
+
+def test_a_stall_at_both_ends_of_a_long_segment_is_the_javascript_cores():
+    """tests/core/arcLength/handValues.test.ts's fixed example: beside the stall at (0, 0) the
+    speed is rounding noise, and pieces shorter than the tolerance take a straight line (227
+    pieces, not 221 906). The times are the JavaScript core's tAtLength(j/20 · L), to the bit."""
+    via = [
+        {"x": 558, "y": 1 / 3, "vx": 0, "vy": 0, "ax": 0, "ay": 0.1},
+        {"x": 0, "y": 0, "vx": 0, "vy": 0, "ax": 0, "ay": 0},
+    ]
+    contour = generate({"step_size": 1}, "s", via).contour
+    assert contour.length == 1116.0001991985064
+    assert contour._table.count == 227
+    t = contour.t_at_length(np.linspace(0, 20, 21) / 20 * contour.length)
+    # fmt: off
+    js = [0, 0.24663645458661276, 0.3265979391274899, 0.38981835161639045, 0.4462540984586331,
+          0.5000000008787503, 0.5537459032980332, 0.6101816501374675, 0.6734020626202535,
+          0.7533635471462314, 1, 1.2466364528537686, 1.3265979373797467, 1.3898183498625325,
+          1.446254096701967, 1.4999999991212498, 1.5537459015413668, 1.6101816483836096,
+          1.6734020608725102, 1.7533635454133871, 0]
+    # fmt: on
+    assert [float(x) for x in t] == js

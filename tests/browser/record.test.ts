@@ -190,7 +190,17 @@ describe("record a lap", () => {
       await page.waitForSelector(".lil-gui.lil-root");
       await setField(page, "speed", String(FAST));
       await openRecordFolder(page);
-      const [file] = await Promise.all([download(page, "Record GIF"), page.getByRole("dialog").waitFor()]);
+      // A fast lap may open and close its dialog between two of Playwright's visibility polls:
+      // the page itself notes the dialog when it is added.
+      await page.evaluate(() => {
+        const seen = window as unknown as { sawRecordDialog: boolean };
+        seen.sawRecordDialog = false;
+        new MutationObserver(() => {
+          if (document.querySelector("dialog[open]") !== null) seen.sawRecordDialog = true;
+        }).observe(document.body, { childList: true, subtree: true, attributes: true, attributeFilter: ["open"] });
+      });
+      const file = await download(page, "Record GIF");
+      expect(await page.evaluate(() => (window as unknown as { sawRecordDialog: boolean }).sawRecordDialog)).toBe(true);
       expect(file.bytes.subarray(0, 6).toString("latin1")).toBe("GIF89a");
       // The dialog's stylesheet came with the recorder's code.
       const styled = await page.evaluate(() =>

@@ -383,6 +383,14 @@ def _build(coef: np.ndarray, n: int) -> ArcTable:
             if ci.size:
                 rows = rest[ci]
                 failed = _misses(terms, seg[rows], inv[ci], aw[rows], bw[rows], value[rows], tol[rows])
+                # pieces.ts: a piece shorter than the tolerance takes a straight line instead.
+                line = failed & (value[rows] <= tol[rows])
+                if line.any():
+                    li = ci[line]
+                    d = bw[rest[li]] - aw[rest[li]]
+                    z = np.zeros(d.shape)
+                    inv[li] = np.stack(_unit_septic(aw[rest[li]], d, z, z, bw[rest[li]], d, z, z), axis=1)
+                    failed = failed & ~line
                 keep[ci[failed]] = False
                 split[rows[failed]] = True
             kept = rest[keep]

@@ -70,10 +70,11 @@ export class TrackFields {
     const { store } = this.host;
     const rule = TRACK_RULES[option];
     const c = folder.add(this.values, option).name(label);
+    // A track's draw can take seconds (1 000 attempts at n = 100): it waits for the value to be
+    // committed (Enter, leaving the field, the end of a drag) instead of running per keystroke,
+    // and so a draw that failed mid-typing is not drawn again by the commit of the same value.
     c.onChange((value: number) => {
       this.values[option] = value;
-      if (option === "kmax" && !this.values.cap) return;
-      store.dispatch({ type: "setTrackOption", option, value }, false);
     });
     bindNumberField(c, {
       rule: () => ({ ...rule, label }),

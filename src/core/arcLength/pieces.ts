@@ -171,10 +171,17 @@ class Refiner {
       wPrevious = w;
       miss = Math.abs(sPrevious - 0.25 * q * value);
     }
-    if (this.exceeds(miss)) {
-      pieces.count--;
-      this.split(a, b, m, depth);
+    if (!this.exceeds(miss)) return;
+    if (this.within(value)) {
+      // A piece shorter than the tolerance: any w in [a, b] is within it of the s asked for, so a
+      // straight line serves. Where the speed is rounding noise (beside a stall at a via point
+      // set by hand, 10^5 times the lap's scale) the septic is never monotone, however short.
+      const d = b.w - a.w;
+      unitSeptic(a.w, d, 0, 0, b.w, d, 0, 0, pieces.inverse, o);
+      return;
     }
+    pieces.count--;
+    this.split(a, b, m, depth);
   }
 
   private split(a: End, b: End, m: number, depth: number): void {

@@ -112,7 +112,21 @@ describe("arc length of via points set by hand", () => {
           expectAccurate(contour);
         },
       ),
-      { numRuns: 300 },
+      {
+        numRuns: 300,
+        // Found by fast-check: a stall at each end of a segment 558 long, whose speed near w = 1 is
+        // rounding noise where no septic is monotone; its pieces, each far shorter than the
+        // tolerance, halved to 221 906 before they took a straight line.
+        examples: [
+          [
+            [
+              { x: 558, y: 1 / 3, vx: 0, vy: 0, ax: 0, ay: 0.1 },
+              { x: 0, y: 0, vx: 0, vy: 0, ax: 0, ay: 0 },
+            ],
+            1,
+          ],
+        ],
+      },
     );
   });
 });
