@@ -112,6 +112,7 @@ export class App {
     this.disposers.push(placeGuide(this.marksLegend, el.status, el.compactBar));
     this.exports = new ExportActions({
       generated: () => this.generated,
+      retime: (generated) => this.drive.profileOf(generated.contour),
       settings: () => this.settings.current,
       whenSettled: (then) => this.loop.whenSettled(then),
       canvases: () => {

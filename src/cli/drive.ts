@@ -3,7 +3,15 @@
 // ignore is a usage error, in its sentence), and the files: the retimed table (CSV, JSON), the
 // Crazyflie CSV, ROS 2 Path and MultiDOFJointTrajectory YAML, TUMFTM's race trajectory.
 
-import { parseQuery, toRetimedCSV, toRetimedJSON, type Generated, type RetimeLimits } from "../core/index.ts";
+import {
+  parseQuery,
+  retime,
+  toRetimedCSV,
+  toRetimedJSON,
+  type Generated,
+  type RetimeLimits,
+  type SpeedProfile,
+} from "../core/index.ts";
 import { toCrazyflieCSV, toRosMultiDOFYAML, toRosPathYAML, toTumRaceline } from "../formats/index.ts";
 import { quote, UsageError } from "./errors.ts";
 
@@ -60,6 +68,21 @@ export function readLimits(values: Values): RetimeLimits | null {
     throw new UsageError(`--${problem.replace(alone, " goes with --vmax (retiming applies only with a top speed)")}`);
   }
   return parsed.retime;
+}
+
+/**
+ * The retimed lap the limit flags give (null: none), which the loop's own files (json, svg, csv,
+ * query) carry as the app's do: the limits in the link, the `retime` object in the JSON.
+ * @throws UsageError for limits the core refuses, or a loop with no retimed lap
+ */
+export function retimeOfFlags(generated: Generated, values: Values): SpeedProfile | null {
+  const limits = readLimits(values);
+  if (limits === null) return null;
+  try {
+    return retime(generated.contour, limits);
+  } catch (error) {
+    throw new UsageError(`--vmax: ${(error as Error).message}`);
+  }
 }
 
 function positive(values: Values, name: string, fallback: number | undefined): number | undefined {

@@ -13,6 +13,7 @@ import {
   type ContourParams,
   type ContourPoint,
   type Generated,
+  type SpeedProfile,
   type TrackOptions,
   type ViaPoint,
 } from "../core/index.ts";
@@ -54,13 +55,13 @@ function svgTolerance(generated: Generated): number {
 }
 
 /** The app's Export SVG, with its default display (via points and random points shown). */
-export function svgOf(generated: Generated, look: Look): string {
+export function svgOf(generated: Generated, look: Look, retime: SpeedProfile | null = null): string {
   return toSVG(generated.contour, {
     tolerance: svgTolerance(generated),
     showViaPoints: !look.plain,
     randomPoints: look.plain ? undefined : generated.randomPoints,
     // The link is the query alone: the command knows no address of the app.
-    metadata: fileMetadata(generated),
+    metadata: fileMetadata(generated, undefined, { retime }),
   });
 }
 
@@ -74,21 +75,30 @@ export function csvOf(generated: Generated, look: Look): string {
 }
 
 /** The share link's query (the app's Copy link, without the page's address). */
-export function queryOf(generated: Generated): string {
-  return toQuery(generated.params, generated.seed, generated.edited ? generated.viaPoints : null);
+export function queryOf(generated: Generated, retime: SpeedProfile | null = null): string {
+  return toQuery(generated.params, generated.seed, generated.edited ? generated.viaPoints : null, {
+    retime: retime?.limits ?? null,
+  });
 }
 
-/** One loop in the format of `generate`. */
-export function formatLoop(generated: Generated, format: GenerateFormat, look: Look): string {
+/** One loop in the format of `generate`; `retime`: its retimed lap, which its file carries (--vmax …). */
+export function formatLoop(
+  generated: Generated,
+  format: GenerateFormat,
+  look: Look,
+  retime: SpeedProfile | null = null,
+): string {
   switch (format) {
     case "json":
-      return toJSON(generated);
+      return toJSON(generated, { retime });
     case "svg":
-      return svgOf(generated, look);
-    case "csv":
-      return `${look.comment === true ? (linkComment(fileMetadata(generated)) ?? "") : ""}${csvOf(generated, look)}`;
+      return svgOf(generated, look, retime);
+    case "csv": {
+      const comment = look.comment === true ? (linkComment(fileMetadata(generated, undefined, { retime })) ?? "") : "";
+      return `${comment}${csvOf(generated, look)}`;
+    }
     case "query":
-      return `${queryOf(generated)}\n`;
+      return `${queryOf(generated, retime)}\n`;
   }
 }
 

@@ -5,7 +5,7 @@ import { basename } from "node:path";
 import { fromFile, PARAM_SPECS, VIA_KEY } from "../core/index.ts";
 import { GENERATE_OPTIONS, choice, readFlags, text, wholeNumber, type Values } from "./args.ts";
 import { mergeQueryFlags, readContour, type ContourRequest } from "./contour.ts";
-import { DRIVE_FORMATS, driveDocument, isDriveFormat } from "./drive.ts";
+import { DRIVE_FORMATS, driveDocument, isDriveFormat, retimeOfFlags } from "./drive.ts";
 import { EXIT, UsageError } from "./errors.ts";
 import { GENERATE_FORMATS, formatLoop, generateLoop, type Look } from "./formats.ts";
 import { GENERATE_HELP } from "./help.ts";
@@ -114,7 +114,7 @@ export function runGenerate(args: readonly string[], stdout: NodeJS.WritableStre
     else if (isDriveFormat(format)) document = driveDocument(generated, format, values);
     else if (trackLoop !== null && format === "json") document = trackJSON(trackLoop);
     else if (track !== null && format === "query") document = `${trackQuery(generated, track)}\n`;
-    else document = formatLoop(generated, format, look);
+    else document = formatLoop(generated, format, look, retimeOfFlags(generated, values));
     if (file === null) stdout.write(document);
     else {
       file.write(document);

@@ -28,6 +28,7 @@ ${PARAMS}
 
 const DRIVE = `Drive (docs/format.md's Retiming; retimed-csv, retimed-json and tum-raceline need --vmax):
   --vmax V --alat A --along A --adec A --grip box|ellipse   the limits of a retimed lap
+    (json, svg, csv and query carry them too: the link's keys and the JSON's retime object)
   --format ${FILE_FORMATS.slice(0, 6).join("|")}
   --rows N (default 1000), --by time|length, --duration D (s), --scale S (m per unit),
   --height H and --yaw zero|tangent (crazyflie-csv)`;

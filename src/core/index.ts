@@ -70,7 +70,7 @@ export { contourStats, type ContourStats, type Extreme } from "./analysis/stats.
 // Share links, exports and embedding.
 export { toQuery, parseQuery, correctParam, SEED_KEY, FORMAT_KEY, type ParsedQuery } from "./codec/query.ts";
 export { VIA_KEY } from "./codec/viaQuery.ts";
-export { toJSON } from "./export/json.ts";
+export { toJSON, type FileOptions } from "./export/json.ts";
 export { fromJSON, type ParsedJSON } from "./codec/fromJSON.ts";
 export { toSVG, type SVGOptions } from "./export/svg.ts";
 export type { PaperSize } from "./export/plotterSvg.ts";

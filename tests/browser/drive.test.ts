@@ -7,7 +7,16 @@
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { parse as parseYAML } from "yaml";
-import { generate, retime, toRetimedCSV, toRetimedJSON, type RetimeLimits } from "../../src/core/index.ts";
+import {
+  fromFile,
+  fromJSON,
+  generate,
+  retime,
+  toJSON,
+  toRetimedCSV,
+  toRetimedJSON,
+  type RetimeLimits,
+} from "../../src/core/index.ts";
 import { toCrazyflieCSV, toRetimedCrazyflieCSV, toRosPathYAML, toTumRaceline } from "../../src/formats/index.ts";
 import { formatValue } from "../../src/render/index.ts";
 import { launchChromium } from "./support/browser.ts";
@@ -269,6 +278,20 @@ describe("the Drive folder", () => {
     await expect.poll(() => legend.isVisible()).toBe(false);
     await type(page, "vmax", "30");
     await expect.poll(async () => (await drive(page)).limits).toEqual({ vmax: 30, alat: 9.81, along: 4 });
+  });
+
+  it("the loop's files carry the retimed lap: Export JSON adds core's retime object, the SVG's link its limits", async () => {
+    const { page } = app;
+    const limits = (await drive(page)).limits!;
+    expect(limits).toEqual({ vmax: 30, alat: 9.81, along: 4 });
+    const json = await download(page, "Export JSON");
+    expect(json.text).toBe(toJSON(generated, { retime: retime(contour, limits) }));
+    expect(fromJSON(json.text).retime).toEqual(limits);
+    const svg = await download(page, "Export SVG");
+    const read = fromFile(svg.text);
+    expect(read.retime).toEqual(limits);
+    const link = /<ql:link>([^<]*)<\/ql:link>/.exec(svg.text)?.[1].replaceAll("&amp;", "&");
+    expect(link).toMatch(/\?seed=drive-lap-7&vmax=30&alat=9.81&along=4$/);
   });
 
   it("a blank vmax ends retiming: no lap, the plot hidden, the link without the keys", async () => {

@@ -4,7 +4,7 @@
 
 import { PassThrough } from "node:stream";
 import { describe, expect, it } from "vitest";
-import { generate, toRetimedCSV } from "../../src/core/index.ts";
+import { fromFile, fromJSON, generate, retime, toJSON, toRetimedCSV } from "../../src/core/index.ts";
 import { UsageError } from "../../src/cli/errors.ts";
 import { runGenerate } from "../../src/cli/generate.ts";
 import { toCrazyflieCSV, toTumRaceline } from "../../src/formats/index.ts";
@@ -18,6 +18,21 @@ function output(args: string[]): string {
 }
 
 const { contour } = generate({}, "misty-heron-42");
+
+describe("generate's own formats with limits", () => {
+  it("carry the retimed lap as the app's files do: the JSON's retime object, the link's limits", () => {
+    const loop = generate({}, "misty-heron-42");
+    const limits = { vmax: 30, alat: 9.81 };
+    const json = output(["--vmax", "30", "--alat", "9.81"]);
+    expect(json).toBe(toJSON(loop, { retime: retime(loop.contour, limits) }));
+    expect(fromJSON(json).retime).toEqual(limits);
+    expect(output(["--vmax", "30", "--alat", "9.81", "--format", "query"])).toBe("seed=misty-heron-42&vmax=30&alat=9.81\n");
+    expect(fromFile(output(["--vmax", "30", "--alat", "9.81", "--format", "svg"])).retime).toEqual(limits);
+    expect(output(["--vmax", "30", "--format", "csv", "--comment"])).toMatch(/^# quintic-loops: \?seed=misty-heron-42&vmax=30\n/);
+    // Without limits, every byte is the plain export's.
+    expect(output([])).toBe(toJSON(loop));
+  });
+});
 
 describe("generate --format retimed and robot formats", () => {
   it("writes the retimed CSV of the limits given, as the library does", () => {

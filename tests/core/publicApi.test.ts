@@ -94,6 +94,7 @@ const TYPES = [
   "EmbedSnippets",
   "Extreme",
   "FileMetadata",
+  "FileOptions",
   "Generated",
   "GeneratedData",
   "GeneratedTrack",

@@ -18,7 +18,7 @@ from ._quintic import VIA_FIELDS
 from .contour import _check_via_points
 from .generate import FORMAT_VERSION
 from .retime_limits import RETIME_KEYS, read_retime_query, write_retime_query
-from .track_query import TRACK_KEYS, object_texts, read_track_query
+from .track_query import TRACK_KEYS, object_texts, read_track_query, write_track_query
 from .params import (
     DEFAULT_PARAMS,
     LIMITS,
@@ -151,11 +151,17 @@ def _raw_via(via_points: Any) -> np.ndarray:
 
 
 def to_query(
-    params: Optional[Mapping[str, Any]], seed: str, via_points: Any = None, *, retime: Optional[Mapping[str, Any]] = None
+    params: Optional[Mapping[str, Any]],
+    seed: str,
+    via_points: Any = None,
+    *,
+    retime: Optional[Mapping[str, Any]] = None,
+    track: Optional[Mapping[str, Any]] = None,
 ) -> str:
     """The share link's query: the seed, the parameters that differ from the defaults (SPEC.md's
-    order), the retiming keys of ``retime`` (limits {vmax, alat?, along?, adec?, grip?}, checked:
-    TypeError / ValueError), then ``via`` when the via points were set by hand."""
+    order), a track's keys (``track`` {width, gap?, kmax?}), the retiming keys of ``retime``
+    (limits {vmax, alat?, along?, adec?, grip?}, checked: TypeError / ValueError), then ``via``
+    when the via points were set by hand."""
     p = resolve_params(params)
     seed = check_seed(seed)
     edited = via_points is not None
@@ -164,7 +170,8 @@ def to_query(
         why = f" for a share link (docs/format.md: a link holds at most {mx}; a JSON export holds up to {LIMITS.max_via_points})"
         _check_via_points(via_points, "via_points", mx, LIMITS.max_via_value, why)
         p["via_point_count"] = len(via_points)
-    rest = "&".join(part for part in (params_query(p), write_retime_query(retime)) if part != "")
+    parts = (params_query(p), write_track_query(track), write_retime_query(retime))
+    rest = "&".join(part for part in parts if part != "")
     out = f"{SEED_KEY}={form_encode(seed)}" + ("" if rest == "" else f"&{rest}")
     return f"{out}&{VIA_KEY}={write_via(_raw_via(via_points))}" if edited else out
 

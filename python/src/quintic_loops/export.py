@@ -3,7 +3,7 @@ coefficientTable.ts), byte for byte what the JavaScript core writes."""
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Optional
 
 import numpy as np
 
@@ -12,6 +12,7 @@ from .codec import to_query
 from .contour import Contour
 from .generate import Generated
 from .params import LIMITS, PARAM_SPECS
+from .retime import SpeedProfile
 
 __all__ = ["to_json", "to_csv", "to_coefficient_csv", "COEFFICIENT_CSV_HEADER", "json_document"]
 
@@ -64,14 +65,65 @@ def _objects(rows: list[list[float]], keys: tuple[str, ...], indent: str) -> str
     return "[\n" + ",\n".join(parts) + "\n" + indent + "]"
 
 
-def to_json(result: Generated) -> str:
-    """The whole generated state as the app's Export JSON, byte for byte (ending in a newline)."""
+def _track_part(result: Generated) -> Optional[tuple[dict[str, float], list[str]]]:
+    """trackPart.ts: a track's keys for the link and its ``track`` object's lines, or None."""
+    track = getattr(result, "track", None)
+    if track is None:
+        return None
+    keys: dict[str, float] = {"width": track.width, "gap": track.gap}
+    if track.kmax is not None:
+        keys["kmax"] = track.kmax
+    js = js_string
+    body = [f'    "{k}": {js(v)}' for k, v in keys.items()]
+    # Hand-set via points are no draw: no attempts (docs/format.md).
+    if result.edited is not True and track.attempts is not None:
+        body.append(f'    "attempts": {js(track.attempts)}')
+    s = track.start
+    pose = ",\n".join(f'      "{k}": {js(getattr(s, k))}' for k in ("t", "s", "x", "y", "dx", "dy"))
+    body.append('    "start": {\n' + pose + "\n    }")
+    return keys, ['  "track": {\n' + ",\n".join(body) + "\n  }"]
+
+
+def _retime_lines(profile: Any, contour: Contour) -> list[str]:
+    """profile.ts's retimeRecord: the limits given, the grip spelled out, the lap time."""
+    if not isinstance(profile, SpeedProfile):
+        raise TypeError(f"retime must be retime(contour, limits) of this loop, got {show(profile)}")
+    if profile.length != contour.length:
+        raise TypeError(
+            f"retime is the retimed lap of another loop (its L is {js_string(profile.length)}, "
+            f"this loop's {js_string(contour.length)}): retime this loop"
+        )
+    record: dict[str, Any] = dict(profile.limits)
+    record["grip"] = record.get("grip", "box")
+    record["lapTime"] = profile.lap_time
+    body = ",\n".join(f'    "{k}": {json_quote(v) if isinstance(v, str) else js_string(v)}' for k, v in record.items())
+    return ['  "retime": {\n' + body + "\n  }"]
+
+
+def to_json(result: Generated, *, retime: Optional[SpeedProfile] = None) -> str:
+    """The whole generated state as the app's Export JSON, byte for byte (ending in a newline).
+    A track (generate_track's result) adds its ``track`` object, and ``retime`` (retime(contour,
+    limits) of this loop) the ``retime`` object; the link in ``query`` carries their keys."""
     if not isinstance(result, Generated):
         raise TypeError("to_json expects the result of generate(params, seed)")
     contour = result.contour
     edited = result.edited is True
     linkable = not edited or contour.via_point_count <= LIMITS.max_link_via_points
-    query = to_query(result.params, result.seed, contour.via_array if edited else None) if linkable else None
+    track = _track_part(result)
+    extra = [] if track is None else track[1]
+    if retime is not None:
+        extra = extra + _retime_lines(retime, contour)
+    query = (
+        to_query(
+            result.params,
+            result.seed,
+            contour.via_array if edited else None,
+            track=None if track is None else track[0],
+            retime=None if retime is None else retime.limits,
+        )
+        if linkable
+        else None
+    )
     js = js_string
     lines = [
         "{",
@@ -103,7 +155,9 @@ def to_json(result: Generated) -> str:
         f'    "maxX": {js(b["max_x"])},\n    "maxY": {js(b["max_y"])}\n'
         "  },"
     )
-    lines.append('  "randomPoints": ' + _objects(result.random_points.tolist(), ("x", "y", "t", "s"), "  "))
+    lines.append('  "randomPoints": ' + _objects(result.random_points.tolist(), ("x", "y", "t", "s"), "  ") + ("," if extra else ""))
+    if extra:
+        lines.append(",\n".join(extra))
     lines.append("}")
     return "\n".join(lines) + "\n"
 

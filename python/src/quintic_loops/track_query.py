@@ -13,7 +13,7 @@ from typing import Any, Mapping, Optional
 
 from ._jsnum import js_string, show
 
-__all__ = ["TRACK_KEYS", "read_track_query", "track_value_problem", "track_fit_problem"]
+__all__ = ["TRACK_KEYS", "read_track_query", "track_value_problem", "track_fit_problem", "write_track_query"]
 
 #: The share link's track keys, in the order a link writes them.
 TRACK_KEYS = ("track", "gap", "kmax")
@@ -42,6 +42,28 @@ def track_value_problem(option: str, value: Any, typed: Optional[str] = None) ->
     got = typed if typed is not None else (js_string(float(value)) if _is_number(value) else show(value))
     what = "is out of range" if _is_number(value) and not math.isnan(value) else "is not a number"
     return f"{_KEY[option]}={got} {what} (allowed: {_range(option)})"
+
+
+def write_track_query(track: Optional[Mapping[str, Any]]) -> str:
+    """trackQuery.ts's writeTrackQuery: ``track=w`` then ``gap=g`` (when not 0) and ``kmax`` (when
+    set); "" for None. ValueError / TypeError naming a key out of its range."""
+    if track is None:
+        return ""
+    if not isinstance(track, Mapping):
+        raise TypeError(f"a track must be a dict {{ width, gap?, kmax? }}, got {show(track)}")
+    values = {"width": track.get("width"), "gap": track.get("gap", 0), "kmax": track.get("kmax")}
+    for option, value in values.items():
+        if option == "kmax" and value is None:
+            continue
+        problem = track_value_problem(option, value)
+        if problem is not None:
+            raise (TypeError if not _is_number(value) else ValueError)(problem)
+    parts = [f"track={js_string(values['width'])}"]
+    if values["gap"] != 0:
+        parts.append(f"gap={js_string(values['gap'])}")
+    if values["kmax"] is not None:
+        parts.append(f"kmax={js_string(values['kmax'])}")
+    return "&".join(parts)
 
 
 def _read_value(key: str, text: str) -> tuple[Optional[float], Optional[str]]:

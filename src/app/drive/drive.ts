@@ -62,6 +62,12 @@ export class Drive {
     return this.why;
   }
 
+  /** The retimed lap of `contour` (computed now when it is new): what its files carry. */
+  profileOf(contour: Contour): SpeedProfile | null {
+    this.show(contour);
+    return this.current;
+  }
+
   /** The seconds of one retimed lap, or null. */
   get lapTime(): number | null {
     return this.current?.lapTime ?? null;

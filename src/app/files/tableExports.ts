@@ -8,6 +8,7 @@ import {
   trajectoryCSVChunks,
   trajectoryJSONChunks,
   type Generated,
+  type SpeedProfile,
   type TrajectoryOptions,
 } from "../../core/index.ts";
 import { fileBase, saveBlob, saveText } from "./download.ts";
@@ -53,7 +54,7 @@ export function plotTimeWords(time: { penDown: number; penUp: number; seconds: n
 }
 
 /** Saves the plotter page; returns its plot time in words (written in its metadata too). */
-export function exportPlotterSVG(generated: Generated, tables: TableSettings): string {
+export function exportPlotterSVG(generated: Generated, tables: TableSettings, retime: SpeedProfile | null): string {
   const svg = toSVG(generated.contour, {
     size: tables.paper,
     orientation: tables.orientation,
@@ -61,7 +62,7 @@ export function exportPlotterSVG(generated: Generated, tables: TableSettings): s
     fit: true,
     strokeWidth: tables.strokeWidth,
     seam: tables.seam,
-    metadata: metadataOf(generated),
+    metadata: metadataOf(generated, retime),
   });
   const name = `${fileBase(generated.seed)}-${tables.paper}-${tables.orientation}.svg`;
   saveText(name, svg, "image/svg+xml");

@@ -9,7 +9,7 @@ import type { RecordRequest } from "../../render/record/request.ts";
 
 export interface RecordHost {
   readonly stage: { getView(): View; getViewport(): Viewport; readonly theme: Theme };
-  readonly playback: Pick<Playback, "speed" | "pacing">;
+  readonly playback: Pick<Playback, "speed" | "pacing" | "profile">;
   /** The newest document's loop (read once it is settled). */
   scene(): Scene;
   /** What a fitted view frames (the Display "frame" choice). */
@@ -70,6 +70,7 @@ export class RecordActions {
       theme: stage.theme,
       speed: playback.speed,
       pacing: playback.pacing,
+      profile: playback.profile,
       linkBase: location.href,
       ...this.choice,
     };

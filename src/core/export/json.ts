@@ -2,7 +2,17 @@ import { checkContour } from "../contour/contourData.ts";
 import type { Generated } from "../build/generate.ts";
 import { LIMITS } from "../params/params.ts";
 import { toQuery } from "../codec/query.ts";
-import { trackPartOf } from "./trackPart.ts";
+import { trackPartOf, type TrackPart } from "./trackPart.ts";
+import { profileOfLoop, retimeRecord, type SpeedProfile } from "../retime/profile.ts";
+
+/** What a loop's files may add to it. */
+export interface FileOptions {
+  /**
+   * The loop's retimed lap (retime(contour, limits) of this loop): the link carries its limits
+   * and the JSON adds the format's `retime` object, last. Null or absent: none.
+   */
+  readonly retime?: SpeedProfile | null;
+}
 
 /**
  * The whole generated state as a JSON document: what a share URL means, spelled out. The same
@@ -13,15 +23,16 @@ import { trackPartOf } from "./trackPart.ts";
  * carries `via`; with more than 1 000 via points no link can hold it (docs/format.md), so `query` is
  * null and the file alone keeps the edit, in `viaPoints`. Without edits the document is exactly
  * what format 1 always wrote. A track (generateTrack's result) adds its `track` object, last, and
- * its `query` carries the track keys.
+ * its `query` carries the track keys; so does a retimed lap (options.retime) its `retime` object.
  *
  * @param result - the result of generate (or generatedFromData)
+ * @param options - optional: `retime`, the loop's retimed lap
  * @returns the document, indented, ending in a newline
  * @example
  * const text = toJSON(generate({}, "misty-heron-42"));
  * JSON.parse(text).length; // L
  */
-export function toJSON(result: Generated): string {
+export function toJSON(result: Generated, options: FileOptions = {}): string {
   if (
     result === null ||
     typeof result !== "object" ||
@@ -37,17 +48,16 @@ export function toJSON(result: Generated): string {
   }
   const { contour } = result;
   const track = trackPartOf(result);
+  const retime = profileOfLoop(options?.retime, contour, "options.retime");
   const edited = result.edited === true;
-  const linkable = !edited || result.viaPoints.length <= LIMITS.maxLinkViaPoints;
+  const linkable = isLinkable(result);
   const segments = [];
   for (let i = 0; i < contour.viaPointCount; i++) segments.push(contour.segmentCoefficients(i));
   const document = {
     format: "quintic-loops",
     formatVersion: result.formatVersion,
     seed: result.seed,
-    query: linkable
-      ? toQuery(result.params, result.seed, edited ? result.viaPoints : null, { track: track?.keys ?? null })
-      : null,
+    query: linkable ? loopQuery(result, track, retime) : null,
     ...(edited ? { edited } : {}),
     params: result.params,
     viaPoints: result.viaPoints,
@@ -58,6 +68,20 @@ export function toJSON(result: Generated): string {
     randomPoints: result.randomPoints,
     // A track's one added object, last (docs/format.md, "Tracks").
     ...(track === null ? {} : { track: track.object }),
+    ...(retime === null ? {} : { retime: retimeRecord(retime) }),
   };
   return `${JSON.stringify(document, null, 2)}\n`;
+}
+
+/** Whether a link can hold the loop: edits of more than 1 000 via points cannot (docs/format.md). */
+export function isLinkable(result: Generated): boolean {
+  return result.edited !== true || result.viaPoints.length <= LIMITS.maxLinkViaPoints;
+}
+
+/** The share link's query of a loop (its edits, track keys and retiming limits included). */
+export function loopQuery(result: Generated, track: TrackPart | null, retime: SpeedProfile | null): string {
+  return toQuery(result.params, result.seed, result.edited === true ? result.viaPoints : null, {
+    track: track?.keys ?? null,
+    retime: retime?.limits ?? null,
+  });
 }

@@ -3,9 +3,7 @@
 // only up to PNG_JSON_LIMIT); a table holds the link in a first `#` line, when asked.
 
 import type { Generated } from "../build/generate.ts";
-import { LIMITS } from "../params/params.ts";
 import { show } from "../params/show.ts";
-import { toQuery } from "../codec/query.ts";
 import { trackPartOf } from "./trackPart.ts";
 import {
   COMMENT_PREFIX,
@@ -17,7 +15,7 @@ import {
   type FileMetadata,
 } from "../codec/fileMeta.ts";
 import { withPNGText } from "../codec/pngText.ts";
-import { toJSON } from "./json.ts";
+import { isLinkable, loopQuery, toJSON, type FileOptions } from "./json.ts";
 import { AXIDRAW_DEFAULTS, type PlotTime } from "./plotTime.ts";
 import { roundedNumber } from "./exactNumber.ts";
 
@@ -34,6 +32,7 @@ export const PNG_JSON_LIMIT = 256 * 1024;
  * @param result - the result of generate
  * @param baseUrl - the app's address (e.g. location.href); without it the link is the query
  *   alone, "?seed=…", which any of the app's addresses completes
+ * @param options - optional: `retime`, the loop's retimed lap (its limits go in the link and the JSON)
  * @returns the link (null when the loop cannot be one: more than 1 000 edited via points) and
  *   toJSON's document
  * @example
@@ -41,12 +40,10 @@ export const PNG_JSON_LIMIT = 256 * 1024;
  * metadata.link; // "https://example.org/loops/?seed=misty-heron-42"
  * const svg = toSVG(result.contour, { metadata }); // fromFile(svg) gives the loop back
  */
-export function fileMetadata(result: Generated, baseUrl?: string): FileMetadata {
-  const json = toJSON(result);
-  const linkable = !result.edited || result.viaPoints.length <= LIMITS.maxLinkViaPoints;
-  if (!linkable) return { link: null, json };
-  const track = trackPartOf(result)?.keys ?? null;
-  const query = toQuery(result.params, result.seed, result.edited ? result.viaPoints : null, { track });
+export function fileMetadata(result: Generated, baseUrl?: string, options: FileOptions = {}): FileMetadata {
+  const json = toJSON(result, options);
+  if (!isLinkable(result)) return { link: null, json };
+  const query = loopQuery(result, trackPartOf(result), options?.retime ?? null);
   if (baseUrl === undefined) return { link: `?${query}`, json };
   if (typeof baseUrl !== "string" || !URL.canParse(baseUrl)) {
     throw new TypeError(`baseUrl must be an absolute address such as location.href, got ${show(baseUrl)}`);

@@ -7,7 +7,7 @@ import type { Contour } from "../contour/contour.ts";
 import type { Generated } from "../build/generate.ts";
 import { checkContour } from "../contour/contourData.ts";
 import type { RetimeLimits } from "../retime/limits.ts";
-import { retime, type SpeedProfile } from "../retime/profile.ts";
+import { retime, retimeRecord, type SpeedProfile } from "../retime/profile.ts";
 import {
   allocateRetimedColumns,
   checkRetimedOptions,
@@ -99,7 +99,7 @@ export function toRetimedJSON(result: Generated, limits: RetimeLimits, options: 
     `  "formatVersion": ${JSON.stringify(result.formatVersion)},`,
     `  "seed": ${JSON.stringify(result.seed)},`,
     `  "params": ${JSON.stringify(result.params)},`,
-    `  "retime": ${JSON.stringify({ ...profile.limits, grip: profile.limits.grip ?? "box", lapTime: profile.lapTime })},`,
+    `  "retime": ${JSON.stringify(retimeRecord(profile))},`,
     `  "columns": ${JSON.stringify(RETIMED_COLUMNS)},`,
     `  "rows": [`,
   ];

@@ -58,6 +58,36 @@ export function profileReader(profile: SpeedProfile): ProfileReader {
   return reader;
 }
 
+/**
+ * What a file says of a retimed lap (docs/format.md: the JSON's `retime` object): the limits
+ * given, the grip spelled out, and the lap time.
+ */
+export function retimeRecord(profile: SpeedProfile): Record<string, number | string> {
+  profileReader(profile);
+  const { limits } = profile;
+  return { ...limits, grip: limits.grip ?? "box", lapTime: profile.lapTime };
+}
+
+/**
+ * `profile` checked as a file's retimed lap of `contour` (null or undefined: none).
+ * @throws TypeError when it is no profile of retime, or the profile of another loop
+ */
+export function profileOfLoop(profile: unknown, contour: Contour, name: string): SpeedProfile | null {
+  if (profile === undefined || profile === null) return null;
+  try {
+    profileReader(profile as SpeedProfile);
+  } catch {
+    throw new TypeError(`${name} must be retime(contour, limits) of this loop, got ${show(profile)}`);
+  }
+  const p = profile as SpeedProfile;
+  if (p.length !== contour.length) {
+    throw new TypeError(
+      `${name} is the retimed lap of another loop (its L is ${p.length}, this loop's ${contour.length}): retime this loop`,
+    );
+  }
+  return p;
+}
+
 function checkFinite(name: string, value: unknown): number {
   if (typeof value !== "number" || !Number.isFinite(value)) {
     throw new TypeError(`${name} must be a finite number, got ${show(value)}`);

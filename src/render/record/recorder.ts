@@ -88,13 +88,15 @@ export async function recordLap(
   const viewport = recordViewport(size, request.viewport, format);
   const view = size === "view" ? request.view : fitView(request.box, viewport, FIT_MARGIN);
   const plan = framePlan(lapSeconds(speed), fps, format);
-  const times = lapTimes(scene.contour, pacing, plan.count);
+  const profile = request.profile ?? null;
+  const times = lapTimes(scene.contour, pacing, plan.count, profile);
   const frames = new OffscreenFrames(viewport);
   const frameAt = (k: number): Frame => ({ scene, view, t: times[k], options, theme, edit: null });
 
   progress(0, plan.count);
   // The file leads back to its loop: the share link, or the JSON of a loop no link can hold.
-  const comment = mediaComment(fileMetadata(scene.generated, request.linkBase));
+  const retime = profile !== null && profile.length === scene.contour.length ? profile : null;
+  const comment = mediaComment(fileMetadata(scene.generated, request.linkBase, { retime }));
   const spec = { width: frames.width, height: frames.height, plan, comment };
   const sink: FrameSink = await openSink(
     format,

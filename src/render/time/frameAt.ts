@@ -2,7 +2,7 @@
 // t values of one lap. Frames are drawn from t alone (never from a clock), so a file does not
 // depend on how fast the machine is, and two recordings of the same loop are the same.
 
-import type { Contour } from "../../core/index.ts";
+import type { Contour, SpeedProfile } from "../../core/index.ts";
 import { createLayer, type Layer, type LayerCanvas } from "../frame/layer.ts";
 import type { Pacing } from "./pacing.ts";
 import { ContourPainter, type Frame } from "../frame/painter.ts";
@@ -10,15 +10,23 @@ import type { Viewport } from "../scene/view.ts";
 
 /**
  * The t of frame k = 0…count−1 of one lap from t = 0, spaced as the animation spaces them (even
- * in t, or, paced by arc length, even in s). Frame `count` would be frame 0 again: a looped file
- * joins seamlessly.
+ * in t; paced by arc length, even in s; retimed, even in the retimed lap's time, as advanceTime
+ * moves). Frame `count` would be frame 0 again: a looped file joins seamlessly.
  */
-export function lapTimes(contour: Contour, pacing: Pacing, count: number): Float64Array {
+export function lapTimes(
+  contour: Contour,
+  pacing: Pacing,
+  count: number,
+  profile: SpeedProfile | null = null,
+): Float64Array {
   const times = new Float64Array(Math.max(0, Math.floor(count)));
+  const retimed =
+    pacing === "retimed" && profile !== null && contour.length > 0 && profile.length === contour.length;
   const byLength = pacing === "length" && contour.length > 0;
   for (let k = 0; k < times.length; k++) {
     const fraction = k / times.length;
-    times[k] = byLength ? contour.tAtLength(fraction * contour.length) : fraction * contour.period;
+    if (retimed) times[k] = contour.tAtLength(profile.lengthAtTime(fraction * profile.lapTime));
+    else times[k] = byLength ? contour.tAtLength(fraction * contour.length) : fraction * contour.period;
   }
   return times;
 }

@@ -2,7 +2,7 @@
 // (as the animation's own clock would reach them) and the WebM Duration patch.
 
 import { describe, expect, it } from "vitest";
-import { generate } from "../../../src/core/index.ts";
+import { generate, retime } from "../../../src/core/index.ts";
 import { advanceTime, lapTimes } from "../../../src/render/index.ts";
 import { lapPalette } from "../../../src/render/record/gif.ts";
 import {
@@ -76,6 +76,25 @@ describe("record plan", () => {
     }
     // A whole lap later: back at t = 0 (or a hair under the period), where frame `count` would be.
     expect(Math.min(t, contour.period - t)).toBeCloseTo(0, 6);
+  });
+
+  it("lapTimes retimed: the frames are where the retimed clock gets to, as the animation moves", () => {
+    const contour = generate({ viaPointCount: 6 }, "record-plan-1").contour;
+    const profile = retime(contour, { vmax: 40, alat: 3, along: 2 });
+    const count = 30;
+    const frames = lapTimes(contour, "retimed", count, profile);
+    let t = 0;
+    for (let k = 0; k < count; k++) {
+      expect(frames[k]).toBeCloseTo(t, 6);
+      t = advanceTime(contour, t, 12 / count, 1, "retimed", profile);
+    }
+    // Not the loop's own pacing: a vehicle at its limits spends its time elsewhere.
+    const byT = lapTimes(contour, "time", count);
+    expect(Math.max(...frames.map((f, k) => Math.abs(f - byT[k])))).toBeGreaterThan(0.01 * contour.period);
+    // Another loop's profile (or none) paces by t, as advanceTime does.
+    const other = retime(generate({}, "other").contour, { vmax: 5 });
+    expect(lapTimes(contour, "retimed", count, other)).toEqual(byT);
+    expect(lapTimes(contour, "retimed", count)).toEqual(byT);
   });
 
   it("the GIF palette holds the theme's colours exactly, at most 256 in all", () => {
