@@ -111,7 +111,7 @@ export class App {
     this.marksLegend = new MarksLegend();
     this.disposers.push(placeGuide(this.marksLegend, el.status, el.compactBar));
     this.exports = new ExportActions({
-      generated: () => this.generated,
+      generated: () => this.track.fileLoop(this.generated),
       retime: (generated) => this.drive.profileOf(generated.contour),
       settings: () => this.settings.current,
       whenSettled: (then) => this.loop.whenSettled(then),

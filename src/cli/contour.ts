@@ -34,6 +34,8 @@ export interface ContourRequest {
   queryFlags?: Record<string, string>;
   /** A file's track (--from a track's JSON, PNG, SVG…): drawn by the track rule again. */
   track?: { width: number; gap: number; kmax?: number } | null;
+  /** A file's track whose via points were set by hand: its keys, for the loop's files (handTrack). */
+  handTrack?: { width: number; gap: number; kmax?: number } | null;
 }
 
 const KNOWN_KEYS = [SEED_KEY, FORMAT_KEY, ...PARAM_SPECS.map((s) => s.key), VIA_KEY];

@@ -2,7 +2,7 @@
 
 import { readFileSync, statSync } from "node:fs";
 import { basename } from "node:path";
-import { fromFile, PARAM_SPECS, VIA_KEY } from "../core/index.ts";
+import { fromFile, handTrack, PARAM_SPECS, VIA_KEY, type TrackLoop } from "../core/index.ts";
 import { GENERATE_OPTIONS, choice, readFlags, text, wholeNumber, type Values } from "./args.ts";
 import { mergeQueryFlags, readContour, type ContourRequest } from "./contour.ts";
 import { DRIVE_FORMATS, driveDocument, isDriveFormat, retimeOfFlags } from "./drive.ts";
@@ -17,7 +17,6 @@ import {
   mapBase,
   readTrack,
   trackFiles,
-  trackJSON,
   trackOf,
   trackQuery,
 } from "./trackFormats.ts";
@@ -68,14 +67,19 @@ export function readFromFile(values: Values, path: string): ContourRequest {
     );
   }
   // A drawn track comes back as its keys (the rule draws it again, bit for bit); an edited one as
-  // its via points, whose validity is the file's to report.
+  // its via points, whose validity is the file's to report, and its keys for its files.
   const track = parsed.viaPoints === null ? (parsed.track ?? null) : null;
+  const handTrack = parsed.viaPoints === null ? null : (parsed.track ?? null);
+  // The file's retiming limits, as --query's are: flags given on the command line win.
+  const queryFlags = Object.fromEntries(Object.entries(parsed.retime ?? {}).map(([k, v]) => [k, String(v)]));
   return {
     params: parsed.params,
     seed: parsed.seed,
     viaPoints: parsed.viaPoints,
     search: new URLSearchParams(),
+    queryFlags,
     track,
+    handTrack,
   };
 }
 
@@ -92,7 +96,7 @@ export function runGenerate(args: readonly string[], stdout: NodeJS.WritableStre
   mergeQueryFlags(values, request);
   const format = choice(values, "format", [...GENERATE_FORMATS, ...DRIVE_FORMATS, ...TRACK_FORMATS], "json");
   const look = readLook(values, format, "svg", "csv");
-  checkTrackFlags(values, format);
+  checkTrackFlags(values, format, request.track != null || request.handTrack != null);
   if (from !== undefined && values.track !== undefined)
     throw new UsageError("--from gives the whole loop; leave out --track");
   const track = from === undefined ? readTrack(values, request.params) : (request.track ?? null);
@@ -103,17 +107,17 @@ export function runGenerate(args: readonly string[], stdout: NodeJS.WritableStre
   if (format === "ros-map") {
     if (out === undefined || out === "-")
       throw new UsageError("--format ros-map writes two files: give --out NAME for NAME.png and NAME.yaml");
-    return writeMap(trackOf(request.params, seed, track!), values, mapBase(out));
+    return writeMap(track === null ? handLoop(request, look) : trackOf(request.params, seed, track), values, mapBase(out));
   }
   const file = out === undefined || out === "-" ? null : new AtomicFile(out);
   try {
-    const trackLoop = track === null ? null : trackOf(request.params, seed, track);
+    const trackLoop: TrackLoop | null =
+      track !== null ? trackOf(request.params, seed, track) : request.handTrack ? handLoop(request, look) : null;
     const generated = trackLoop ?? generateLoop({ ...request, look }, seed);
     let document: string | Uint8Array;
     if (isTrackFormat(format)) document = trackFiles(trackLoop!, format, values, "")[0].data;
     else if (isDriveFormat(format)) document = driveDocument(generated, format, values);
-    else if (trackLoop !== null && format === "json") document = trackJSON(trackLoop);
-    else if (track !== null && format === "query") document = `${trackQuery(generated, track)}\n`;
+    else if (trackLoop !== null && format === "query") document = `${trackQuery(generated, trackLoop.track)}\n`;
     else document = formatLoop(generated, format, look, retimeOfFlags(generated, values));
     if (file === null) stdout.write(document);
     else {
@@ -127,8 +131,18 @@ export function runGenerate(args: readonly string[], stdout: NodeJS.WritableStre
   return EXIT.ok;
 }
 
+/** The loop of a file's track whose via points were set by hand, with its track object (handTrack). */
+function handLoop(request: ContourRequest, look: Look): TrackLoop {
+  const generated = generateLoop({ ...request, track: null, look }, request.seed!);
+  try {
+    return handTrack(generated, request.handTrack!);
+  } catch (error) {
+    throw new UsageError(`--from: ${(error as Error).message}`);
+  }
+}
+
 /** --format ros-map: NAME.png and NAME.yaml, both or neither (the YAML names the PNG beside it). */
-function writeMap(generated: ReturnType<typeof trackOf>, values: Values, base: string): number {
+function writeMap(generated: TrackLoop, values: Values, base: string): number {
   const files = trackFiles(generated, "ros-map", values, basename(base));
   const written = files.map((f) => new AtomicFile(`${base}${f.suffix}`));
   try {

@@ -16,6 +16,7 @@ import {
   type ContourParams,
   type Generated,
   type GeneratedTrack,
+  type TrackLoop,
   type PaperSize,
   type TrackOptions,
 } from "../core/index.ts";
@@ -139,12 +140,12 @@ export function isNoTrack(message: string): boolean {
 }
 
 /** Track-file flags given without their format. */
-export function checkTrackFlags(values: Values, format: string): void {
+export function checkTrackFlags(values: Values, format: string, fileTrack = false): void {
   for (const [flag, formats] of Object.entries(FILE_FLAGS)) {
     if (values[flag] !== undefined && !(formats as readonly string[]).includes(format))
       throw new UsageError(`--${flag} goes with --format ${formats.join(" or ")}`);
   }
-  if (isTrackFormat(format) && values.track === undefined)
+  if (isTrackFormat(format) && values.track === undefined && !fileTrack)
     throw new UsageError(`--format ${format} is a track's file: give its width, --track W (e.g. --track 20 --gap 10)`);
   if (format === "track-svg" && values.scale !== undefined)
     throw new UsageError("--scale (metres per world unit) is not a page scale: track-svg takes --units-per-mm");
@@ -172,7 +173,7 @@ export interface TrackFile {
  * A track's file(s) in `format`; ros-map gives the PNG and the YAML, the YAML naming `base`.png.
  * @throws UsageError for options the core refuses, in its sentence
  */
-export function trackFiles(generated: GeneratedTrack, format: TrackFormat, values: Values, base: string): TrackFile[] {
+export function trackFiles(generated: TrackLoop, format: TrackFormat, values: Values, base: string): TrackFile[] {
   const scale = positive(values, "scale");
   try {
     switch (format) {

@@ -111,6 +111,7 @@ export {
   type TrackStart,
 } from "./track/generateTrack.ts";
 export { trackStats, type TrackStats, type TrackCondition } from "./track/trackStats.ts";
+export { handTrack, type TrackLoop } from "./track/handTrack.ts";
 export { checkTrackOptions, MAX_ATTEMPTS, TRACK_MARGIN, TRACK_VIA_POINTS, type TrackOptions } from "./track/keys.ts";
 export { trackEdges, type TrackEdges } from "./track/edges.ts";
 // The files track tools read (docs/tracks.md, "Files").

@@ -6,7 +6,16 @@
 
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
-import { generateTrack, toRosMap, toTrackJSON, toTrackSVG, toTumCSV } from "../../src/core/index.ts";
+import {
+  generate,
+  generateTrack,
+  handTrack,
+  toJSON,
+  toRosMap,
+  toTrackJSON,
+  toTrackSVG,
+  toTumCSV,
+} from "../../src/core/index.ts";
 import { launchChromium } from "./support/browser.ts";
 import { canvasImage, download, openApp, snapshot, type OpenedPage } from "./support/page.ts";
 
@@ -176,5 +185,12 @@ describe("the Track folder", () => {
     expect(via[0]).not.toBe(tuple(drawn[0]));
     await expect.poll(() => page.locator(".track-readout").innerText()).toContain("track fails");
     expect(await page.locator(".track-readout").innerText()).toContain("edited");
+    // Its Export JSON is still a track's: core's track object without attempts, the keys in its link.
+    const file = await download(page, "Export JSON");
+    const doc = JSON.parse(file.text);
+    expect(doc.edited).toBe(true);
+    expect(doc.query).toMatch(/&track=20&gap=10&via=/);
+    const mine = generate({ viaPointCount: 8 }, seed, doc.viaPoints);
+    expect(file.text).toBe(toJSON(handTrack(mine, { width: 20, gap: 10 })));
   });
 });

@@ -11,8 +11,12 @@ import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import {
   fileMetadata,
   generate,
+  generateTrack,
+  handTrack,
+  retime,
   toCSV,
   toJSON,
+  toTumCSV,
   toPlotSheet,
   toQuery,
   withPNGMetadata,
@@ -147,6 +151,30 @@ describe("quintic-loops generate --from", () => {
       expect({ path, stderr: json.stderr, status: json.status }).toEqual({ path, stderr: "", status: 0 });
       expect(json.stdout).toBe(toJSON(g));
     }
+  });
+
+  it("keeps what the file says beyond the loop: a hand-set track's keys, a retimed lap's limits", async () => {
+    // A drawn track whose via points were then set by hand: its files are still a track's.
+    const drawn = generateTrack({ viaPointCount: 8 }, "alpha", { width: 20, gap: 10 });
+    const moved = drawn.viaPoints.map((p, i) => (i === 0 ? { ...p, x: p.x + 1 } : p));
+    const edited = handTrack(generate(drawn.params, "alpha", moved), { width: 20, gap: 10 });
+    const path = file("edited-track.json", toJSON(edited));
+    expect(JSON.parse(toJSON(edited)).track.attempts).toBeUndefined();
+    const json = await run(cli, ["generate", "--from", path]);
+    expect({ stderr: json.stderr, status: json.status }).toEqual({ stderr: "", status: 0 });
+    expect(json.stdout).toBe(toJSON(edited));
+    const tum = await run(cli, ["generate", "--from", path, "-f", "tum-csv"]);
+    expect(tum.stdout).toBe(toTumCSV(edited));
+    // A drawn track's file gives its track files without --track.
+    const again = await run(cli, ["generate", "--from", file("track.json", toJSON(drawn)), "-f", "tum-csv"]);
+    expect({ stderr: again.stderr, out: again.stdout }).toEqual({ stderr: "", out: toTumCSV(drawn) });
+    // A retimed loop's limits come back; a flag beside them wins.
+    const loop = generate({}, "from-a-file");
+    const retimed = file("retimed.json", toJSON(loop, { retime: retime(loop.contour, { vmax: 30, alat: 2 }) }));
+    expect((await run(cli, ["generate", "--from", retimed, "-f", "query"])).stdout).toBe("seed=from-a-file&vmax=30&alat=2\n");
+    expect((await run(cli, ["generate", "--from", retimed, "--vmax", "12", "-f", "query"])).stdout).toBe(
+      "seed=from-a-file&vmax=12&alat=2\n",
+    );
   });
 
   it("refuses a file without a loop, a missing file, corrected values and flags beside it, in one line", async () => {

@@ -92,6 +92,11 @@ export class TrackControls {
     });
   }
 
+  /** `generated` as its files describe it: with its track object when it is the track on screen. */
+  fileLoop(generated: Generated): Generated {
+    return asGeneratedTrack(generated, this.shown) ?? generated;
+  }
+
   save(file: TrackFile): void {
     const generated: Generated = this.loop.generated;
     const track = asGeneratedTrack(generated, this.shown);

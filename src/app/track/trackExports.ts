@@ -4,17 +4,17 @@
 // hands them the loop on screen as a track and names the files after the seed. A track whose via
 // points were set by hand is exported too (validity is reported, not enforced), without attempts.
 
-import { toRosMap, toTrackJSON, toTrackSVG, toTumCSV, type Generated, type GeneratedTrack } from "../../core/index.ts";
+import { toRosMap, toTrackJSON, toTrackSVG, toTumCSV, type Generated, type TrackLoop } from "../../core/index.ts";
 import type { SceneTrack } from "../../render/index.ts";
 import { fileBase, saveBlob, saveText } from "../files/download.ts";
 
 export type TrackFile = "tum-csv" | "ros-map" | "track-svg" | "track-json";
 
 /** The loop on screen as generateTrack's result, or null when it is not a track (or has no start). */
-export function asGeneratedTrack(generated: Generated, track: SceneTrack | null | undefined): GeneratedTrack | null {
+export function asGeneratedTrack(generated: Generated, track: SceneTrack | null | undefined): TrackLoop | null {
   if (track === null || track === undefined || track.start === null) return null;
-  const own = (generated as Partial<GeneratedTrack>).track;
-  if (own !== undefined && generated.edited !== true) return generated as GeneratedTrack;
+  const own = (generated as Partial<TrackLoop>).track;
+  if (own !== undefined && generated.edited !== true) return generated as TrackLoop;
   const info = {
     width: track.width,
     gap: track.gap,
@@ -23,11 +23,11 @@ export function asGeneratedTrack(generated: Generated, track: SceneTrack | null 
     stats: track.stats,
   };
   // No attempts: hand-set via points are not a draw (docs/format.md: "absent with via").
-  return Object.freeze({ ...generated, track: Object.freeze(info) }) as unknown as GeneratedTrack;
+  return Object.freeze({ ...generated, track: Object.freeze(info) });
 }
 
 /** Saves one track file; returns the sentence to show when it cannot be written. */
-export function exportTrackFile(kind: TrackFile, generated: GeneratedTrack): string | null {
+export function exportTrackFile(kind: TrackFile, generated: TrackLoop): string | null {
   const base = `${fileBase(generated.seed)}-track`;
   try {
     switch (kind) {

@@ -2,12 +2,12 @@
 // checks of their numeric options (a sentence naming the option, its value and its range).
 
 import { checkContour } from "../contour/contourData.ts";
-import type { GeneratedTrack } from "../track/generateTrack.ts";
+import type { TrackLoop } from "../track/handTrack.ts";
 import { show } from "../params/show.ts";
 
 /** The result of generateTrack, checked: a contour and a track object with a width and a start. */
-export function checkGeneratedTrack(generated: unknown, writer: string): GeneratedTrack {
-  const g = generated as GeneratedTrack | null;
+export function checkGeneratedTrack(generated: unknown, writer: string): TrackLoop {
+  const g = generated as TrackLoop | null;
   const expects = `${writer} expects the result of generateTrack(params, seed, { width })`;
   if (g === null || typeof g !== "object" || typeof g.track !== "object" || g.track === null)
     throw new TypeError(expects);

@@ -7,7 +7,7 @@
 // the rasteriser uses the very numbers written, so a reader maps world points to the same pixels.
 
 import { trackEdges } from "../track/edges.ts";
-import type { GeneratedTrack } from "../track/generateTrack.ts";
+import type { TrackLoop } from "../track/handTrack.ts";
 import { exactNumber, roundedNumber } from "../export/exactNumber.ts";
 import { show } from "../params/show.ts";
 import { checkGeneratedTrack, checkOptionNames, commentSeed, numberOption } from "./common.ts";
@@ -116,7 +116,7 @@ function yamlNumber(text: string): string {
  * @example
  * const { png, yaml } = toRosMap(generateTrack({}, "misty-heron-42", { width: 20, gap: 10 }), { scale: 0.1, image: "track.png" });
  */
-export function toRosMap(generated: GeneratedTrack, options?: RosMapOptions): RosMap {
+export function toRosMap(generated: TrackLoop, options?: RosMapOptions): RosMap {
   const g = checkGeneratedTrack(generated, "toRosMap");
   const o = checkOptionNames("toRosMap", options, ["scale", "resolution", "border", "image"]);
   const scale = numberOption("scale", o.scale, 1, 1e9, "metres per world unit");

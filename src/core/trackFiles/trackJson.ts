@@ -4,7 +4,7 @@
 // "start": { "t", "s", "x", "y", "dx", "dy" } }. This writer only insists on being given a track.
 
 import { toJSON } from "../export/json.ts";
-import type { GeneratedTrack } from "../track/generateTrack.ts";
+import type { TrackLoop } from "../track/handTrack.ts";
 import { checkGeneratedTrack } from "./common.ts";
 
 /**
@@ -14,6 +14,6 @@ import { checkGeneratedTrack } from "./common.ts";
  * @example
  * JSON.parse(toTrackJSON(generateTrack({}, "misty-heron-42", { width: 20, gap: 10 }))).track.attempts;
  */
-export function toTrackJSON(generated: GeneratedTrack): string {
+export function toTrackJSON(generated: TrackLoop): string {
   return toJSON(checkGeneratedTrack(generated, "toTrackJSON"));
 }

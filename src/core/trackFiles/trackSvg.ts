@@ -3,7 +3,7 @@
 // y up and the page's down), both edges as closed paths from the start pose, at a real scale.
 
 import { trackEdges } from "../track/edges.ts";
-import type { GeneratedTrack } from "../track/generateTrack.ts";
+import type { TrackLoop } from "../track/handTrack.ts";
 import { show } from "../params/show.ts";
 import { escapeAttribute } from "../codec/embed.ts";
 import { roundedNumber } from "../export/exactNumber.ts";
@@ -57,7 +57,7 @@ function box(points: readonly Float64Array[]): [number, number, number, number] 
  * @example
  * toTrackSVG(generateTrack({}, "misty-heron-42", { width: 20, gap: 10 }), { scale: 2, size: "A3", orientation: "landscape" });
  */
-export function toTrackSVG(generated: GeneratedTrack, options?: TrackSVGOptions): string {
+export function toTrackSVG(generated: TrackLoop, options?: TrackSVGOptions): string {
   const g = checkGeneratedTrack(generated, "toTrackSVG");
   const o = checkOptionNames("toTrackSVG", options, NAMES) as TrackSVGOptions;
   const margin = numberOption("margin", o.margin, 10, 1000, "mm", true);

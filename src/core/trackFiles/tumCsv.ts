@@ -5,7 +5,7 @@
 // by a repeated row (the optimizer closes it itself).
 
 import { trackEdges } from "../track/edges.ts";
-import type { GeneratedTrack } from "../track/generateTrack.ts";
+import type { TrackLoop } from "../track/handTrack.ts";
 import { exactNumber } from "../export/exactNumber.ts";
 import { checkGeneratedTrack, checkOptionNames, commentSeed, numberOption } from "./common.ts";
 
@@ -34,7 +34,7 @@ export interface TumCSVOptions {
  * @example
  * toTumCSV(generateTrack({}, "misty-heron-42", { width: 20, gap: 10 }), { scale: 0.1, ds: 0.5 });
  */
-export function toTumCSV(generated: GeneratedTrack, options?: TumCSVOptions): string {
+export function toTumCSV(generated: TrackLoop, options?: TumCSVOptions): string {
   const g = checkGeneratedTrack(generated, "toTumCSV");
   const o = checkOptionNames("toTumCSV", options, ["scale", "ds"]);
   const scale = numberOption("scale", o.scale, 1, 1e9, "metres per world unit");
