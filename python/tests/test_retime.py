@@ -72,8 +72,8 @@ def test_bad_limits_and_loops_raise_with_a_sentence():
         retime(contour, {"alat": 3})
     with pytest.raises(ValueError, match=r"alat \(lateral acceleration limit\) must be a number from 1e-9 to 1000000000, got 0"):
         retime(contour, {"vmax": 3, "alat": 0})
-    with pytest.raises(ValueError, match=r'grip="ellipse" is not in the Python package yet'):
-        retime(contour, {"vmax": 3, "alat": 1, "along": 1, "grip": "ellipse"})
+    with pytest.raises(TypeError, match=r"grip=ellipse needs both alat and along \(the ellipse's axes\); along missing"):
+        retime(contour, {"vmax": 3, "alat": 1, "grip": "ellipse"})
     still = build_contour([{"x": 1, "y": 1, "vx": 0, "vy": 0, "ax": 0, "ay": 0}], 1.0)
     with pytest.raises(ValueError, match="has length 0"):
         retime(still, {"vmax": 3})

@@ -55,13 +55,26 @@ export const CRAZYFLIE_HEADER = [
 ].join(",");
 export const CRAZYFLIE_PIECES = 31;
 
-/** The 8 Chebyshev–Lobatto points of [0, 1]. */
-export const NODES = Array.from({ length: 8 }, (_, j) => 0.5 * (1 - Math.cos((j * Math.PI) / 7)));
+/**
+ * The 8 Chebyshev–Lobatto points of [0, 1], 0.5·(1 − cos(jπ/7)), written out: Math.cos need not
+ * round alike in every engine, and every fitted piece depends on these bits.
+ */
+export const NODES: readonly number[] = Object.freeze([
+  0, 0.04951556604879043, 0.1882550990706332, 0.3887395330218428, 0.6112604669781572, 0.8117449009293667,
+  0.9504844339512095, 1,
+]);
+
+/** NODES[j]^k by repeated products (`**` is not correctly rounded in V8, nor alike across engines). */
+const VANDERMONDE: readonly (readonly number[])[] = NODES.map((x) => {
+  const row = [1];
+  for (let k = 1; k < 8; k++) row.push(row[k - 1] * x);
+  return row;
+});
 
 /** The monomial coefficients on [0, 1] of the degree-7 polynomial through (NODES[j], values[j]). */
 export function interpolate(values: number[]): number[] {
   // Vandermonde by Gaussian elimination with partial pivoting (8×8, condition ~1e4 on [0, 1]).
-  const A = NODES.map((x, j) => [...Array.from({ length: 8 }, (_, k) => x ** k), values[j]]);
+  const A = VANDERMONDE.map((row, j) => [...row, values[j]]);
   for (let c = 0; c < 8; c++) {
     let p = c;
     for (let r = c + 1; r < 8; r++) if (Math.abs(A[r][c]) > Math.abs(A[p][c])) p = r;

@@ -14,6 +14,7 @@ import {
   toRosPathYAML,
   toTumRaceline,
 } from "../../src/formats/index.ts";
+import { horner, interpolate, NODES } from "../../src/formats/crazyflie.ts";
 
 /** RFC 4180 fields of one line (no quotes are written, so none to undo). */
 const fields = (line: string) => line.split(",");
@@ -263,5 +264,16 @@ describe("TUMFTM race trajectory", () => {
       const next = rows[k + 1];
       expect(Math.abs(next[5] ** 2 - (vx ** 2 + 2 * ax * (next[0] - s)))).toBeLessThan(1e-9 * limits.vmax ** 2);
     }
+  });
+});
+
+describe("the Crazyflie fit's constants", () => {
+  it("are the Chebyshev–Lobatto points 0.5·(1 − cos(jπ/7)), written out so that no engine's cos changes a file", () => {
+    expect(NODES).toHaveLength(8);
+    NODES.forEach((x, j) => expect(Math.abs(x - 0.5 * (1 - Math.cos((j * Math.PI) / 7)))).toBeLessThanOrEqual(2 ** -53));
+    // The interpolant reproduces a polynomial of degree 7 from its values at the nodes.
+    const c = [1, -2, 0.5, 3, -1, 0.25, 2, -0.75];
+    const back = interpolate(NODES.map((x) => horner(c, x)));
+    back.forEach((v, k) => expect(Math.abs(v - c[k])).toBeLessThan(1e-9));
   });
 });

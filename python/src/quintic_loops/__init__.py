@@ -15,8 +15,10 @@ from .generate import FORMAT_VERSION, Generated, draw_via_points, evenly_spaced_
 from .files import ParsedFile, from_file
 from .stats import ContourStats, Extreme, contour_stats
 from .retime import Phase, SpeedProfile, retime
+from .retimed_table import RETIMED_COLUMNS, RetimedTable, retimed_csv_chunks, sample_retimed, to_retimed_csv, to_retimed_json
 from .track import GeneratedTrack, TrackEdges, TrackInfo, TrackStart, TrackStats, generate_track, track_edges, track_start, track_stats
 from .retime_limits import RETIME_KEYS, check_retime_limits, given_limits
+from .formats import to_crazyflie_csv, to_retimed_crazyflie_csv, to_ros_multidof_yaml, to_ros_path_yaml, to_tum_raceline
 from .params import DEFAULT_PARAMS, LIMITS, ORDERED_PAIRS, PARAM_SPEC, PARAM_SPECS, ParamSpec, check_seed, describe_range, resolve_params, seed_problem
 
 __version__ = "0.3.0"
@@ -30,6 +32,17 @@ __all__ = [
     "PARAM_SPEC",
     "PARAM_SPECS",
     "RETIME_KEYS",
+    "RETIMED_COLUMNS",
+    "RetimedTable",
+    "retimed_csv_chunks",
+    "sample_retimed",
+    "to_retimed_csv",
+    "to_retimed_json",
+    "to_crazyflie_csv",
+    "to_retimed_crazyflie_csv",
+    "to_ros_multidof_yaml",
+    "to_ros_path_yaml",
+    "to_tum_raceline",
     "SEED_KEY",
     "VIA_KEY",
     "Contour",

@@ -1,6 +1,6 @@
-"""One segment's curvature polynomials and the lateral spans' time (src/core/retime's
-geometry.ts, chebyshev.ts and lateralPanels.ts), for retime.py: the TypeScript's arithmetic in its
-order."""
+"""One segment's curvature polynomials and the lateral spans' Chebyshev pieces (src/core/retime's
+geometry.ts, chebyshev.ts and lateralPanels.ts), for retime.py and _spans.py (which builds the
+panels): the TypeScript's arithmetic in its order."""
 
 from __future__ import annotations
 
@@ -153,18 +153,6 @@ def _cheb_coefficients(values: list[float]) -> list[float]:
     return out
 
 
-def _cheb_integral(c: list[float], half_width: float) -> float:
-    at_minus_one = 0.0
-    at_one = 0.0
-    for j in range(1, N + 2):
-        before = c[j - 1] * (2 if j == 1 else 1)
-        after = c[j + 1] if j + 1 <= N else 0.0
-        C = (half_width * (before - after)) / (2 * j)
-        at_minus_one += C if j % 2 == 0 else -C
-        at_one += C
-    return at_one - at_minus_one
-
-
 def _cheb_tail(c: list[float]) -> float:
     largest = 0.0
     for v in c:
@@ -205,48 +193,3 @@ def _rate_noise(shape: _Shape, abs_: tuple[list[float], list[float], list[float]
     s_noise = dS / S  # S > 0: w is not a stall
     c_noise = dC / C if C > 0 else INF
     return _js_max(0.5 * c_noise + 0.25 * s_noise, 0.5 * s_noise)
-
-
-def _lateral_time(shape: _Shape, alat: float, w0: float, w1: float) -> float:
-    """lateralPanels.ts's buildLateralPanels from t0 = 0: the time of a lateral span."""
-    t = 0.0
-    abs_ = tuple([abs(v) for v in c] for c in (shape.x1, shape.y1, shape.x2, shape.y2))
-    panels = 0
-    stack: list[tuple[float, float, int]] = [(w0, w1, 0)]
-    while stack:
-        a, b, depth = stack.pop()
-        noise = 0.0
-        stalled = True
-        t_values = [0.0] * (N + 1)
-        s_values = [0.0] * (N + 1)
-        for k in range(N + 1):
-            w = _cheb_node(a, b, k)
-            t_values[k] = _lateral_rate(shape, alat, w)
-            S = shape.speed_squared(w)
-            s_values[k] = math.sqrt(S) if S > 0 else 0.0
-            if not shape.is_stall(w):
-                noise = _js_max(noise, _rate_noise(shape, abs_, w))
-                stalled = False
-        t_series = _cheb_coefficients(t_values)
-        s_series = _cheb_coefficients(s_values)
-        m = 0.5 * (a + b)
-        tail = max(_cheb_tail(t_series), _cheb_tail(s_series))
-        at_stall = shape.is_stall(a) or shape.is_stall(b)
-        # Away from a stall, a tail at the samples' rounding noise is all that can be resolved; a
-        # panel stalled throughout takes no time; only a panel ending at a stall meets the width floor.
-        resolved = (
-            stalled
-            or tail <= 1e-12
-            or (depth >= 10 and tail <= 1e-9)
-            or (b - a <= 6e-8 * (w1 - w0) if at_stall else tail <= NOISE_FACTOR * noise)
-        )
-        room = panels + len(stack) + 2 <= MAX_PANELS
-        if depth < 40 and m > a and m < b and not resolved and room:
-            stack.append((m, b, depth + 1))
-            stack.append((a, m, depth + 1))
-            continue
-        panels += 1
-        t += _cheb_integral(t_series, 0.5 * (b - a))
-    return t
-
-

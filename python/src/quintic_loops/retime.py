@@ -3,19 +3,22 @@ Retiming), its lap time and phases: src/core/retime's geometry.ts, boxPasses.ts,
 lateralPanels.ts, chebyshev.ts and profile.ts, with their arithmetic in their order, so the lap
 time and every phase boundary are the TypeScript's doubles.
 
-Not here yet: the friction ellipse (grip="ellipse", ellipsePasses.ts's ODE), and the profile's
-readers (speed_at, time_at) and the retimed table; they raise or are absent.
+The spans (_spans.py) stay on the profile with their reader (_profile_reader.py): speed_at,
+ceiling_at, time_at, length_at_time. The friction ellipse (grip="ellipse", ellipsePasses.ts's
+passes and ellipseOde.ts's ODE) is _retime_ellipse.py's, in the same span layout.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Any, Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping, Optional
 
 import numpy as np
 
-from ._retime_shape import INF, _bracket_root, _lateral_time, _max0, _Shape
+from ._profile_reader import ProfileReader, read_profile
+from ._retime_shape import INF, _bracket_root, _max0, _Shape
+from ._spans import PANEL_STRIDE, SpanList, Spans, build_lateral_panels
 from .contour import Contour
 from .retime_limits import check_retime_limits, given_limits
 
@@ -82,8 +85,8 @@ def _breakpoints(shape: _Shape, lim: Mapping[str, Any]) -> list[float]:
     return _sorted_unique(points)
 
 
-def _box_spans(contour: Contour, lim: Mapping[str, Any]) -> tuple[list[tuple[int, float, float]], float]:
-    """boxSpans: the spans as (kind, s0, s1) and the lap time."""
+def _box_spans(contour: Contour, lim: Mapping[str, Any]) -> Spans:
+    """boxSpans: the spans, with their lateral panels; t0[count] is the lap time."""
     coef = contour.coefficients.tolist()
     n = len(coef)
     L = contour.length
@@ -128,7 +131,7 @@ def _box_spans(contour: Contour, lim: Mapping[str, Any]) -> tuple[list[tuple[int
             suffix = min(suffix, h[j])
             IB[j] = min(suffix, before[j] + b2 * L)
 
-    spans: list[tuple[int, float, float]] = []
+    spans = SpanList()
     lap_time = 0.0
     other_length = 0.0
     vmax, alat = lim["vmax"], lim["alat"]
@@ -191,15 +194,21 @@ def _box_spans(contour: Contour, lim: Mapping[str, Any]) -> tuple[list[tuple[int
                     kind = BRAKING
                     u0, u1 = _max0(B(s0)), _max0(B(s1))
                 if kind == LATERAL:
-                    lap_time += _lateral_time(shape, alat, w0, w1)
+                    before = len(spans.panels)
+                    dt = build_lateral_panels(shape, alat, w0, w1, 0.0, s0, spans.panels)
+                    spans.push(kind, i, w0, w1, s0, s1, u0, u1, dt, (len(spans.panels) - before) // PANEL_STRIDE)
+                    lap_time += dt
                     other_length += s1 - s0
-                elif kind != TOP_SPEED:
+                elif kind == TOP_SPEED:
+                    spans.push(kind, i, w0, w1, s0, s1, u0, u1, (s1 - s0) / vmax)
+                else:
                     v = math.sqrt(u0) + math.sqrt(u1)
-                    lap_time += (2 * (s1 - s0)) / v if v > 0 else 0.0
+                    dt = (2 * (s1 - s0)) / v if v > 0 else 0.0
+                    spans.push(kind, i, w0, w1, s0, s1, u0, u1, dt)
+                    lap_time += dt
                     other_length += s1 - s0
-                spans.append((kind, s0, s1))
         base += len(points)
-    return spans, lap_time + _max0(L - other_length) / vmax
+    return spans.finish(lap_time + _max0(L - other_length) / vmax)
 
 
 @dataclass(frozen=True)
@@ -213,31 +222,59 @@ class Phase:
 
 @dataclass(frozen=True)
 class SpeedProfile:
-    """What retime() gives: the limits as given, L, the lap time and the phases in order of s."""
+    """What retime() gives: the limits as given, L, the lap time and the phases in order of s,
+    and the readers at any s or t (profile.ts's speedAt, ceilingAt, timeAt, lengthAtTime: the
+    same doubles). Each reader takes a finite number (taken modulo L or the lap time) or a numpy
+    array of them (an array of the same shape back)."""
 
     limits: dict
     length: float
     lap_time: float
     phases: tuple
+    #: The spans and their reader (_profile_reader.py); None only for a profile not made by retime().
+    _reader: Optional[ProfileReader] = field(default=None, repr=False, compare=False)
+
+    def speed_at(self, s: Any) -> Any:
+        """v at arc length s."""
+        return read_profile(self, "speed_at", "s", s)
+
+    def ceiling_at(self, s: Any) -> Any:
+        """The ceiling min(vmax, √(alat/|κ|)) at arc length s (0 at a stall)."""
+        return read_profile(self, "ceiling_at", "s", s)
+
+    def time_at(self, s: Any) -> Any:
+        """The retimed time from s = 0 to s, in [0, lap_time) (but for the core's rounding: at
+        s = 0 a lateral span's panel can give a few ulps of the lap either side of 0, as the core does)."""
+        return read_profile(self, "time_at_length", "s", s)
+
+    def length_at_time(self, t: Any) -> Any:
+        """The arc length reached at retimed time t, in [0, L) (but for the core's rounding: a
+        lateral span at the lap's start can give a few ulps of L below 0, as the core does)."""
+        return read_profile(self, "length_at_lap_time", "t", t)
 
 
 def retime(contour: Contour, limits: Mapping[str, Any]) -> SpeedProfile:
-    """The loop driven as fast as the limits allow (box grip): vmax (required), alat, along,
-    adec (default along), each from 1e-9 to 1e9. Raises TypeError / ValueError with the core's
-    sentences; ValueError for grip="ellipse" (not in the Python package yet)."""
+    """The loop driven as fast as the limits allow: vmax (required), alat, along, adec (default
+    along), each from 1e-9 to 1e9, grip "box" (default) or "ellipse" (the friction ellipse, which
+    needs alat and along: _retime_ellipse.py). Raises TypeError / ValueError with the core's
+    sentences (a loop of length 0; with the ellipse, a loop that stops)."""
     if not isinstance(contour, Contour):
         raise TypeError("contour must be a contour from build_contour or generate")
     checked = check_retime_limits(limits)
-    if checked["grip"] == "ellipse":
-        raise ValueError('grip="ellipse" is not in the Python package yet: retime with grip="box" or use the JavaScript core')
     if not (contour.length > 0):
         raise ValueError(
             "this loop has length 0 (every via point is the same point at rest): it has no retimed lap; "
             "move a via point or give it a velocity"
         )
-    spans, lap_time = _box_spans(contour, checked)
+    if checked["grip"] == "ellipse":
+        # Imported here: _retime_ellipse.py reuses this module's breakpoints and ceiling.
+        from ._retime_ellipse import ellipse_spans
+
+        spans = ellipse_spans(contour, checked)
+    else:
+        spans = _box_spans(contour, checked)
     phases: list[list[Any]] = []
-    for kind, s0, s1 in spans:
+    for kind, s0, s1 in zip(spans.kind, spans.s0, spans.s1):
         if not (s1 > s0):
             continue
         name = PHASE_KINDS[kind]
@@ -248,6 +285,7 @@ def retime(contour: Contour, limits: Mapping[str, Any]) -> SpeedProfile:
     return SpeedProfile(
         limits=given_limits(checked),
         length=contour.length,
-        lap_time=lap_time,
+        lap_time=spans.t0[spans.count],
         phases=tuple(Phase(k, a, b) for k, a, b in phases),
+        _reader=ProfileReader(contour, checked, spans),
     )

@@ -93,7 +93,8 @@ export class ProfileReader {
     if (this.hasNodes(k)) return spans.t0[k] + this.nodeValueAt(k, this.at.w, 3);
     if (kind === LATERAL) {
       const o = this.panelAtW(k, this.at.w);
-      return spans.t0[k] + spans.panels[o + 2] + panelIntegral(spans.panels, o, this.at.w, 0);
+      // The integral from the panel's start is ≥ 0; its rounding must not put t before the span.
+      return spans.t0[k] + spans.panels[o + 2] + Math.max(0, panelIntegral(spans.panels, o, this.at.w, 0));
     }
     const sum = Math.sqrt(spans.u0[k]) + v;
     return spans.t0[k] + (sum > 0 ? (2 * ds) / sum : 0);
@@ -184,7 +185,10 @@ export class ProfileReader {
     }
     this.at.segment = segment;
     this.at.w = w;
-    this.s = panels[o + 3] + panelIntegral(panels, o, w, 1);
+    // Kept in the span, as nodesAtTime keeps its s: the antiderivative's rounding at the panel's
+    // start once gave s = −2.6e-14 in a table's first row.
+    const s = panels[o + 3] + panelIntegral(panels, o, w, 1);
+    this.s = s < spans.s0[k] ? spans.s0[k] : s > spans.s1[k] ? spans.s1[k] : s;
     return Math.sqrt(this.squaredSpeed(k, this.s));
   }
 }
