@@ -44,7 +44,11 @@ async function type(page: Page, key: string, text: string): Promise<void> {
 
 beforeAll(async () => {
   browser = await launchChromium();
-  app = await openApp(browser, `${base}?seed=${seed}&n=5&vmax=30&alat=9.81`, { reducedMotion: "reduce" });
+  // The laptop size, where the status line wraps (the colour legend once sat over it).
+  app = await openApp(browser, `${base}?seed=${seed}&n=5&vmax=30&alat=9.81`, {
+    reducedMotion: "reduce",
+    viewport: { width: 1366, height: 768 },
+  });
   await app.page.locator(".drive-folder").waitFor();
   await app.page.locator(".drive-folder > .lil-title").click();
 });
@@ -254,6 +258,14 @@ describe("the Drive folder", () => {
     const plain = await canvasImage(page);
     await colourBy.selectOption({ label: "retimed speed (Drive)" });
     await expect.poll(() => legend.isVisible()).toBe(true);
+    // Below the status line, overlapping none of it (it once sat over the wrapped line).
+    const overlaps = await page.evaluate(() => {
+      const l = document.getElementById("colour-legend")!.getBoundingClientRect();
+      return [...document.querySelectorAll("#status > *:not(#colour-legend)")]
+        .map((e) => e.getBoundingClientRect())
+        .filter((r) => r.width > 0 && r.left < l.right && l.left < r.right && r.top < l.bottom && l.top < r.bottom).length;
+    });
+    expect(overlaps).toBe(0);
     const ends = (limits: RetimeLimits) => {
       const profile = retime(contour, limits);
       let lo = Infinity,
