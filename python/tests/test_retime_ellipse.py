@@ -158,3 +158,16 @@ def test_ellipse_spans_alone_refuse_a_loop_that_stops_and_give_the_profiles_span
     assert first_stall(contour) is None
     stopping = next(c for c in REFUSED if "t = 2.5" in c["message"])
     assert first_stall(contour_of(stopping["loop"])) == 2.5
+
+
+def test_a_lap_the_steps_cannot_reach_is_refused_with_the_javascript_sentence():
+    """ellipsePasses.ts refuses a pass whose steps run out short of its interval (it once returned a
+    lap of 1.48e15 s against the box grip's 16 604 s); the sentence is the JavaScript core's."""
+    contour = generate({"via_point_count": 5}, "p6-0.63061420302805").contour
+    limits = {"vmax": 0.6905597979342069, "alat": 0.007537280587843892, "along": 577.0588287733996, "adec": 0.006259194541378333}
+    with pytest.raises(ValueError) as refused:
+        retime(contour, {**limits, "grip": "ellipse"})
+    assert str(refused.value) == (
+        "grip=ellipse could not integrate this loop's lap (segment 2, w = 0.5534904831883899: the steps became too "
+        "small where along far exceeds what the curve's ceiling allows): use grip=box, or a smaller along"
+    )

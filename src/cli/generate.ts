@@ -107,7 +107,11 @@ export function runGenerate(args: readonly string[], stdout: NodeJS.WritableStre
   if (format === "ros-map") {
     if (out === undefined || out === "-")
       throw new UsageError("--format ros-map writes two files: give --out NAME for NAME.png and NAME.yaml");
-    return writeMap(track === null ? handLoop(request, look) : trackOf(request.params, seed, track), values, mapBase(out));
+    return writeMap(
+      track === null ? handLoop(request, look) : trackOf(request.params, seed, track),
+      values,
+      mapBase(out),
+    );
   }
   const file = out === undefined || out === "-" ? null : new AtomicFile(out);
   try {
@@ -117,7 +121,8 @@ export function runGenerate(args: readonly string[], stdout: NodeJS.WritableStre
     let document: string | Uint8Array;
     if (isTrackFormat(format)) document = trackFiles(trackLoop!, format, values, "")[0].data;
     else if (isDriveFormat(format)) document = driveDocument(generated, format, values);
-    else if (trackLoop !== null && format === "query") document = `${trackQuery(generated, trackLoop.track)}\n`;
+    else if (trackLoop !== null && format === "query")
+      document = `${trackQuery(generated, trackLoop.track, retimeOfFlags(generated, values))}\n`;
     else document = formatLoop(generated, format, look, retimeOfFlags(generated, values));
     if (file === null) stdout.write(document);
     else {

@@ -18,6 +18,7 @@ import {
   type GeneratedTrack,
   type TrackLoop,
   type PaperSize,
+  type SpeedProfile,
   type TrackOptions,
 } from "../core/index.ts";
 import { DRIVE_FORMATS, driveDocument, type DriveFormat } from "./drive.ts";
@@ -220,13 +221,19 @@ export function trackJSON(generated: GeneratedTrack): string {
   return toTrackJSON(generated);
 }
 
-/** The share link's query of a track: the loop's keys, then the format's track keys (toQuery's order). */
-export function trackQuery(generated: Generated, options: TrackOptions): string {
+/**
+ * The share link's query of a track: the loop's keys, then the format's track keys, then the
+ * retimed lap's limits when given (toQuery's order), as the track's JSON's `query` has them.
+ */
+export function trackQuery(generated: Generated, options: TrackOptions, retime: SpeedProfile | null = null): string {
   const keys =
     options.kmax === undefined
       ? { width: options.width, gap: options.gap ?? 0 }
       : { ...options, gap: options.gap ?? 0 };
-  return toQuery(generated.params, generated.seed, generated.edited ? generated.viaPoints : null, { track: keys });
+  return toQuery(generated.params, generated.seed, generated.edited ? generated.viaPoints : null, {
+    track: keys,
+    retime: retime?.limits ?? null,
+  });
 }
 
 /** ros-map's two names from --out: NAME, NAME.png or NAME.yaml give NAME.png and NAME.yaml. */

@@ -263,7 +263,8 @@ describe("the Drive folder", () => {
       const l = document.getElementById("colour-legend")!.getBoundingClientRect();
       return [...document.querySelectorAll("#status > *:not(#colour-legend)")]
         .map((e) => e.getBoundingClientRect())
-        .filter((r) => r.width > 0 && r.left < l.right && l.left < r.right && r.top < l.bottom && l.top < r.bottom).length;
+        .filter((r) => r.width > 0 && r.left < l.right && l.left < r.right && r.top < l.bottom && l.top < r.bottom)
+        .length;
     });
     expect(overlaps).toBe(0);
     const ends = (limits: RetimeLimits) => {

@@ -26,11 +26,24 @@ describe("generate's own formats with limits", () => {
     const json = output(["--vmax", "30", "--alat", "9.81"]);
     expect(json).toBe(toJSON(loop, { retime: retime(loop.contour, limits) }));
     expect(fromJSON(json).retime).toEqual(limits);
-    expect(output(["--vmax", "30", "--alat", "9.81", "--format", "query"])).toBe("seed=misty-heron-42&vmax=30&alat=9.81\n");
+    expect(output(["--vmax", "30", "--alat", "9.81", "--format", "query"])).toBe(
+      "seed=misty-heron-42&vmax=30&alat=9.81\n",
+    );
     expect(fromFile(output(["--vmax", "30", "--alat", "9.81", "--format", "svg"])).retime).toEqual(limits);
-    expect(output(["--vmax", "30", "--format", "csv", "--comment"])).toMatch(/^# quintic-loops: \?seed=misty-heron-42&vmax=30\n/);
+    expect(output(["--vmax", "30", "--format", "csv", "--comment"])).toMatch(
+      /^# quintic-loops: \?seed=misty-heron-42&vmax=30\n/,
+    );
     // Without limits, every byte is the plain export's.
     expect(output([])).toBe(toJSON(loop));
+  });
+
+  it("carry them in a track's query too, as its JSON's query has them, and refuse bad ones there", () => {
+    const track = ["--track", "20", "--gap", "10", "--vmax", "30", "--alat", "9.81"];
+    const query = output([...track, "--format", "query"]);
+    expect(query).toBe("seed=misty-heron-42&track=20&gap=10&vmax=30&alat=9.81\n");
+    expect(`${JSON.parse(output(track)).query}\n`).toBe(query);
+    const bad = ["--seed", "s", "--track", "20", "--vmax", "0", "--format", "query"];
+    expect(() => runGenerate(bad, new PassThrough())).toThrow("--vmax (top speed) must be a number");
   });
 });
 

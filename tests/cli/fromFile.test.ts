@@ -171,7 +171,9 @@ describe("quintic-loops generate --from", () => {
     // A retimed loop's limits come back; a flag beside them wins.
     const loop = generate({}, "from-a-file");
     const retimed = file("retimed.json", toJSON(loop, { retime: retime(loop.contour, { vmax: 30, alat: 2 }) }));
-    expect((await run(cli, ["generate", "--from", retimed, "-f", "query"])).stdout).toBe("seed=from-a-file&vmax=30&alat=2\n");
+    expect((await run(cli, ["generate", "--from", retimed, "-f", "query"])).stdout).toBe(
+      "seed=from-a-file&vmax=30&alat=2\n",
+    );
     expect((await run(cli, ["generate", "--from", retimed, "--vmax", "12", "-f", "query"])).stdout).toBe(
       "seed=from-a-file&vmax=12&alat=2\n",
     );

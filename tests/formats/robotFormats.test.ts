@@ -270,7 +270,9 @@ describe("TUMFTM race trajectory", () => {
 describe("the Crazyflie fit's constants", () => {
   it("are the Chebyshev–Lobatto points 0.5·(1 − cos(jπ/7)), written out so that no engine's cos changes a file", () => {
     expect(NODES).toHaveLength(8);
-    NODES.forEach((x, j) => expect(Math.abs(x - 0.5 * (1 - Math.cos((j * Math.PI) / 7)))).toBeLessThanOrEqual(2 ** -53));
+    NODES.forEach((x, j) =>
+      expect(Math.abs(x - 0.5 * (1 - Math.cos((j * Math.PI) / 7)))).toBeLessThanOrEqual(2 ** -53),
+    );
     // The interpolant reproduces a polynomial of degree 7 from its values at the nodes.
     const c = [1, -2, 0.5, 3, -1, 0.25, 2, -0.75];
     const back = interpolate(NODES.map((x) => horner(c, x)));

@@ -17,6 +17,7 @@ from .stats import ContourStats, Extreme, contour_stats
 from .retime import Phase, SpeedProfile, retime
 from .retimed_table import RETIMED_COLUMNS, RetimedTable, retimed_csv_chunks, sample_retimed, to_retimed_csv, to_retimed_json
 from .track import GeneratedTrack, TrackEdges, TrackInfo, TrackStart, TrackStats, generate_track, track_edges, track_start, track_stats
+from .track_files import hand_track, to_ros_map, to_track_svg, to_tum_csv
 from .retime_limits import RETIME_KEYS, check_retime_limits, given_limits
 from .formats import to_crazyflie_csv, to_retimed_crazyflie_csv, to_ros_multidof_yaml, to_ros_path_yaml, to_tum_raceline
 from .params import DEFAULT_PARAMS, LIMITS, ORDERED_PAIRS, PARAM_SPEC, PARAM_SPECS, ParamSpec, check_seed, describe_range, resolve_params, seed_problem
@@ -70,6 +71,10 @@ __all__ = [
     "track_edges",
     "track_start",
     "track_stats",
+    "hand_track",
+    "to_ros_map",
+    "to_track_svg",
+    "to_tum_csv",
     "GeneratedTrack",
     "TrackEdges",
     "TrackInfo",

@@ -142,6 +142,11 @@ class ProfileReader:
         elif kind == THROTTLE:
             u = spans.u0[k] + 2 * limits["along"] * (s - spans.s0[k])
         else:
+            # profileReader.ts: at a stall a braking span starts at (without an along limit), v = 0.
+            if s == spans.s0[k] and not (limits["along"] < INF):
+                c = curvature_at_segment(self.coef[self.segment], self.w)
+                if c != c:
+                    return 0.0
             u = spans.u0[k] - 2 * limits["adec"] * (s - spans.s0[k])
         return 0.0 if u < 0 else (vmax2 if u > vmax2 else u)
 
@@ -195,6 +200,9 @@ class ProfileReader:
             s = spans.s1[k]
         self.s = s
         self.place(k, s)
+        # At a stall a braking span starts at (no along limit), v = 0, as squared_speed says.
+        if kind == BRAKING and s == s0 and not (limits["along"] < INF):
+            return math.sqrt(self.squared_speed(k, s))
         return v
 
     def _nodes_at_time(self, k: int, dt: float) -> float:

@@ -160,6 +160,12 @@ def _run_pass(
                 h = hh * _js_min(4, 0.9 / math.sqrt(math.sqrt(err)) if err > 0 else 4)
             if crossed == crossed:
                 break
+        # ellipsePasses.ts: steps that ran out short of the interval's end are refused.
+        if w != w_end and crossed != crossed:
+            raise ValueError(
+                f"grip=ellipse could not integrate this loop's lap (segment {iv.segment}, w = {show(w)}: the steps "
+                "became too small where along far exceeds what the curve's ceiling allows): use grip=box, or a smaller along"
+            )
         _add_ode(pieces[iv.segment], nodes, direction)
         if crossed == crossed:
             ode = False

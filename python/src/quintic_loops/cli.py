@@ -11,6 +11,12 @@ import sys
 from typing import Callable, Optional, Sequence
 
 from . import __version__
+from ._cli_drive import DRIVE_FLAGS, DRIVE_FORMATS, drive_document, retime_of_flags
+from ._cli_errors import EXIT_FAILURE, EXIT_INTERRUPTED, EXIT_OK, EXIT_USAGE, UsageError, quote
+from ._cli_from import hand_loop, read_from_file
+from ._cli_help import GENERATE_HELP, MAIN_HELP
+from ._cli_track_files import map_base, track_file, write_map
+from ._cli_track import TRACK_FLAGS, TRACK_FORMATS, check_track_flags, read_track, track_keys, track_of, track_query
 from ._jsnum import js_string
 from .codec import FORMAT_KEY, SEED_KEY, VIA_KEY, correct_param, form_decode_pairs, link_query, parse_query
 from .export import to_csv, to_json
@@ -19,27 +25,18 @@ from .params import LIMITS, ORDERED_PAIRS, PARAM_SPEC, PARAM_SPECS, describe_ran
 from .svg import file_metadata, link_comment, to_svg
 
 NAME = "quintic-loops"
-EXIT_OK, EXIT_FAILURE, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
 GENERATE_FORMATS = ("json", "svg", "csv", "query")
-
-
-class UsageError(Exception):
-    """A bad flag, value or --out: one line, exit status 2, before any work."""
-
-
-def quote(value: str) -> str:
-    if len(value) > 60:
-        return json.dumps(value[:60] + "…", ensure_ascii=False)
-    return value if re.fullmatch(r"[\w.+-]+", value, re.ASCII) else json.dumps(value, ensure_ascii=False)
-
+__all__ = ["EXIT_FAILURE", "EXIT_INTERRUPTED", "EXIT_OK", "EXIT_USAGE", "UsageError", "main", "quote", "run_generate"]
 
 #: name → (takes a value, short letter)
 CONTOUR_FLAGS = {s.key: (True, None) for s in PARAM_SPECS} | {"via": (True, None), "query": (True, None)}
 GENERATE_FLAGS = CONTOUR_FLAGS | {
     "format": (True, "f"), "out": (True, "o"), "help": (False, "h"), "plain": (False, None),
-    "seed": (True, "s"), "even": (True, None), "comment": (False, None),
-}
+    "seed": (True, "s"), "even": (True, None), "from": (True, None), "comment": (False, None),
+} | DRIVE_FLAGS | TRACK_FLAGS
 KNOWN_KEYS = [SEED_KEY, FORMAT_KEY, *(s.key for s in PARAM_SPECS), VIA_KEY]
+#: Keys a --query may carry that are flags of their own (the limits, the track keys): flags beside it win.
+FLAG_KEYS = ["vmax", "alat", "along", "adec", "grip", "track", "gap", "kmax"]
 
 
 def _edit_distance(a: str, b: str) -> int:
@@ -158,13 +155,21 @@ class _Search:
 
 
 def read_contour(values: dict[str, object]):  # type: ignore[no-untyped-def]
+    """The contour flags and --query as one link, checked strictly; the --query's FLAG_KEYS are
+    merged into ``values`` under the flags given (they win), as mergeQueryFlags does."""
     search = _Search()
     origin: dict[str, str] = {}
+    query_flags: dict[str, str] = {}
     link = values.get("query")
     if isinstance(link, str):
         for key, value in form_decode_pairs(link_query(link)):
+            if key in FLAG_KEYS:
+                if key in query_flags:
+                    raise UsageError(f"--query: key {quote(key)} is given more than once")
+                query_flags[key] = value
+                continue
             if key not in KNOWN_KEYS:
-                raise UsageError(f"--query: unknown key {quote(key)} (allowed: {', '.join(KNOWN_KEYS)})")
+                raise UsageError(f"--query: unknown key {quote(key)} (allowed: {', '.join(KNOWN_KEYS + FLAG_KEYS)})")
             if search.has(key):
                 raise UsageError(f"--query: key {quote(key)} is given more than once")
             search.set(key, value)
@@ -205,6 +210,8 @@ def read_contour(values: dict[str, object]):  # type: ignore[no-untyped-def]
         problem = re.sub(r"; using [^(]*\(", " (", parsed.problems[0])
         problem = re.sub(r"; ignoring via.*$", "", problem)
         raise UsageError(f"{label}: {problem}")
+    for key, value in query_flags.items():
+        values.setdefault(key, value)
     return parsed.params, seed, parsed.via_points
 
 
@@ -220,41 +227,6 @@ def _whole_number(values: dict[str, object], name: str, lo: int, hi: int, fallba
     return value
 
 
-GENERATE_HELP = f"""{NAME} generate (Python): one loop, on stdout or in a file
-
-Usage: python -m quintic_loops generate --seed S [flags]
-
-  -s, --seed S      the seed: 1 to {LIMITS.max_seed_length} characters (or seed= in --query)
-  -f, --format F    json (default: the app's Export JSON, byte for byte), svg (the app's Export
-                    SVG), csv (x,y,t,s of the random points), query (the share link's query)
-  -o, --out FILE    write FILE (whole or not at all) instead of stdout
-      --plain       svg: the curve only, without via points and random points
-      --even N      csv: N evenly spaced points (by arc length) instead of the random points
-      --comment     csv: a first line "# quintic-loops: ?seed=…" with the loop's link
-
-Contour (the share link's keys, checked like a link but strictly: a bad value stops the command):
-""" + "\n".join(
-    f"  --{s.key.ljust(4)} {s.description} ({describe_range(s)}; default {js_string(s.default)})" for s in PARAM_SPECS
-) + f"""
-  --via  via points set by hand, x,y,vx,vy,ax,ay;… (1 to {LIMITS.max_link_via_points} tuples)
-  --query  a share link's query ("seed=misty-heron-42&n=7") or the whole link; flags given
-         beside it win. A negative value is written --x0=-100.
-
-Exit status: 0 done, 1 failed while writing, 2 bad flags or values (nothing written), 130 interrupted.
-"""
-
-MAIN_HELP = f"""{NAME} (Python): random smooth closed curves from quintic via-point splines
-
-Usage:
-  python -m quintic_loops generate --seed S [contour flags] [--format {'|'.join(GENERATE_FORMATS)}] [--out FILE]
-  python -m quintic_loops generate --help
-  python -m quintic_loops --version
-
-For many loops, quintic_loops.dataset.write (Parquet shards, on Dask too).
-Exit status: 0 done, 1 failed while writing, 2 bad flags or values (nothing written), 130 interrupted.
-"""
-
-
 def _svg_tolerance(g) -> float:  # type: ignore[no-untyped-def]
     b = g.contour.bounds
     return max(0.05, 1e-6 * max(b["max_x"] - b["min_x"], b["max_y"] - b["min_y"]))
@@ -265,12 +237,15 @@ def run_generate(args: Sequence[str], write: Callable[[str], None]) -> int:
     if values.get("help") is True:
         write(GENERATE_HELP)
         return EXIT_OK
-    params, seed, via = read_contour(values)
+    source = values.get("from")
+    request = read_from_file(values, source) if isinstance(source, str) else None
+    params, seed, via = read_contour(values) if request is None else (request.params, request.seed, request.via_points)
     if seed is None:
         raise UsageError("generate: --seed is required (1 to 64 characters), or seed= in --query")
     fmt = values.get("format", "json")
-    if fmt not in GENERATE_FORMATS:
-        raise UsageError(f"--format {quote(str(fmt))} is not allowed (allowed: {', '.join(GENERATE_FORMATS)})")
+    formats = (*GENERATE_FORMATS, *DRIVE_FORMATS, *TRACK_FORMATS)
+    if fmt not in formats:
+        raise UsageError(f"--format {quote(str(fmt))} is not allowed (allowed: {', '.join(formats)})")
     if values.get("plain") is True and fmt != "svg":
         raise UsageError("--plain goes with --format svg")
     if "even" in values and fmt != "csv":
@@ -278,7 +253,19 @@ def run_generate(args: Sequence[str], write: Callable[[str], None]) -> int:
     if "comment" in values and fmt != "csv":
         raise UsageError("--comment goes with --format csv")
     even = _whole_number(values, "even", 1, 1_000_000, 0)
+    check_track_flags(values, str(fmt), request is not None and (request.track or request.hand_track) is not None)
+    if request is not None and values.get("track") is not None:
+        raise UsageError("--from gives the whole loop; leave out --track")
+    track = read_track(values, params) if request is None else request.track
+    if track is not None and via is not None:
+        raise UsageError("--track draws its own via points (the format's rule for tracks); leave out --via")
     out = values.get("out")
+    if fmt == "ros-map":
+        if out is None or out == "-":
+            raise UsageError("--format ros-map writes two files: give --out NAME for NAME.png and NAME.yaml")
+        loop = hand_loop(request) if track is None else track_of(params, seed, track)  # type: ignore[arg-type]
+        write_map(loop, values, map_base(str(out)))
+        return EXIT_OK
     target = None if out is None or out == "-" else str(out)
     tmp = None
     if target is not None:
@@ -291,26 +278,16 @@ def run_generate(args: Sequence[str], write: Callable[[str], None]) -> int:
             why = "its folder does not exist" if isinstance(error, FileNotFoundError) else (error.strerror or str(error))
             raise UsageError(f"--out {json.dumps(target)} cannot be written ({why})") from None
     try:
-        g = generate(params, seed, via)
-        if fmt == "json":
-            document = to_json(g)
-        elif fmt == "query":
-            from .codec import to_query
-
-            document = to_query(g.params, g.seed, g.contour.via_array if g.edited else None) + "\n"
-        elif fmt == "csv":
-            pts = evenly_spaced_points(g.contour, even) if even > 0 else g.random_points
-            head = (link_comment(file_metadata(g)) or "") if values.get("comment") is True else ""
-            document = head + to_csv(pts)
+        hand = request is not None and request.hand_track is not None
+        g = track_of(params, seed, track) if track is not None else hand_loop(request) if hand else generate(params, seed, via)  # type: ignore[arg-type]
+        if fmt in TRACK_FORMATS:
+            document = str(track_file(g, str(fmt), values, "")[0][1])
+        elif fmt in DRIVE_FORMATS:
+            document = drive_document(g, str(fmt), values)
+        elif getattr(g, "track", None) is not None and fmt == "query":
+            document = track_query(g, track_keys(g.track), retime_of_flags(g, values)) + "\n"
         else:
-            plain = values.get("plain") is True
-            document = to_svg(
-                g.contour,
-                tolerance=_svg_tolerance(g),
-                show_via_points=not plain,
-                random_points=None if plain else g.random_points,
-                metadata=file_metadata(g),
-            )
+            document = _loop_document(g, str(fmt), values, even, retime_of_flags(g, values))
         if tmp is None:
             write(document)
         else:
@@ -324,6 +301,29 @@ def run_generate(args: Sequence[str], write: Callable[[str], None]) -> int:
             if os.path.exists(tmp):
                 os.remove(tmp)
     return EXIT_OK
+
+
+def _loop_document(g, fmt: str, values: dict[str, object], even: int, retime) -> str:  # type: ignore[no-untyped-def]
+    """formats.ts's formatLoop: json, query, csv or svg, carrying the retimed lap's limits."""
+    if fmt == "json":
+        return to_json(g, retime=retime)
+    if fmt == "query":
+        from .codec import to_query
+
+        via = g.contour.via_array if g.edited else None
+        return to_query(g.params, g.seed, via, retime=None if retime is None else retime.limits) + "\n"
+    if fmt == "csv":
+        pts = evenly_spaced_points(g.contour, even) if even > 0 else g.random_points
+        head = (link_comment(file_metadata(g, retime=retime)) or "") if values.get("comment") is True else ""
+        return head + to_csv(pts)
+    plain = values.get("plain") is True
+    return to_svg(
+        g.contour,
+        tolerance=_svg_tolerance(g),
+        show_via_points=not plain,
+        random_points=None if plain else g.random_points,
+        metadata=file_metadata(g, retime=retime),
+    )
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:

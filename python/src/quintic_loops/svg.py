@@ -18,7 +18,10 @@ __all__ = ["flatten_contour", "to_svg", "file_metadata", "svg_metadata", "link_c
 DECIMALS = 3
 ROUNDING = 0.5e-3 * math.sqrt(2)  # Math.SQRT2 is the double nearest √2, as math.sqrt(2) is
 MAX_DEPTH = 40
-_COLOR = re.compile(r"^(#[0-9a-fA-F]{3,8}|[a-zA-Z]{1,20}|(rgb|hsl)a?\([0-9.,%\s]{1,40}\))$")
+# svgParts.ts's COLOR with JavaScript's \s (Python's \s also takes U+001C…U+001F and U+0085, not
+# U+FEFF); read with fullmatch, since Python's $ also matches before a final "\n".
+_JS_SPACE = "\t\n\v\f\r \u00a0\u1680\u2000-\u200a\u2028\u2029\u202f\u205f\u3000\ufeff"
+_COLOR = re.compile(f"(#[0-9a-fA-F]{{3,8}}|[a-zA-Z]{{1,20}}|(rgb|hsl)a?\\([0-9.,%{_JS_SPACE}]{{1,40}}\\))")
 META_NAMESPACE = "urn:quintic-loops:metadata:1"
 COMMENT_PREFIX = "# quintic-loops: "
 
@@ -76,10 +79,15 @@ def flatten_contour(contour: Contour, tolerance: float, max_points: int = 4_000_
     return np.column_stack([np.array(xs), np.array(ys)]), np.array(ts)
 
 
+def is_css_colour(value: Any) -> bool:
+    """svgParts.ts's test: a CSS colour that cannot break out of an attribute."""
+    return isinstance(value, str) and _COLOR.fullmatch(value) is not None
+
+
 def _colour(name: str, value: Optional[str], fallback: str) -> str:
     if value is None:
         return fallback
-    if not isinstance(value, str) or not _COLOR.match(value):
+    if not is_css_colour(value):
         raise TypeError(f'{name} must be a CSS colour such as "#1d4ed8" or "black", got {show(value)}')
     return value
 
@@ -89,16 +97,24 @@ def escape_xml_text(text: str) -> str:
     return text.replace("\ufffe", "\\ufffe").replace("\uffff", "\\uffff")
 
 
-def file_metadata(result: Any) -> dict[str, Optional[str]]:
-    """fileMetadata(result): the loop's link (the query alone, "?…") and its JSON."""
+def file_metadata(result: Any, *, retime: Any = None) -> dict[str, Optional[str]]:
+    """fileMetadata(result, undefined, { retime }): the loop's link (the query alone, "?…") and its
+    JSON, a track's keys and the retimed lap's limits (``retime``: a SpeedProfile) in both."""
     from .codec import to_query
-    from .export import to_json
+    from .export import _track_part, to_json
 
-    json_text = to_json(result)
+    json_text = to_json(result, retime=retime)
     linkable = not result.edited or result.contour.via_point_count <= LIMITS.max_link_via_points
     if not linkable:
         return {"link": None, "json": json_text}
-    query = to_query(result.params, result.seed, result.contour.via_array if result.edited else None)
+    track = _track_part(result)
+    query = to_query(
+        result.params,
+        result.seed,
+        result.contour.via_array if result.edited else None,
+        track=None if track is None else track[0],
+        retime=None if retime is None else retime.limits,
+    )
     return {"link": f"?{query}", "json": json_text}
 
 

@@ -77,5 +77,9 @@ export function exportCSV(
   const even = settings.csvKind === "even";
   const points = even ? evenlySpacedPoints(generated.contour, settings.csvCount) : generated.randomPoints;
   const suffix = even ? `even-${settings.csvCount}` : "random";
-  saveText(`${fileBase(generated.seed)}-${suffix}.csv`, csvLinkLine(generated, settings, retime) + toCSV(points), "text/csv");
+  saveText(
+    `${fileBase(generated.seed)}-${suffix}.csv`,
+    csvLinkLine(generated, settings, retime) + toCSV(points),
+    "text/csv",
+  );
 }

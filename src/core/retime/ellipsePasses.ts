@@ -15,6 +15,7 @@ import type { ContourData } from "../contour/contourData.ts";
 import { breakpoints, ceilingAt } from "./boxPasses.ts";
 import { EllipseField, NODE_STRIDE, nodeAt, nodeValue, step, stepError, type StepResult } from "./ellipseOde.ts";
 import { bracketRoot, SegmentShape } from "./geometry.ts";
+import { show } from "../params/show.ts";
 import { buildLateralPanels } from "./lateralPanels.ts";
 import type { CheckedLimits } from "./limits.ts";
 import { BRAKING, LATERAL, PANEL_STRIDE, SpanList, THROTTLE, TOP_SPEED, type Spans } from "./spans.ts";
@@ -141,6 +142,14 @@ function runPass(
       }
       if (!last) h = hh * Math.min(4, err > 0 ? 0.9 / Math.sqrt(Math.sqrt(err)) : 4);
       if (crossed === crossed) break;
+    }
+    // The steps ran out short of the interval's end (where along far exceeds the ceiling's slope
+    // the square root in the speed equation is not smooth at the ceiling, and the step size
+    // collapses): refused, since the piece beyond would be extrapolated into a wrong lap.
+    if (w !== wEnd && crossed !== crossed) {
+      throw new RangeError(
+        `grip=ellipse could not integrate this loop's lap (segment ${iv.segment}, w = ${show(w)}: the steps became too small where along far exceeds what the curve's ceiling allows): use grip=box, or a smaller along`,
+      );
     }
     addOde(pieces[iv.segment], nodes, direction);
     if (crossed === crossed) {

@@ -71,7 +71,15 @@ export class ProfileReader {
       const c = curvatureAtSegment(this.data, this.at.segment, this.at.w);
       u = c === c ? limits.alat / Math.abs(c) : 0;
     } else if (kind === THROTTLE) u = spans.u0[k] + 2 * limits.along * (s - spans.s0[k]);
-    else u = spans.u0[k] - 2 * limits.adec * (s - spans.s0[k]);
+    else {
+      // Without an along limit a braking span can start at a stall at full speed (the speed leaves
+      // the stall at once): at the stall itself v = 0, as the format says, not the speed beside it.
+      if (s === spans.s0[k] && !(limits.along < Infinity)) {
+        const c = curvatureAtSegment(this.data, this.at.segment, this.at.w);
+        if (c !== c) return 0;
+      }
+      u = spans.u0[k] - 2 * limits.adec * (s - spans.s0[k]);
+    }
     return u < 0 ? 0 : u > vmax2 ? vmax2 : u;
   }
 
@@ -125,6 +133,8 @@ export class ProfileReader {
     if (s > spans.s1[k]) s = spans.s1[k];
     this.s = s;
     this.place(k, s);
+    // At a stall a braking span starts at (no along limit), v = 0, as squaredSpeed says.
+    if (kind === BRAKING && s === s0 && !(limits.along < Infinity)) return Math.sqrt(this.squaredSpeed(k, s));
     return v;
   }
 

@@ -84,7 +84,9 @@ export function toTrackSVG(generated: TrackLoop, options?: TrackSVGOptions): str
   let unitsPerMM: number;
   if (o.fit === true) {
     unitsPerMM = Math.max(bw / (page![0] - 2 * margin), bh / (page![1] - 2 * margin));
-    if (!(unitsPerMM > 0)) throw new RangeError(`margin ${margin} mm leaves no room on the page`);
+    // A margin of half the page's side leaves 0 mm: units per mm would be Infinity, every point on one spot.
+    if (!(unitsPerMM > 0 && Number.isFinite(unitsPerMM)))
+      throw new RangeError(`margin ${margin} mm leaves no room on the page`);
   } else unitsPerMM = numberOption("scale", o.scale, 1, Number.MAX_VALUE, "world units per mm");
   const k = 1 / unitsPerMM;
 

@@ -20,8 +20,7 @@ export function lapTimes(
   profile: SpeedProfile | null = null,
 ): Float64Array {
   const times = new Float64Array(Math.max(0, Math.floor(count)));
-  const retimed =
-    pacing === "retimed" && profile !== null && contour.length > 0 && profile.length === contour.length;
+  const retimed = pacing === "retimed" && profile !== null && contour.length > 0 && profile.length === contour.length;
   const byLength = pacing === "length" && contour.length > 0;
   for (let k = 0; k < times.length; k++) {
     const fraction = k / times.length;

@@ -33,7 +33,13 @@ describe("a retimed loop's JSON", () => {
     const ellipse = retime(loop.contour, { vmax: 12, alat: 5, along: 2, adec: 3, grip: "ellipse" });
     const doc = JSON.parse(toJSON(loop, { retime: ellipse }));
     expect(doc.retime).toEqual({ vmax: 12, alat: 5, along: 2, adec: 3, grip: "ellipse", lapTime: ellipse.lapTime });
-    expect(fromJSON(toJSON(loop, { retime: ellipse })).retime).toEqual({ vmax: 12, alat: 5, along: 2, adec: 3, grip: "ellipse" });
+    expect(fromJSON(toJSON(loop, { retime: ellipse })).retime).toEqual({
+      vmax: 12,
+      alat: 5,
+      along: 2,
+      adec: 3,
+      grip: "ellipse",
+    });
   });
 
   it("refuses what is no profile of this loop, naming it", () => {

@@ -347,6 +347,10 @@ describe("toTrackSVG", () => {
     expect(() => toTrackSVG(track, { size: "A4", scale: 0.5 })).toThrow(/more than the 190 × 277 mm inside the margin/);
     expect(() => toTrackSVG(track, { fit: true })).toThrow(/fit needs a page size/);
     expect(() => toTrackSVG(track, { scale: -1 })).toThrow(/scale must be 0 < scale/);
+    // Half the short side as margin leaves 0 mm (it once gave "Infinity world units per mm").
+    expect(() => toTrackSVG(track, { size: "A4", fit: true, margin: 105 })).toThrow(
+      "margin 105 mm leaves no room on the page",
+    );
   });
 });
 
