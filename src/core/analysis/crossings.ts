@@ -31,21 +31,24 @@
 // new edges tests each only against the descendants of its root's partners (descendants stay
 // within 1.25 times their root's tube), passing over a partner whose descendants' box is apart
 // from it; one with many goes through a new grid (each edge's cells found once, kept). Expected
-// O(N + K) a round for N edges and K close pairs, as a flattened loop's edges are spread out.
+// O(N + K) a round for N edges and K close pairs, as a flattened loop's edges are spread out. An
+// edge's turn bound is found the first time a crossing pair needs it (pairTest.ts), as many
+// edges are in none (at n = 100, 8 000 bounds instead of 17 200).
 
 import type { ContourData } from "../contour/contourData.ts";
 import { EdgeGrid } from "./edgeGrid.ts";
 import {
   cutEdges,
   edgeErrorsAfterCut,
-  edgeTurns,
+  edgeTurn,
   edgeTurnsAfterCut,
   flattenLoopWithErrors,
   type LoopPolyline,
 } from "./loopPolyline.ts";
 import { edgesCross } from "./edgeRule.ts";
+import { boxesApart, sine, testPair, type CrossingPolyline, type Round } from "./pairTest.ts";
 
-export { edgesCross };
+export { edgesCross, type CrossingPolyline };
 
 /** First flattening, relative to the loop's size: coarse, as close pairs are refined anyway. */
 const INITIAL_TOLERANCE = 1e-4;
@@ -58,8 +61,6 @@ const INITIAL_TOLERANCE = 1e-4;
  * angle there stay within each other's tubes.
  */
 const FLOOR_SLACKS = 4;
-/** Nor is an edge cut once shorter than this many slacks (see cuttable). */
-const SHORTEST = 256;
 /** Beyond this many the loop is a scribble: counting stops (and the pairs list stays small). */
 export const MAX_CROSSINGS = 100_000;
 /** A safety net: the floor ends refinement within 6 rounds. */
@@ -67,28 +68,9 @@ const MAX_ROUNDS = 16;
 /** Root pairs are found with tubes this much wider, so that they hold every descendant pair. */
 const ROOT_REACH = 1.5;
 
-/** The polyline the count is made on, with each edge's chord error bound and turn bound. */
-export interface CrossingPolyline {
-  readonly count: number;
-  readonly x: Float64Array;
-  readonly y: Float64Array;
-  readonly error: Float64Array;
-  /** A bound on |sin| of the angle between the arc's tangents and its chord (loopPolyline.ts). */
-  readonly turn: Float64Array;
-}
-
 /** |sin θ| of edges a and b above what their arcs can turn away from their chords. */
 function transversal(c: CrossingPolyline, a: number, b: number): boolean {
-  const { x, y, count: M, turn } = c;
-  const a1 = a + 1 < M ? a + 1 : 0;
-  const b1 = b + 1 < M ? b + 1 : 0;
-  const ux = x[a1] - x[a],
-    uy = y[a1] - y[a],
-    vx = x[b1] - x[b],
-    vy = y[b1] - y[b];
-  const la = Math.sqrt(ux * ux + uy * uy);
-  const lb = Math.sqrt(vx * vx + vy * vy);
-  return Math.abs(ux * vy - uy * vx) / (la * lb) > turn[a] + turn[b];
+  return sine(c, a, b) > c.turn[a] + c.turn[b];
 }
 
 /**
@@ -97,95 +79,6 @@ function transversal(c: CrossingPolyline, a: number, b: number): boolean {
  */
 export function countsAsCrossing(c: CrossingPolyline, a: number, b: number): boolean {
   return edgesCross(c.x, c.y, c.count, a, b) && transversal(c, a, b);
-}
-
-/** Distance from (px, py) to the segment a → b. */
-function pointToSegment(px: number, py: number, ax: number, ay: number, bx: number, by: number): number {
-  const dx = bx - ax;
-  const dy = by - ay;
-  const len2 = dx * dx + dy * dy;
-  let u = len2 > 0 ? ((px - ax) * dx + (py - ay) * dy) / len2 : 0;
-  u = u < 0 ? 0 : u > 1 ? 1 : u;
-  const ex = px - (ax + u * dx);
-  const ey = py - (ay + u * dy);
-  return Math.sqrt(ex * ex + ey * ey);
-}
-
-/** What a round works on and records. */
-interface Round {
-  readonly c: CrossingPolyline;
-  readonly slack: number;
-  readonly floor: number;
-  /** Edges of unsettled pairs, to cut (those above the floor). */
-  readonly marked: Uint8Array;
-  /** Crossing pairs, as a·M + b. */
-  readonly found: number[];
-}
-
-/**
- * Whether an unsettled edge is cut again: while its error is above the floor and it is long
- * against the slack (its turn bound holds 2·slack/length: a shorter edge could no longer be
- * transversal to anything, and a crossing found on its parent would be lost).
- */
-function cuttable(r: Round, k: number): boolean {
-  if (!(r.c.error[k] > r.floor)) return false;
-  const { x, y, count: M } = r.c;
-  const k1 = k + 1 < M ? k + 1 : 0;
-  const dx = x[k1] - x[k];
-  const dy = y[k1] - y[k];
-  return dx * dx + dy * dy > SHORTEST * SHORTEST * r.slack * r.slack;
-}
-
-/** Tests one pair a < b: records it if it counts, marks its edges if it is unsettled. */
-function testPair(r: Round, a: number, b: number): void {
-  const { x, y, count: M, error } = r.c;
-  if (b === a + 1 || (a === 0 && b === M - 1)) return;
-  const a1 = a + 1 < M ? a + 1 : 0;
-  const b1 = b + 1 < M ? b + 1 : 0;
-  const ax = x[a],
-    ay = y[a],
-    bx = x[a1],
-    by = y[a1];
-  const cx = x[b],
-    cy = y[b],
-    dx = x[b1],
-    dy = y[b1];
-  const near = error[a] + error[b] + 2 * r.slack;
-  // Tubes whose boxes are apart cannot meet: most pairs end here.
-  if (
-    Math.min(ax, bx) - near > Math.max(cx, dx) ||
-    Math.min(cx, dx) - near > Math.max(ax, bx) ||
-    Math.min(ay, by) - near > Math.max(cy, dy) ||
-    Math.min(cy, dy) - near > Math.max(ay, by)
-  ) {
-    return;
-  }
-  const crosses = edgesCross(x, y, M, a, b);
-  const counts = crosses && transversal(r.c, a, b);
-  if (counts) r.found.push(a * M + b);
-  if (!crosses) {
-    const distance = Math.min(
-      pointToSegment(ax, ay, cx, cy, dx, dy),
-      pointToSegment(bx, by, cx, cy, dx, dy),
-      pointToSegment(cx, cy, ax, ay, bx, by),
-      pointToSegment(dx, dy, ax, ay, bx, by),
-    );
-    if (distance > near) return;
-  } else if (counts) {
-    // Settled when every endpoint is clear of the other's tube.
-    const la = Math.sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay));
-    const lb = Math.sqrt((dx - cx) * (dx - cx) + (dy - cy) * (dy - cy));
-    if (
-      Math.abs((dx - cx) * (ay - cy) - (dy - cy) * (ax - cx)) > near * lb &&
-      Math.abs((dx - cx) * (by - cy) - (dy - cy) * (bx - cx)) > near * lb &&
-      Math.abs((bx - ax) * (cy - ay) - (by - ay) * (cx - ax)) > near * la &&
-      Math.abs((bx - ax) * (dy - ay) - (by - ay) * (dx - ax)) > near * la
-    ) {
-      return;
-    }
-  }
-  if (cuttable(r, a)) r.marked[a] = 1;
-  if (cuttable(r, b)) r.marked[b] = 1;
 }
 
 /** Roots that came within ROOT_REACH tubes of each other, as adjacency lists (compressed rows). */
@@ -198,30 +91,42 @@ interface RootPairs {
 function firstRound(r: Round): RootPairs {
   const { x, y, count: M, error } = r.c;
   const reach = error.map((e) => ROOT_REACH * e + r.slack);
-  const pairs: number[] = [];
+  let pairs = new Int32Array(4 * M + 64); // a, b, a, b, …
+  let filled = 0;
   const degree = new Int32Array(M + 1);
   const grid = new EdgeGrid(x, y, M, reach);
   search: for (let a = 0; a < M; a++) {
     const count = grid.partnersOf(a, null);
     const partners = grid.partners;
     const a1 = a + 1 < M ? a + 1 : 0;
+    const minXa = Math.min(x[a], x[a1]),
+      maxXa = Math.max(x[a], x[a1]),
+      minYa = Math.min(y[a], y[a1]),
+      maxYa = Math.max(y[a], y[a1]),
+      ea = error[a];
     for (let q = 0; q < count; q++) {
       const b = partners[q]; // above a
       // Boxes apart by the root reach are apart by testPair's narrower one too (the same sum,
       // widened, and rounding is monotone): such a pair is neither tested nor kept.
-      const near = ROOT_REACH * (error[a] + error[b]) + 2 * r.slack;
+      const near = ROOT_REACH * (ea + error[b]) + 2 * r.slack;
       const b1 = b + 1 < M ? b + 1 : 0;
       if (
-        Math.min(x[a], x[a1]) - near > Math.max(x[b], x[b1]) ||
-        Math.min(x[b], x[b1]) - near > Math.max(x[a], x[a1]) ||
-        Math.min(y[a], y[a1]) - near > Math.max(y[b], y[b1]) ||
-        Math.min(y[b], y[b1]) - near > Math.max(y[a], y[a1])
+        minXa - near > Math.max(x[b], x[b1]) ||
+        Math.min(x[b], x[b1]) - near > maxXa ||
+        minYa - near > Math.max(y[b], y[b1]) ||
+        Math.min(y[b], y[b1]) - near > maxYa
       ) {
         continue;
       }
-      testPair(r, a, b);
-      if (r.found.length > MAX_CROSSINGS || pairs.length > 16 * MAX_CROSSINGS) break search;
-      pairs.push(a, b);
+      if (!boxesApart(r, minXa, maxXa, minYa, maxYa, ea, b)) testPair(r, a, b);
+      if (r.found.length > MAX_CROSSINGS || filled > 16 * MAX_CROSSINGS) break search;
+      if (filled === pairs.length) {
+        const bigger = new Int32Array(2 * filled);
+        bigger.set(pairs);
+        pairs = bigger;
+      }
+      pairs[filled++] = a;
+      pairs[filled++] = b;
       degree[a + 1]++;
       degree[b + 1]++;
     }
@@ -229,7 +134,7 @@ function firstRound(r: Round): RootPairs {
   for (let k = 0; k < M; k++) degree[k + 1] += degree[k];
   const partner = new Int32Array(degree[M]);
   const fill = degree.slice(0, M);
-  for (let q = 0; q < pairs.length; q += 2) {
+  for (let q = 0; q < filled; q += 2) {
     partner[fill[pairs[q]]++] = pairs[q + 1];
     partner[fill[pairs[q + 1]]++] = pairs[q];
   }
@@ -245,8 +150,15 @@ function gridRound(r: Round, fresh: Uint8Array): void {
     if (fresh[a] === 0) continue;
     const count = grid.partnersOf(a, fresh);
     const partners = grid.partners;
+    const a1 = a + 1 < M ? a + 1 : 0;
+    const minXa = Math.min(x[a], x[a1]),
+      maxXa = Math.max(x[a], x[a1]),
+      minYa = Math.min(y[a], y[a1]),
+      maxYa = Math.max(y[a], y[a1]),
+      ea = error[a];
     for (let q = 0; q < count; q++) {
       const b = partners[q];
+      if (boxesApart(r, minXa, maxXa, minYa, maxYa, ea, b)) continue;
       if (a < b) testPair(r, a, b);
       else testPair(r, b, a);
       if (r.found.length > MAX_CROSSINGS) return;
@@ -316,6 +228,7 @@ function laterRound(r: Round, p: LoopPolyline, fresh: Uint8Array, roots: RootPai
       }
       for (let g = first[q], end = first[q + 1]; g < end; g++) {
         if (g === f || (fresh[g] === 1 && g < f)) continue; // a fresh pair is tested from its lower edge
+        if (boxesApart(r, fMinX, fMaxX, fMinY, fMaxY, error[f], g)) continue;
         if (f < g) testPair(r, f, g);
         else testPair(r, g, f);
       }
@@ -323,7 +236,14 @@ function laterRound(r: Round, p: LoopPolyline, fresh: Uint8Array, roots: RootPai
   }
 }
 
-function refine(data: ContourData): { polyline: CrossingPolyline; crossings: number | null } {
+/** The count, on `polyline` (its turn bounds NaN where no test needed them) made on `loop`. */
+interface Refined {
+  readonly polyline: CrossingPolyline;
+  readonly loop: LoopPolyline;
+  readonly crossings: number | null;
+}
+
+function refine(data: ContourData): Refined {
   const b = data.bounds;
   const size = Math.max(b.maxX - b.minX, b.maxY - b.minY);
   const first = flattenLoopWithErrors(data, INITIAL_TOLERANCE * size);
@@ -341,18 +261,18 @@ function refine(data: ContourData): { polyline: CrossingPolyline; crossings: num
   // Crossing pairs (a·M + b) between edges no round has cut since.
   let pairs: number[] = [];
   let error = first.error;
-  let turn = edgeTurns(data, p);
+  let turn: Float64Array = new Float64Array(p.count).fill(NaN);
   for (let round = 0; ; round++) {
     const c = { count: p.count, x: p.x, y: p.y, error, turn };
-    if (!(size > 0) || p.count < 4) return { polyline: c, crossings: 0 };
-    const r: Round = { c, slack, floor: FLOOR_SLACKS * slack, marked: new Uint8Array(p.count), found: pairs };
+    if (!(size > 0) || p.count < 4) return { polyline: c, loop: p, crossings: 0 };
+    const r: Round = { c, data, p, slack, floor: FLOOR_SLACKS * slack, marked: new Uint8Array(p.count), found: pairs };
     if (roots === null || fresh === null) roots = firstRound(r);
     else if (countOnes(fresh) > p.count / 8) gridRound(r, fresh);
     else laterRound(r, p, fresh, roots, rootCount);
     if (pairs.length > MAX_CROSSINGS || roots.partner.length > 32 * MAX_CROSSINGS)
-      return { polyline: c, crossings: null };
+      return { polyline: c, loop: p, crossings: null };
     if (r.marked.indexOf(1) < 0 || round >= MAX_ROUNDS || p.count > budget)
-      return { polyline: c, crossings: pairs.length };
+      return { polyline: c, loop: p, crossings: pairs.length };
     const M = p.count;
     const cut = cutEdges(data, p, r.marked);
     const N = cut.polyline.count;
@@ -367,7 +287,7 @@ function refine(data: ContourData): { polyline: CrossingPolyline; crossings: num
     }
     pairs = kept;
     error = edgeErrorsAfterCut(data, cut, error);
-    turn = edgeTurnsAfterCut(data, cut, turn);
+    turn = edgeTurnsAfterCut(cut, turn);
     p = cut.polyline;
     fresh = cut.fresh;
   }
@@ -375,7 +295,10 @@ function refine(data: ContourData): { polyline: CrossingPolyline; crossings: num
 
 /** The polyline the count is made on: refined until every close pair of edges is settled. */
 export function crossingPolyline(data: ContourData): CrossingPolyline {
-  return refine(data).polyline;
+  const { polyline, loop } = refine(data);
+  const turn = polyline.turn;
+  for (let k = 0; k < polyline.count; k++) if (turn[k] !== turn[k]) turn[k] = edgeTurn(data, loop, k);
+  return polyline;
 }
 
 /**

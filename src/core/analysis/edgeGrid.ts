@@ -18,6 +18,8 @@ export class EdgeGrid {
   private stamp = new Int32Array(0);
   private edgeStart = new Int32Array(1);
   private edgeCells = new Int32Array(0);
+  /** Where edge k's entry is in each of its cells' items (parallel to edgeCells). */
+  private edgePlace = new Int32Array(0);
   /** partnersOf's answer. */
   partners = new Int32Array(64);
 
@@ -77,9 +79,16 @@ export class EdgeGrid {
     for (let c = 0; c < cellCount; c++) start[c + 1] += start[c];
     const items = new Int32Array(start[cellCount]);
     const fill = start.slice(0, cellCount);
+    // A cell's items are in ascending order: the edges above k in it are those after k's place.
+    const edgePlace = new Int32Array(edgeStart[M]);
     for (let k = 0; k < M; k++) {
-      for (let q = edgeStart[k]; q < edgeStart[k + 1]; q++) items[fill[edgeCells[q]]++] = k;
+      for (let q = edgeStart[k]; q < edgeStart[k + 1]; q++) {
+        const place = fill[edgeCells[q]]++;
+        items[place] = k;
+        edgePlace[q] = place;
+      }
     }
+    this.edgePlace = edgePlace;
     this.start = start;
     this.items = items;
     this.edgeStart = edgeStart;
@@ -136,6 +145,7 @@ export class EdgeGrid {
    * forEachPair once, in the same order.
    */
   partnersOf(a: number, fresh: Uint8Array | null): number {
+    if (fresh === null) return this.partnersAbove(a);
     const { start, items, stamp, edgeStart, edgeCells } = this;
     let partners = this.partners;
     let count = 0;
@@ -151,6 +161,30 @@ export class EdgeGrid {
         const b = items[q];
         // A pair of two fresh edges is visited from its lower one only.
         if (b !== a && stamp[b] !== a && (fresh === null ? b > a : fresh[b] === 0 || b > a)) {
+          stamp[b] = a;
+          partners[count++] = b;
+        }
+      }
+    }
+    return count;
+  }
+
+  /** partnersOf(a, null): the edges above a, each after a's own place in its cells. */
+  private partnersAbove(a: number): number {
+    const { start, items, stamp, edgeStart, edgeCells, edgePlace } = this;
+    let partners = this.partners;
+    let count = 0;
+    for (let c = edgeStart[a]; c < edgeStart[a + 1]; c++) {
+      const end = start[edgeCells[c] + 1];
+      const from = edgePlace[c] + 1;
+      if (count + end - from > partners.length) {
+        const bigger = new Int32Array(2 * (count + end - from));
+        bigger.set(partners);
+        partners = this.partners = bigger;
+      }
+      for (let q = from; q < end; q++) {
+        const b = items[q];
+        if (stamp[b] !== a) {
           stamp[b] = a;
           partners[count++] = b;
         }

@@ -128,23 +128,21 @@ function chordTurn(coef: Float64Array, i: number, a: number, b: number, dx: numb
   return room > 0 ? (2 * delta + across) / room : Infinity;
 }
 
-/** Each edge's turn bound (chordTurn), its chord taken from the polyline's own vertices. */
-export function edgeTurns(data: ContourData, p: LoopPolyline): Float64Array {
-  const turn = new Float64Array(p.count);
-  for (let k = 0; k < p.count; k++) turn[k] = edgeTurn(data, p, k);
-  return turn;
-}
-
-function edgeTurn(data: ContourData, p: LoopPolyline, k: number): number {
+/**
+ * Each edge's turn bound (chordTurn), its chord taken from the polyline's own vertices: the
+ * same numbers whenever it is asked, as it reads only the edge's segment, ends and vertices.
+ */
+export function edgeTurn(data: ContourData, p: LoopPolyline, k: number): number {
   const k1 = k + 1 < p.count ? k + 1 : 0;
   return chordTurn(data.coef, p.segment[k], p.w[k], endW(p, k), p.x[k1] - p.x[k], p.y[k1] - p.y[k]);
 }
 
 /**
- * Each edge's turn bound after a cut: kept from before for an edge the cut left as it was (as
- * edgeErrorsAfterCut keeps its error), computed for the others.
+ * The turn bounds that a cut leaves known: an edge the cut left as it was (as
+ * edgeErrorsAfterCut keeps its error) keeps its bound from before, NaN (not known yet: edgeTurn
+ * gives it when asked) for the others.
  */
-export function edgeTurnsAfterCut(data: ContourData, cut: Cut, before: Float64Array): Float64Array {
+export function edgeTurnsAfterCut(cut: Cut, before: Float64Array): Float64Array {
   const p = cut.polyline;
   const { origin } = cut;
   const M = p.count;
@@ -153,8 +151,7 @@ export function edgeTurnsAfterCut(data: ContourData, cut: Cut, before: Float64Ar
   for (let k = 0; k < M; k++) {
     const o = origin[k];
     const next = origin[k + 1 < M ? k + 1 : 0];
-    if (o >= 0 && next === (o + 1 < previous ? o + 1 : 0)) turn[k] = before[o];
-    else turn[k] = edgeTurn(data, p, k);
+    turn[k] = o >= 0 && next === (o + 1 < previous ? o + 1 : 0) ? before[o] : NaN;
   }
   return turn;
 }
@@ -261,41 +258,52 @@ export interface Cut {
 export function cutEdges(data: ContourData, p: LoopPolyline, marked: Uint8Array): Cut {
   let cuts = 0;
   for (let k = 0; k < p.count; k++) cuts += marked[k];
-  let q = emptyPolyline(p.count + (PIECES - 1) * cuts + 64);
-  let origin = new Int32Array(q.x.length);
-  let fresh = new Uint8Array(q.x.length);
+  // Room for every vertex: the arrays never grow.
+  const q = emptyPolyline(p.count + (PIECES - 1) * cuts + 64);
+  const origin = new Int32Array(q.x.length);
+  const fresh = new Uint8Array(q.x.length);
   const coef = data.coef;
-  const note = (old: number, isFresh: boolean) => {
-    if (q.count > origin.length) {
-      const o2 = new Int32Array(q.x.length);
-      o2.set(origin);
-      origin = o2;
-      const f2 = new Uint8Array(q.x.length);
-      f2.set(fresh);
-      fresh = f2;
-    }
-    origin[q.count - 1] = old;
-    fresh[q.count - 1] = isFresh ? 1 : 0;
-  };
+  const { segment: qs, w: qw, x: qx, y: qy, root: qr } = q;
+  let m = 0;
   for (let k = 0; k < p.count; k++) {
     const i = p.segment[k];
     const root = p.root[k];
-    const before = q.count;
-    q = push(q, i, p.w[k], p.x[k], p.y[k], root);
-    if (q.count > before) note(k, marked[k] === 1 || (k > 0 && marked[k - 1] === 1));
-    if (marked[k] === 0) continue;
+    const vx = p.x[k];
+    const vy = p.y[k];
+    const mk = marked[k];
+    // push's rule: a vertex equal to the last is skipped (no edge of length 0).
+    if (!(m > 0 && qx[m - 1] === vx && qy[m - 1] === vy)) {
+      qs[m] = i;
+      qw[m] = p.w[k];
+      qx[m] = vx;
+      qy[m] = vy;
+      qr[m] = root;
+      origin[m] = k;
+      fresh[m] = mk === 1 || (k > 0 && marked[k - 1] === 1) ? 1 : 0;
+      m++;
+    }
+    if (mk === 0) continue;
     const a = p.w[k];
     const step = (endW(p, k) - a) / PIECES;
     const o = i * SEGMENT_STRIDE;
     for (let j = 1; j < PIECES; j++) {
       const w = a + j * step;
       if (!(w > a && w < 1)) break;
-      const at = q.count;
-      q = push(q, i, w, quintic(coef, o, w), quintic(coef, o + 6, w), root);
-      if (q.count > at) note(-1, true);
+      const wx = quintic(coef, o, w);
+      const wy = quintic(coef, o + 6, w);
+      if (m > 0 && qx[m - 1] === wx && qy[m - 1] === wy) continue;
+      qs[m] = i;
+      qw[m] = w;
+      qx[m] = wx;
+      qy[m] = wy;
+      qr[m] = root;
+      origin[m] = -1;
+      fresh[m] = 1;
+      m++;
     }
   }
-  q = close(q);
+  q.count = m;
+  close(q);
   if (q.count > 0 && marked[p.count - 1] === 1) fresh[0] = 1; // edge 0 follows the closing edge
   return { polyline: q, fresh: fresh.subarray(0, q.count), origin: origin.subarray(0, q.count) };
 }

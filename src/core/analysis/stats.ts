@@ -161,6 +161,55 @@ function where(data: ContourData, tracker: Tracker, value: number): Extreme {
   return Object.freeze({ value, t, s: lengthAtTime(data, t) });
 }
 
+/** p1… p4 = the first to fourth derivatives in w of segment i. */
+function loadSegment(data: ContourData, i: number): void {
+  const coef = data.coef;
+  const o = i * SEGMENT_STRIDE;
+  for (let k = 1; k < 6; k++) {
+    p1x[k - 1] = k * coef[o + k];
+    p1y[k - 1] = k * coef[o + 6 + k];
+  }
+  derive(p1x, p2x);
+  derive(p1y, p2y);
+  derive(p2x, p3x);
+  derive(p2y, p3y);
+  derive(p3x, p4x);
+  derive(p3y, p4y);
+}
+
+/** |κ| at w of the loaded segment, in w; −Infinity where the speed is 0 (no candidate there). */
+function curvatureAt(w: number): number {
+  const dx = horner(p1x, 0, 4, w);
+  const dy = horner(p1y, 0, 4, w);
+  const s2 = dx * dx + dy * dy;
+  if (!(s2 > 0)) return -Infinity;
+  return Math.abs(dx * horner(p2y, 0, 3, w) - dy * horner(p2x, 0, 3, w)) / (s2 * Math.sqrt(s2));
+}
+
+/** Per segment, curvatureBound's answers (grown as needed). */
+let curvatureBounds = new Float64Array(0);
+
+/**
+ * Above every |κ| that curvatureAt gives on the loaded segment, from its largest and smallest
+ * |P'| and largest |P''| (each the largest or smallest over its candidates, which hold the
+ * extremes): |x'y'' − y'x''| ≤ |P'|·|P''|, so |κ| ≤ max|P'|·max|P''| / min|P'|³. Each of the
+ * three is moved by far more than the rounding of its evaluation (Horner's rule errs by about
+ * 10 ulps of Σ|c_k|, the roots by a few ulps where the value is stationary), and the quotient
+ * widened by 1e-6; Infinity when the slowest speed is within that of 0.
+ */
+function curvatureBound(fastest: number, slowest: number, sharpest: number): number {
+  let speedSlack = 0;
+  let accelerationSlack = 0;
+  for (let k = 0; k < 5; k++) speedSlack += Math.abs(p1x[k]) + Math.abs(p1y[k]);
+  for (let k = 0; k < 4; k++) accelerationSlack += Math.abs(p2x[k]) + Math.abs(p2y[k]);
+  speedSlack *= 1e-13;
+  accelerationSlack *= 1e-13;
+  const low = slowest * (1 - 1e-9) - speedSlack;
+  if (!(low > 0)) return Infinity;
+  const high = (fastest * (1 + 1e-9) + speedSlack) * (sharpest * (1 + 1e-9) + accelerationSlack);
+  return (high / (low * low * low)) * (1 + 1e-6);
+}
+
 /**
  * The contour's length, period and box; its extremes of speed, acceleration, jerk and curvature,
  * each with its time t and arc length s, exact to about 1e-12 (from the roots of the
@@ -181,51 +230,56 @@ export function contourStats(contour: Contour): ContourStats {
   const maxAcceleration = new Tracker(true);
   const maxJerk = new Tracker(true);
   const maxCurvature = new Tracker(true);
-  const coef = data.coef;
-  for (let i = 0; i < data.count; i++) {
-    const o = i * SEGMENT_STRIDE;
-    for (let k = 1; k < 6; k++) {
-      p1x[k - 1] = k * coef[o + k];
-      p1y[k - 1] = k * coef[o + 6 + k];
-    }
-    const x1 = p1x,
-      y1 = p1y;
-    const x2 = derive(x1, p2x);
-    const y2 = derive(y1, p2y);
-    const x3 = derive(x2, p3x);
-    const y3 = derive(y2, p3y);
-    const speedStops = candidates(halfSquareSlope(x1, y1, x2, y2, slope1));
+  const n = data.count;
+  // First pass: speed, acceleration and jerk, and for |κ| the values at the speed's stops (the
+  // largest of them, `reached`, is a candidate of the extreme) and each segment's bound.
+  const bound = curvatureBounds.length >= n ? curvatureBounds : (curvatureBounds = new Float64Array(n));
+  let reached = -Infinity;
+  for (let i = 0; i < n; i++) {
+    loadSegment(data, i);
+    const speedStops = candidates(halfSquareSlope(p1x, p1y, p2x, p2y, slope1));
+    let fastest = 0;
+    let slowest = Infinity;
     for (const w of speedStops) {
-      const v = norm(x1, y1, w) / T;
+      const raw = norm(p1x, p1y, w);
+      const v = raw / T;
       maxSpeed.offer(v, i, w);
       minSpeed.offer(v, i, w);
+      fastest = Math.max(fastest, raw);
+      slowest = Math.min(slowest, raw);
+      reached = Math.max(reached, curvatureAt(w));
     }
-    for (const w of candidates(halfSquareSlope(x2, y2, x3, y3, slope2)))
-      maxAcceleration.offer(norm(x2, y2, w) / (T * T), i, w);
-    const x4 = derive(x3, p4x);
-    const y4 = derive(y3, p4y);
-    for (const w of candidates(halfSquareSlope(x3, y3, x4, y4, slope3)))
-      maxJerk.offer(norm(x3, y3, w) / (T * T * T), i, w);
-    // |κ|, in w (it does not depend on the time scale): at 2C'S − 3CS' = 0, and at the speed's
-    // stops too, near which a sharp turn's peak sits when the speed nearly vanishes.
-    const C = combine(product(x1, y2, termsA(8)), 1, product(y1, x2, termsB(8)), -1, cross);
-    const S = combine(product(x1, x1, termsA(9)), 1, product(y1, y1, termsB(9)), 1, square);
-    const R = combine(
-      product(derive(C, crossSlope), S, termA),
-      2,
-      product(C, derive(S, squareSlope), termB),
-      -3,
-      turning,
-    );
-    const turns = candidates(R);
-    for (let q = 0, all = turns.length + speedStops.length; q < all; q++) {
-      const w = q < turns.length ? turns[q] : speedStops[q - turns.length];
-      const dx = horner(x1, 0, 4, w);
-      const dy = horner(y1, 0, 4, w);
-      const s2 = dx * dx + dy * dy;
-      if (!(s2 > 0)) continue;
-      const k = Math.abs(dx * horner(y2, 0, 3, w) - dy * horner(x2, 0, 3, w)) / (s2 * Math.sqrt(s2));
-      maxCurvature.offer(k, i, w);
+    let sharpest = 0;
+    for (const w of candidates(halfSquareSlope(p2x, p2y, p3x, p3y, slope2))) {
+      const raw = norm(p2x, p2y, w);
+      maxAcceleration.offer(raw / (T * T), i, w);
+      sharpest = Math.max(sharpest, raw);
+    }
+    for (const w of candidates(halfSquareSlope(p3x, p3y, p4x, p4y, slope3)))
+      maxJerk.offer(norm(p3x, p3y, w) / (T * T * T), i, w);
+    bound[i] = curvatureBound(fastest, slowest, sharpest);
+  }
+  // Second pass, at a stall not needed: |κ| segment by segment, in the same order, on those
+  // segments whose bound reaches `reached` (the others' candidates all lie below the extreme,
+  // which is at least `reached`, so they never hold it, nor its first place).
+  if (minSpeed.value > 0) {
+    for (let i = 0; i < n; i++) {
+      if (bound[i] < reached) continue;
+      loadSegment(data, i);
+      const speedStops = candidates(halfSquareSlope(p1x, p1y, p2x, p2y, slope1));
+      // |κ|, in w (it does not depend on the time scale): at 2C'S − 3CS' = 0, and at the speed's
+      // stops too, near which a sharp turn's peak sits when the speed nearly vanishes.
+      const C = combine(product(p1x, p2y, termsA(8)), 1, product(p1y, p2x, termsB(8)), -1, cross);
+      const S = combine(product(p1x, p1x, termsA(9)), 1, product(p1y, p1y, termsB(9)), 1, square);
+      const R = combine(
+        product(derive(C, crossSlope), S, termA),
+        2,
+        product(C, derive(S, squareSlope), termB),
+        -3,
+        turning,
+      );
+      for (const w of candidates(R)) maxCurvature.offer(curvatureAt(w), i, w);
+      for (const w of speedStops) maxCurvature.offer(curvatureAt(w), i, w);
     }
   }
   const stall = !(minSpeed.value > 0);

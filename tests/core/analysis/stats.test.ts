@@ -2,6 +2,8 @@
 
 import { describe, expect, it } from "vitest";
 import { buildContour, contourStats, generate, type Contour } from "../../../src/core/index.ts";
+import { checkContour } from "../../../src/core/contour/contourData.ts";
+import { add, derivative, horner, multiply, rootsInInterval } from "../../../src/core/math/polynomial.ts";
 
 type Quantity = "maxSpeed" | "minSpeed" | "maxAcceleration" | "maxJerk" | "maxCurvature";
 
@@ -114,5 +116,41 @@ describe("contourStats", () => {
     expect(JSON.stringify(stats)).not.toMatch(/NaN/);
     expect([stats.length, stats.maxSpeed.value, stats.maxJerk.value, stats.selfIntersections]).toEqual([0, 0, 0, 0]);
     expect(() => contourStats({} as never)).toThrow(TypeError);
+  });
+
+  it("finds the curvature extreme that solving every segment's degree-14 turning points finds, to the bit", () => {
+    // contourStats solves only the segments whose bound can reach the extreme; this solves all,
+    // with polynomial.ts's own products and sums (the same operations, in the same order).
+    const scale = (c: number[], k: number) => c.map((v) => k * v);
+    let checked = 0;
+    for (let s = 0; s < 120; s++) {
+      const params = [{}, { velThresh: 1, accThresh: 1 }, { stepSize: 0.05 }, { velThresh: 3 }][s % 4];
+      const contour = generate({ viaPointCount: [3, 10, 30][s % 3], ...params }, `kappa-${s}`).contour;
+      const stats = contourStats(contour);
+      if (stats.minSpeed.value === 0) continue; // a stall: curvature without bound
+      const coef = Array.from(checkContour(contour).coef); // 12 a segment: x's 6, then y's
+      let best = -Infinity;
+      let where = 0;
+      for (let i = 0; i < contour.viaPointCount; i++) {
+        const x1 = derivative(coef.slice(12 * i, 12 * i + 6));
+        const y1 = derivative(coef.slice(12 * i + 6, 12 * i + 12));
+        const [x2, y2] = [derivative(x1), derivative(y1)];
+        const C = add(multiply(x1, y2), scale(multiply(y1, x2), -1));
+        const S = add(multiply(x1, x1), multiply(y1, y1));
+        const R = add(scale(multiply(derivative(C), S), 2), scale(multiply(C, derivative(S)), -3));
+        const stops = rootsInInterval(add(multiply(x1, x2), multiply(y1, y2)), 0, 1);
+        for (const w of [0, 1, ...rootsInInterval(R, 0, 1), 0, 1, ...stops]) {
+          const [dx, dy] = [horner(x1, 0, 4, w), horner(y1, 0, 4, w)];
+          const s2 = dx * dx + dy * dy;
+          if (!(s2 > 0)) continue;
+          const k = Math.abs(dx * horner(y2, 0, 3, w) - dy * horner(x2, 0, 3, w)) / (s2 * Math.sqrt(s2));
+          if (k > best) [best, where] = [k, i * contour.stepSize + w * contour.stepSize];
+        }
+      }
+      expect(stats.maxCurvature.value).toBe(best);
+      expect(stats.maxCurvature.t).toBe(where < contour.period ? where : 0);
+      checked++;
+    }
+    expect(checked).toBeGreaterThan(80);
   });
 });
