@@ -87,7 +87,7 @@ class TrackInfo:
     width: float
     gap: float
     kmax: Optional[float]
-    attempts: int
+    attempts: Optional[int]  # None for a hand-set track (hand_track): no draw was taken
     start: TrackStart
     stats: TrackStats
 

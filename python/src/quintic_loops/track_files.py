@@ -115,7 +115,7 @@ def hand_track(generated: Generated, width: Any, gap: Any = 0, kmax: Any = None)
         raise ValueError("a loop of length 0 has no track: move a via point or give it a velocity")
     stats = _measure(contour, w, g, k, decide=False)
     start = track_start(contour, stats.max_curvature if math.isfinite(stats.max_curvature) else 0)
-    info = TrackInfo(width=w, gap=g, kmax=k, attempts=None, start=start, stats=stats)  # type: ignore[arg-type]
+    info = TrackInfo(width=w, gap=g, kmax=k, attempts=None, start=start, stats=stats)
     fields = {f.name: getattr(generated, f.name) for f in dataclasses.fields(Generated)}
     return GeneratedTrack(**fields, track=info)
 
