@@ -69,7 +69,7 @@ def test_refusals_name_the_value():
     with pytest.raises(TypeError, match=r"retime must be retime\(contour, limits\) of this loop, got"):
         to_json(loop, retime={"vmax": 30})
     other = retime(generate({}, "another").contour, {"vmax": 5})
-    with pytest.raises(TypeError, match="retimed lap of another loop"):
+    with pytest.raises(TypeError, match=r"retime must be retime\(contour, limits\) of this loop, got"):
         to_json(loop, retime=other)
     # Without a profile, the bytes are format 1's as always.
     assert to_json(loop, retime=None) == to_json(loop)

@@ -86,13 +86,8 @@ def _track_part(result: Generated) -> Optional[tuple[dict[str, float], list[str]
 
 def _retime_lines(profile: Any, contour: Contour) -> list[str]:
     """profile.ts's retimeRecord: the limits given, the grip spelled out, the lap time."""
-    if not isinstance(profile, SpeedProfile):
+    if not isinstance(profile, SpeedProfile) or profile.length != contour.length:
         raise TypeError(f"retime must be retime(contour, limits) of this loop, got {show(profile)}")
-    if profile.length != contour.length:
-        raise TypeError(
-            f"retime is the retimed lap of another loop (its L is {js_string(profile.length)}, "
-            f"this loop's {js_string(contour.length)}): retime this loop"
-        )
     record: dict[str, Any] = dict(profile.limits)
     record["grip"] = record.get("grip", "box")
     record["lapTime"] = profile.lap_time

@@ -3,7 +3,9 @@ import type { Generated } from "../build/generate.ts";
 import { LIMITS } from "../params/params.ts";
 import { toQuery } from "../codec/query.ts";
 import { trackPartOf, type TrackPart } from "./trackPart.ts";
-import { profileOfLoop, retimeRecord, type SpeedProfile } from "../retime/profile.ts";
+import type { SpeedProfile } from "../retime/profile.ts";
+import type { RetimeLimits } from "../retime/limits.ts";
+import { retimePart } from "../retime/record.ts";
 
 /** What a loop's files may add to it. */
 export interface FileOptions {
@@ -48,7 +50,7 @@ export function toJSON(result: Generated, options: FileOptions = {}): string {
   }
   const { contour } = result;
   const track = trackPartOf(result);
-  const retime = profileOfLoop(options?.retime, contour, "options.retime");
+  const retime = retimePart(options?.retime, contour, "options.retime");
   const edited = result.edited === true;
   const linkable = isLinkable(result);
   const segments = [];
@@ -57,7 +59,7 @@ export function toJSON(result: Generated, options: FileOptions = {}): string {
     format: "quintic-loops",
     formatVersion: result.formatVersion,
     seed: result.seed,
-    query: linkable ? loopQuery(result, track, retime) : null,
+    query: linkable ? loopQuery(result, track, retime?.limits ?? null) : null,
     ...(edited ? { edited } : {}),
     params: result.params,
     viaPoints: result.viaPoints,
@@ -68,7 +70,7 @@ export function toJSON(result: Generated, options: FileOptions = {}): string {
     randomPoints: result.randomPoints,
     // A track's one added object, last (docs/format.md, "Tracks").
     ...(track === null ? {} : { track: track.object }),
-    ...(retime === null ? {} : { retime: retimeRecord(retime) }),
+    ...(retime === null ? {} : { retime: retime.record }),
   };
   return `${JSON.stringify(document, null, 2)}\n`;
 }
@@ -79,9 +81,9 @@ export function isLinkable(result: Generated): boolean {
 }
 
 /** The share link's query of a loop (its edits, track keys and retiming limits included). */
-export function loopQuery(result: Generated, track: TrackPart | null, retime: SpeedProfile | null): string {
+export function loopQuery(result: Generated, track: TrackPart | null, retime: RetimeLimits | null): string {
   return toQuery(result.params, result.seed, result.edited === true ? result.viaPoints : null, {
     track: track?.keys ?? null,
-    retime: retime?.limits ?? null,
+    retime,
   });
 }

@@ -43,7 +43,7 @@ export const PNG_JSON_LIMIT = 256 * 1024;
 export function fileMetadata(result: Generated, baseUrl?: string, options: FileOptions = {}): FileMetadata {
   const json = toJSON(result, options);
   if (!isLinkable(result)) return { link: null, json };
-  const query = loopQuery(result, trackPartOf(result), options?.retime ?? null);
+  const query = loopQuery(result, trackPartOf(result), options?.retime?.limits ?? null);
   if (baseUrl === undefined) return { link: `?${query}`, json };
   if (typeof baseUrl !== "string" || !URL.canParse(baseUrl)) {
     throw new TypeError(`baseUrl must be an absolute address such as location.href, got ${show(baseUrl)}`);

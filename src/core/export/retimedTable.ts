@@ -7,7 +7,8 @@ import type { Contour } from "../contour/contour.ts";
 import type { Generated } from "../build/generate.ts";
 import { checkContour } from "../contour/contourData.ts";
 import type { RetimeLimits } from "../retime/limits.ts";
-import { retime, retimeRecord, type SpeedProfile } from "../retime/profile.ts";
+import { retime, type SpeedProfile } from "../retime/profile.ts";
+import { retimeRecord } from "../retime/record.ts";
 import {
   allocateRetimedColumns,
   checkRetimedOptions,

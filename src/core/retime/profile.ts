@@ -13,6 +13,7 @@ import { ellipseSpans } from "./ellipsePasses.ts";
 import { SegmentShape } from "./geometry.ts";
 import { checkRetimeLimits, givenLimits, type CheckedLimits, type RetimeLimits } from "./limits.ts";
 import { ProfileReader } from "./profileReader.ts";
+import { registerProfile } from "./record.ts";
 import { PHASE_KINDS, spanAt, spanAtTime, type PhaseKind, type Spans } from "./spans.ts";
 
 /** A stretch of the lap in one phase, from s = from to s = to (to > from). */
@@ -47,45 +48,6 @@ export interface SpeedProfile {
   timeAt(s: number): number;
   /** @param t - retimed time (taken modulo the lap time) @returns the arc length reached at t */
   lengthAtTime(t: number): number;
-}
-
-/** What the table's sampler needs of a profile: its reader. */
-const readers = new WeakMap<SpeedProfile, ProfileReader>();
-
-export function profileReader(profile: SpeedProfile): ProfileReader {
-  const reader = readers.get(profile);
-  if (reader === undefined) throw new TypeError(`profile must be a speed profile from retime, got ${show(profile)}`);
-  return reader;
-}
-
-/**
- * What a file says of a retimed lap (docs/format.md: the JSON's `retime` object): the limits
- * given, the grip spelled out, and the lap time.
- */
-export function retimeRecord(profile: SpeedProfile): Record<string, number | string> {
-  profileReader(profile);
-  const { limits } = profile;
-  return { ...limits, grip: limits.grip ?? "box", lapTime: profile.lapTime };
-}
-
-/**
- * `profile` checked as a file's retimed lap of `contour` (null or undefined: none).
- * @throws TypeError when it is no profile of retime, or the profile of another loop
- */
-export function profileOfLoop(profile: unknown, contour: Contour, name: string): SpeedProfile | null {
-  if (profile === undefined || profile === null) return null;
-  try {
-    profileReader(profile as SpeedProfile);
-  } catch {
-    throw new TypeError(`${name} must be retime(contour, limits) of this loop, got ${show(profile)}`);
-  }
-  const p = profile as SpeedProfile;
-  if (p.length !== contour.length) {
-    throw new TypeError(
-      `${name} is the retimed lap of another loop (its L is ${p.length}, this loop's ${contour.length}): retime this loop`,
-    );
-  }
-  return p;
 }
 
 function checkFinite(name: string, value: unknown): number {
@@ -196,6 +158,6 @@ export function retime(contour: Contour, limits: RetimeLimits): SpeedProfile {
       return reader.s < L ? reader.s : 0;
     },
   });
-  readers.set(profile, reader);
+  registerProfile(profile, reader);
   return profile;
 }

@@ -47,7 +47,9 @@ describe("a retimed loop's JSON", () => {
       /options\.retime must be retime\(contour, limits\) of this loop, got/,
     );
     const other = retime(generate({}, "another").contour, { vmax: 5 });
-    expect(() => toJSON(loop, { retime: other })).toThrow(/options\.retime is the retimed lap of another loop/);
+    expect(() => toJSON(loop, { retime: other })).toThrow(
+      /options\.retime must be retime\(contour, limits\) of this loop, got/,
+    );
     expect(() => fileMetadata(loop, undefined, { retime: other })).toThrow(TypeError);
   });
 });
