@@ -14,10 +14,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 from typing import Any, Iterator, Mapping
 
 import numpy as np
 
+from ._columns import ColumnTable
 from ._jsnum import js_string, js_stringify, show
 from ._row_geometry import RowGeometry
 from ._spans import BRAKING, LATERAL, THROTTLE
@@ -45,7 +47,7 @@ NAN = math.nan
 
 
 @dataclass(frozen=True)
-class RetimedTable:
+class RetimedTable(ColumnTable):
     """A retimed lap as columns (read-only float64 numpy arrays, ``table["speed"]`` or
     ``table.speed``), with the row count, how it was sampled and the lap time."""
 
@@ -54,32 +56,7 @@ class RetimedTable:
     lap_time: float
     columns: dict[str, np.ndarray]
 
-    def __getitem__(self, name: str) -> np.ndarray:
-        return self.columns[name]
-
-    def __getattr__(self, name: str) -> np.ndarray:
-        columns = object.__getattribute__(self, "columns")
-        if name in columns:
-            return columns[name]
-        raise AttributeError(name)
-
-    def to_numpy(self) -> np.ndarray:
-        """A structured array with the twelve columns."""
-        out = np.empty(self.count, dtype=[(c, np.float64) for c in RETIMED_COLUMNS])
-        for c in RETIMED_COLUMNS:
-            out[c] = self.columns[c]
-        return out
-
-    def to_dict(self) -> dict[str, np.ndarray]:
-        return dict(self.columns)
-
-    def to_pandas(self) -> Any:
-        """A pandas DataFrame (needs pandas: ``pip install quintic-loops[pandas]``)."""
-        try:
-            import pandas as pd
-        except ImportError as error:  # pragma: no cover - depends on the environment
-            raise ImportError("to_pandas needs pandas: pip install 'quintic-loops[pandas]'") from error
-        return pd.DataFrame({c: self.columns[c] for c in RETIMED_COLUMNS})
+    COLUMN_NAMES: ClassVar[tuple[str, ...]] = RETIMED_COLUMNS
 
 
 def check_retimed_options(count: Any, by: Any) -> tuple[int, str]:

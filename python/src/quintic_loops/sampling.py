@@ -6,11 +6,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 from typing import Any, Iterator, Optional
 
 import numpy as np
 
 from ._arclength import MAX_DEPTH, ADAPTIVE_LIMIT, NOISE, KRONROD_NODES, KRONROD_WEIGHTS, GAUSS_WEIGHTS
+from ._columns import ColumnTable
 from ._jsnum import js_string, js_stringify, show
 from .contour import Contour
 from .params import PARAM_SPECS
@@ -29,7 +31,7 @@ BLOCK_ROWS = 65536
 
 
 @dataclass(frozen=True)
-class Trajectory:
+class Trajectory(ColumnTable):
     """The table as columns (numpy arrays); row k of every column is one sample."""
 
     count: int
@@ -37,32 +39,7 @@ class Trajectory:
     duration: float
     columns: dict[str, np.ndarray]
 
-    def __getitem__(self, name: str) -> np.ndarray:
-        return self.columns[name]
-
-    def __getattr__(self, name: str) -> np.ndarray:
-        columns = object.__getattribute__(self, "columns")
-        if name in columns:
-            return columns[name]
-        raise AttributeError(name)
-
-    def to_numpy(self) -> np.ndarray:
-        """A structured array with the twelve columns."""
-        out = np.empty(self.count, dtype=[(c, np.float64) for c in TRAJECTORY_COLUMNS])
-        for c in TRAJECTORY_COLUMNS:
-            out[c] = self.columns[c]
-        return out
-
-    def to_dict(self) -> dict[str, np.ndarray]:
-        return dict(self.columns)
-
-    def to_pandas(self) -> Any:
-        """A pandas DataFrame (needs pandas: ``pip install quintic-loops[pandas]``)."""
-        try:
-            import pandas as pd
-        except ImportError as error:  # pragma: no cover - depends on the environment
-            raise ImportError("to_pandas needs pandas: pip install 'quintic-loops[pandas]'") from error
-        return pd.DataFrame({c: self.columns[c] for c in TRAJECTORY_COLUMNS})
+    COLUMN_NAMES: ClassVar[tuple[str, ...]] = TRAJECTORY_COLUMNS
 
 
 def _check_options(contour: Contour, count: Any, by: Any, duration: Any) -> tuple[int, str, float]:
