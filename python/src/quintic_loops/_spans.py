@@ -163,26 +163,21 @@ class SpanList:
 
 def span_at(spans: Spans, s: float) -> int:
     """The span holding s (the last whose s0 ≤ s), by bisection."""
-    s0 = spans.s0
-    lo = 0
-    hi = spans.count - 1
-    while lo < hi:
-        mid = (lo + hi + 1) >> 1
-        if s0[mid] <= s:
-            lo = mid
-        else:
-            hi = mid - 1
-    return lo
+    return _last_at_most(spans.s0, spans.count, s)
 
 
 def span_at_time(spans: Spans, t: float) -> int:
     """The span holding retimed time t (the last whose t0 ≤ t)."""
-    t0 = spans.t0
+    return _last_at_most(spans.t0, spans.count, t)
+
+
+def _last_at_most(values, count: int, x: float) -> int:  # type: ignore[no-untyped-def]
+    """spans.ts's lastAtMost: the last of values[0 … count − 1] (ascending) that is ≤ x (0 if none)."""
     lo = 0
-    hi = spans.count - 1
+    hi = count - 1
     while lo < hi:
         mid = (lo + hi + 1) >> 1
-        if t0[mid] <= t:
+        if values[mid] <= x:
             lo = mid
         else:
             hi = mid - 1

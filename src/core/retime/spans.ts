@@ -132,23 +132,21 @@ export class SpanList {
 
 /** The span holding s (the last whose s0 ≤ s), by bisection. */
 export function spanAt(spans: Spans, s: number): number {
-  let lo = 0;
-  let hi = spans.count - 1;
-  while (lo < hi) {
-    const mid = (lo + hi + 1) >> 1;
-    if (spans.s0[mid] <= s) lo = mid;
-    else hi = mid - 1;
-  }
-  return lo;
+  return lastAtMost(spans.s0, spans.count, s);
 }
 
 /** The span holding retimed time t (the last whose t0 ≤ t). */
 export function spanAtTime(spans: Spans, t: number): number {
+  return lastAtMost(spans.t0, spans.count, t);
+}
+
+/** The last of values[0 … count − 1] (ascending) that is ≤ x, by bisection (0 if none). */
+function lastAtMost(values: ArrayLike<number>, count: number, x: number): number {
   let lo = 0;
-  let hi = spans.count - 1;
+  let hi = count - 1;
   while (lo < hi) {
     const mid = (lo + hi + 1) >> 1;
-    if (spans.t0[mid] <= t) lo = mid;
+    if (values[mid] <= x) lo = mid;
     else hi = mid - 1;
   }
   return lo;
